@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(cornrow VERSION 0.1.0 LANGUAGES CXX)
+
+# cornrow: texture-slicing and ray-cast volume rendering, compared on equal terms.
+# See ../shared/DESIGN.md for the architecture; this file only wires the folders together.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(CORNROW_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
+option(CORNROW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CORNROW_BUILD_EGL "Build cornrow-egl, the headless executable on EGL (reaches a real GPU)" ON)
+option(CORNROW_BUILD_TESTS "Build the Catch2 test suite" ON)
+
+# Every dependency is a Debian 12 package; nothing is downloaded or vendored.
+find_package(PkgConfig REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(GLEW 2.2 REQUIRED)
+find_package(glfw3 3.3 REQUIRED)   # the desktop viewer, cornrow-view
+find_package(glm REQUIRED)
+find_package(TIFF REQUIRED)
+find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+# Warnings and sanitizers for the project's own targets only.
+add_library(cornrow_defaults INTERFACE)
+target_compile_options(cornrow_defaults INTERFACE -Wall -Wextra -Wpedantic
+  $<$<BOOL:${CORNROW_WERROR}>:-Werror>)
+target_compile_definitions(cornrow_defaults INTERFACE GLM_FORCE_CXX17
+  $<$<CONFIG:Debug>:CORNROW_GL_DEBUG=1>)
+target_include_directories(cornrow_defaults INTERFACE ${PROJECT_SOURCE_DIR})
+if(CORNROW_SANITIZE)
+  target_compile_options(cornrow_defaults INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  target_link_options(cornrow_defaults INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(shaders)
+add_subdirectory(core)
+add_subdirectory(datasets)
+add_subdirectory(gradients)
+add_subdirectory(slicer)
+add_subdirectory(raycaster)
+add_subdirectory(app)
+
+if(CORNROW_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,142 @@
+// `cornrow info [SPEC] [--json]`: what a volume is and what it would cost on the GPU. GL-free, so
+// it answers on machines without a driver.
+
+#include "app/commands.h"
+
+#include "core/error.h"
+#include "core/texture_data.h"
+#include "core/volume_statistics.h"
+#include "datasets/volume_spec.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+namespace cornrow::app {
+
+namespace {
+
+std::string mebibytes(std::size_t bytes)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f MiB", static_cast<double>(bytes) / (1 << 20));
+    return text;
+}
+
+std::string fmt(double v)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", v);
+    return text;
+}
+
+std::string textureFormatName(core::TextureFormat f)
+{
+    return f == core::TextureFormat::R8 ? "R8" : f == core::TextureFormat::R16 ? "R16" : "R32F";
+}
+
+void printText(const core::Volume& v, const core::VolumeStatistics& s)
+{
+    const auto d = v.dims();
+    const auto sp = v.spacing();
+    const auto e = v.extent();
+    const auto gpu = core::estimateGpuMemory(v);
+    const auto format = v.type() == core::VoxelType::UInt8   ? core::TextureFormat::R8
+                        : v.type() == core::VoxelType::Float32 ? core::TextureFormat::R32F
+                                                               : core::TextureFormat::R16;
+    std::cout << "volume       " << v.name() << "\n"
+              << "dims         " << d.x << " x " << d.y << " x " << d.z << "  (" << v.voxelCount()
+              << " voxels)\n"
+              << "type         " << core::toString(v.type()) << "  (" << mebibytes(v.byteSize()) << ")\n"
+              << "spacing      " << fmt(sp.x) << " x " << fmt(sp.y) << " x " << fmt(sp.z)
+              << " mm   extent " << fmt(e.x) << " x " << fmt(e.y) << " x " << fmt(e.z) << " mm\n";
+    const auto& m = v.indexToWorld();
+    std::cout << "origin       " << fmt(m[3][0]) << ", " << fmt(m[3][1]) << ", " << fmt(m[3][2])
+              << " mm  (orientation from " << v.orientationSource() << ")\n";
+    if (!v.rescale().isIdentity())
+        std::cout << "rescale      value = " << fmt(v.rescale().slope) << " * stored + "
+                  << fmt(v.rescale().intercept) << "\n";
+    std::cout << "range        " << fmt(s.min) << " .. " << fmt(s.max) << "   mean " << fmt(s.mean) << "\n";
+    if (s.nanCount || s.infCount)
+        std::cout << "non-finite   " << s.nanCount << " NaN, " << s.infCount
+                  << " Inf (rendered as empty, +Inf as the maximum)\n";
+    std::cout << "percentiles  1%: " << fmt(s.percentile(0.01)) << "   50%: " << fmt(s.percentile(0.5))
+              << "   99%: " << fmt(s.percentile(0.99)) << "\n";
+    if (!s.histogram.empty()) {
+        // 16 bins, bars on a square-root scale so that small populations stay visible.
+        const int bins = 16;
+        std::vector<std::size_t> counts(bins, 0);
+        for (std::size_t i = 0; i < s.histogram.size(); ++i)
+            counts[i * bins / s.histogram.size()] += s.histogram[i];
+        const double top = std::sqrt(static_cast<double>(*std::max_element(counts.begin(), counts.end())));
+        std::cout << "histogram\n";
+        for (int b = 0; b < bins; ++b) {
+            const double lo = s.min + (s.max - s.min) * b / bins;
+            const double hi = s.min + (s.max - s.min) * (b + 1) / bins;
+            const int bar = top > 0 ? static_cast<int>(std::lround(40.0 * std::sqrt(static_cast<double>(counts[static_cast<std::size_t>(b)])) / top)) : 0;
+            char line[128];
+            std::snprintf(line, sizeof line, "  %11s .. %-11s %10zu  ", fmt(lo).c_str(), fmt(hi).c_str(),
+                          counts[static_cast<std::size_t>(b)]);
+            std::cout << line << std::string(static_cast<std::size_t>(bar), '#') << "\n";
+        }
+    }
+    std::cout << "gpu memory   3D texture " << textureFormatName(format) << ": " << mebibytes(gpu.scalar3D)
+              << "   axis2d stacks: " << mebibytes(gpu.stacks2D) << "\n"
+              << "             gradients RGB8: " << mebibytes(gpu.gradientRgb8)
+              << "   RGB16F: " << mebibytes(gpu.gradientRgb16f) << "\n"
+              << "analytic     " << (v.analytic() ? "yes (the reference can sample the function itself)" : "no")
+              << "\n";
+}
+
+void printJson(const core::Volume& v, const core::VolumeStatistics& s)
+{
+    const auto gpu = core::estimateGpuMemory(v);
+    const auto& m = v.indexToWorld();
+    nlohmann::json j{
+        {"name", v.name()},
+        {"dims", {v.dims().x, v.dims().y, v.dims().z}},
+        {"type", core::toString(v.type())},
+        {"spacing", {v.spacing().x, v.spacing().y, v.spacing().z}},
+        {"origin", {m[3][0], m[3][1], m[3][2]}},
+        {"orientation_source", v.orientationSource()},
+        {"rescale", {{"slope", v.rescale().slope}, {"intercept", v.rescale().intercept}}},
+        {"range", {s.min, s.max}},
+        {"mean", s.mean},
+        {"nan_count", s.nanCount},
+        {"inf_count", s.infCount},
+        {"percentiles", {{"1", s.percentile(0.01)}, {"50", s.percentile(0.5)}, {"99", s.percentile(0.99)}}},
+        {"histogram", s.histogram},
+        {"gpu_bytes", {{"texture3d", gpu.scalar3D}, {"stacks2d", gpu.stacks2D},
+                       {"gradients_rgb8", gpu.gradientRgb8}, {"gradients_rgb16f", gpu.gradientRgb16f}}},
+        {"analytic", static_cast<bool>(v.analytic())}};
+    std::cout << j.dump(2) << "\n";
+}
+
+}  // namespace
+
+int runInfo(const std::vector<std::string>& args)
+{
+    std::string spec = datasets::kDefaultVolumeSpec;
+    bool json = false, haveSpec = false;
+    for (const auto& arg : args) {
+        if (arg == "--json") {
+            json = true;
+        } else if (arg.starts_with("--")) {
+            throw core::InputError(arg + ": unknown flag for info (cornrow info [SPEC] [--json])");
+        } else if (haveSpec) {
+            throw core::InputError("'" + arg + "': info takes one volume spec");
+        } else {
+            spec = arg;
+            haveSpec = true;
+        }
+    }
+    const core::Volume volume = datasets::loadVolume(spec);
+    const auto stats = core::computeStatistics(volume, json ? 64 : 256);
+    json ? printJson(volume, stats) : printText(volume, stats);
+    return 0;
+}
+
+}  // namespace cornrow::app

@@ -1,0 +1,69 @@
+// `cornrow` and `cornrow-egl`: one program, two GL providers (chosen at link time). Maps errors to
+// the exit codes of ../shared/CLI.md: 0 success, 2 bad input or usage, 1 internal failure.
+
+#include "app/commands.h"
+
+#include "core/error.h"
+
+#include <iostream>
+#include <new>
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: cornrow COMMAND [ARGS]
+
+commands:
+  info [SPEC] [--json]       dims, type, spacing, value range, histogram, GPU memory of a volume
+  render [FLAGS]             render headless to PNG / float TIFF / stats JSON (see render flags)
+  help                       this text
+
+volume SPEC: a .raw (with NAME.raw.json sidecar, or named name_WxHxD_TYPE.raw), .tif/.tiff,
+  a folder of TIFFs, .nii/.nii.gz, or synthetic:NAME[:key=value,...] with NAME one of
+  marschner-lobb sphere shells shepp-logan constant step slab ramp, keys n, dims=WxHxD,
+  spacing=X,Y,Z, type, and per generator fm, alpha, radius, value, edge, count, axis, at.
+  Without SPEC: the built-in default scene, synthetic:marschner-lobb:n=64.
+
+render flags:
+  --volume SPEC --mode slice|axis2d|axis3d|view|ray|reference
+  --compositing dvr|mip|iso --iso VALUE --slices N --step S --window C,W
+  --tf PRESET|FILE.json --lighting --gradients rgb8|rgb16f|onthefly
+  --opacity-correction on|off --jitter --early-exit A
+  --projection perspective|ortho --azimuth DEG --elevation DEG --zoom Z
+  --size WxH --frames N --out FILE.png --out-float FILE.tif --stats FILE.json
+  --slice-axis x|y|z --slice-position F     (--mode slice)
+
+exit codes: 0 success, 2 bad input or usage, 1 internal error
+)";
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    const std::vector<std::string> all(argv + 1, argv + argc);
+    if (all.empty()) {
+        std::cerr << kUsage;
+        return 2;
+    }
+    const std::string command = all.front();
+    const std::vector<std::string> args(all.begin() + 1, all.end());
+    try {
+        if (command == "help" || command == "--help" || command == "-h") {
+            std::cout << kUsage;
+            return 0;
+        }
+        if (command == "info")
+            return cornrow::app::runInfo(args);
+        if (command == "render")
+            return cornrow::app::runRender(args);
+        throw cornrow::core::InputError("'" + command + "': unknown command (info, render, help)");
+    } catch (const cornrow::core::InputError& e) {
+        std::cerr << "cornrow " << command << ": " << e.what() << "\n";
+        return 2;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "cornrow " << command << ": out of memory\n";
+        return 1;
+    } catch (const std::exception& e) {
+        std::cerr << "cornrow " << command << ": internal error (a bug, please report): " << e.what() << "\n";
+        return 1;
+    }
+}

@@ -1,0 +1,253 @@
+#include "app/render_options.h"
+
+#include "core/error.h"
+#include "core/transfer_function.h"
+#include "datasets/volume_spec.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <regex>
+
+namespace cornrow::app {
+
+using core::InputError;
+
+std::string toString(Mode mode)
+{
+    switch (mode) {
+    case Mode::Axis2D: return "axis2d";
+    case Mode::Axis3D: return "axis3d";
+    case Mode::View: return "view";
+    case Mode::Ray: return "ray";
+    case Mode::Reference: return "reference";
+    case Mode::Slice: return "slice";
+    }
+    return "?";
+}
+
+std::string toString(Compositing compositing)
+{
+    switch (compositing) {
+    case Compositing::Dvr: return "dvr";
+    case Compositing::Mip: return "mip";
+    case Compositing::Iso: return "iso";
+    }
+    return "?";
+}
+
+namespace {
+
+[[noreturn]] void bad(const std::string& flag, const std::string& expected, const std::string& got)
+{
+    throw InputError(flag + ": expected " + expected + ", got '" + got + "'");
+}
+
+double number(const std::string& flag, const std::string& text)
+{
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+        v = std::stod(text, &used);
+    } catch (const std::exception&) {
+        bad(flag, "a number", text);
+    }
+    if (used != text.size() || !std::isfinite(v))
+        bad(flag, "a number", text);
+    return v;
+}
+
+// Accepts "0.25" and "1/4": steps are naturally written as fractions of a voxel.
+double positiveNumberOrFraction(const std::string& flag, const std::string& text)
+{
+    const auto slash = text.find('/');
+    double v;
+    if (slash == std::string::npos) {
+        v = number(flag, text);
+    } else {
+        const double den = number(flag, text.substr(slash + 1));
+        if (den == 0.0)
+            bad(flag, "a positive number or fraction", text);
+        v = number(flag, text.substr(0, slash)) / den;
+    }
+    if (!(v > 0.0))
+        bad(flag, "a positive number or fraction", text);
+    return v;
+}
+
+int integer(const std::string& flag, const std::string& text, int lo, int hi)
+{
+    static const std::regex digits(R"(-?\d{1,10})");
+    if (!std::regex_match(text, digits))
+        bad(flag, "an integer in " + std::to_string(lo) + ".." + std::to_string(hi), text);
+    const long long v = std::stoll(text);
+    if (v < lo || v > hi)
+        bad(flag, "an integer in " + std::to_string(lo) + ".." + std::to_string(hi), text);
+    return static_cast<int>(v);
+}
+
+template <typename E> E choice(const std::string& flag, const std::string& text,
+                               const std::map<std::string, E>& options)
+{
+    const auto it = options.find(text);
+    if (it != options.end())
+        return it->second;
+    std::string list;
+    for (const auto& [name, value] : options)
+        list += (list.empty() ? "" : "|") + name;
+    bad(flag, list, text);
+}
+
+std::string withExtension(const std::string& flag, const std::string& path,
+                          std::initializer_list<const char*> extensions)
+{
+    std::string lower = path;
+    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::string list;
+    for (const char* e : extensions) {
+        if (lower.size() > std::string(e).size() && lower.ends_with(e))
+            return path;
+        list += (list.empty() ? "" : " or ") + std::string(e);
+    }
+    bad(flag, "a file name ending in " + list, path);
+}
+
+}  // namespace
+
+RenderOptions parseRenderOptions(const std::vector<std::string>& args)
+{
+    RenderOptions o;
+    o.volume = datasets::kDefaultVolumeSpec;
+    using Handler = std::function<void(const std::string& flag, const std::string& value)>;
+    const std::map<std::string, Handler> valued{
+        {"--volume", [&](auto&, auto& v) { o.volume = v; }},
+        {"--mode", [&](auto& f, auto& v) {
+             o.mode = choice<Mode>(f, v, {{"axis2d", Mode::Axis2D}, {"axis3d", Mode::Axis3D},
+                                          {"view", Mode::View}, {"ray", Mode::Ray},
+                                          {"reference", Mode::Reference}, {"slice", Mode::Slice}});
+         }},
+        {"--compositing", [&](auto& f, auto& v) {
+             o.compositing = choice<Compositing>(
+                 f, v, {{"dvr", Compositing::Dvr}, {"mip", Compositing::Mip}, {"iso", Compositing::Iso}});
+         }},
+        {"--iso", [&](auto& f, auto& v) { o.iso = number(f, v); }},
+        {"--slices", [&](auto& f, auto& v) { o.slices = integer(f, v, 1, 1 << 20); }},
+        {"--step", [&](auto& f, auto& v) {
+             o.step = positiveNumberOrFraction(f, v);
+             if (*o.step < 1.0 / 1024 || *o.step > 64)
+                 bad(f, "a step between 1/1024 and 64 voxels", v);
+         }},
+        {"--window", [&](auto& f, auto& v) {
+             const auto comma = v.find(',');
+             if (comma == std::string::npos)
+                 bad(f, "C,W (centre and width in data units)", v);
+             const double c = number(f, v.substr(0, comma));
+             const double w = number(f, v.substr(comma + 1));
+             if (w < 0.0)
+                 bad(f, "a width of 0 or more", v);
+             o.window = core::IntensityWindow{c, w};
+         }},
+        {"--tf", [&](auto&, auto& v) {
+             core::TransferFunction::fromSpec(v);  // validates now: the error names the file
+             o.transferFunction = v;
+         }},
+        {"--gradients", [&](auto& f, auto& v) {
+             o.gradients = choice<GradientSource>(f, v, {{"rgb8", GradientSource::Rgb8},
+                                                         {"rgb16f", GradientSource::Rgb16F},
+                                                         {"onthefly", GradientSource::OnTheFly}});
+         }},
+        {"--opacity-correction", [&](auto& f, auto& v) {
+             o.opacityCorrection = choice<bool>(f, v, {{"on", true}, {"off", false}});
+         }},
+        {"--early-exit", [&](auto& f, auto& v) {
+             o.earlyExit = number(f, v);
+             if (!(o.earlyExit > 0.0 && o.earlyExit <= 1.0))
+                 bad(f, "an opacity in (0, 1]", v);
+         }},
+        {"--projection", [&](auto& f, auto& v) {
+             o.projection = choice<Projection>(f, v, {{"perspective", Projection::Perspective},
+                                                      {"ortho", Projection::Ortho}});
+         }},
+        {"--azimuth", [&](auto& f, auto& v) { o.azimuth = number(f, v); }},
+        {"--elevation", [&](auto& f, auto& v) { o.elevation = number(f, v); }},
+        {"--zoom", [&](auto& f, auto& v) {
+             o.zoom = number(f, v);
+             if (!(o.zoom > 0.0))
+                 bad(f, "a positive number", v);
+         }},
+        {"--size", [&](auto& f, auto& v) {
+             std::smatch m;
+             if (!std::regex_match(v, m, std::regex(R"((\d{1,6})x(\d{1,6}))")))
+                 bad(f, "WxH", v);
+             o.size = {integer(f, m[1].str(), 1, 16384), integer(f, m[2].str(), 1, 16384)};
+         }},
+        {"--frames", [&](auto& f, auto& v) { o.frames = integer(f, v, 1, 100000); }},
+        {"--out", [&](auto& f, auto& v) { o.out = withExtension(f, v, {".png"}); }},
+        {"--out-float", [&](auto& f, auto& v) { o.outFloat = withExtension(f, v, {".tif", ".tiff"}); }},
+        {"--stats", [&](auto& f, auto& v) { o.stats = withExtension(f, v, {".json"}); }},
+        {"--slice-axis", [&](auto& f, auto& v) { o.sliceAxis = choice<int>(f, v, {{"x", 0}, {"y", 1}, {"z", 2}}); }},
+        {"--slice-position", [&](auto& f, auto& v) {
+             o.slicePosition = number(f, v);
+             if (o.slicePosition < 0.0 || o.slicePosition > 1.0)
+                 bad(f, "a position in [0, 1]", v);
+         }},
+    };
+    const std::map<std::string, std::function<void()>> switches{
+        {"--lighting", [&] { o.lighting = true; }},
+        {"--jitter", [&] { o.jitter = true; }},
+    };
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        std::string flag = args[i];
+        std::optional<std::string> value;
+        if (const auto eq = flag.find('='); flag.starts_with("--") && eq != std::string::npos) {
+            value = flag.substr(eq + 1);
+            flag = flag.substr(0, eq);
+        }
+        if (o.given.contains(flag))
+            throw InputError(flag + ": given twice");
+        if (const auto s = switches.find(flag); s != switches.end()) {
+            if (value)
+                throw InputError(flag + ": takes no value");
+            s->second();
+        } else if (const auto h = valued.find(flag); h != valued.end()) {
+            if (!value) {
+                if (i + 1 >= args.size())
+                    throw InputError(flag + ": needs a value");
+                value = args[++i];
+            }
+            h->second(flag, *value);
+        } else {
+            throw InputError(flag.starts_with("-") ? flag + ": unknown flag (see cornrow --help)"
+                                                   : "'" + flag + "': unexpected argument (flags start with --)");
+        }
+        o.given.insert(flag);
+    }
+    if (o.slices && o.step)
+        throw InputError("--slices and --step: give one or the other, not both");
+    if (o.compositing == Compositing::Iso && !o.iso)
+        throw InputError("--compositing iso: needs --iso VALUE (in data units)");
+    return o;
+}
+
+std::vector<std::string> flagsWithoutEffect(const RenderOptions& o)
+{
+    std::set<std::string> used{"--volume", "--mode", "--window", "--size", "--frames", "--out",
+                               "--out-float", "--stats"};
+    if (o.mode == Mode::Slice) {
+        used.insert({"--slice-axis", "--slice-position"});
+    } else {
+        used.insert({"--compositing", "--iso", "--slices", "--step", "--tf", "--lighting",
+                     "--gradients", "--opacity-correction", "--projection", "--azimuth",
+                     "--elevation", "--zoom"});
+        if (o.mode == Mode::Ray || o.mode == Mode::Reference)
+            used.insert({"--jitter", "--early-exit"});
+    }
+    std::vector<std::string> unused;
+    for (const auto& flag : o.given)
+        if (!used.contains(flag))
+            unused.push_back(flag);
+    return unused;
+}
+
+}  // namespace cornrow::app

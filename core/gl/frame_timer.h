@@ -1,0 +1,24 @@
+#pragma once
+// Frame timing, DESIGN.md: wall time (steady_clock) around glFinish, median and p90 of N frames
+// after one warm-up frame; GL_TIME_ELAPSED only where the driver's queries are truthful
+// (GlInfo::timerQueriesTrusted), otherwise absent.
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+namespace cornrow::core::gl {
+
+struct FrameTimes {
+    std::vector<double> wallMs;  // one per timed frame
+    double medianMs = 0, p90Ms = 0, minMs = 0, maxMs = 0;
+    std::optional<double> gpuMedianMs;
+};
+
+// Percentile by linear interpolation between order statistics (p in [0,1]).
+double percentile(std::vector<double> values, double p);
+
+// Runs drawFrame once untimed (shader compilation, uploads), then `frames` times timed.
+FrameTimes timeFrames(int frames, bool useGpuTimer, const std::function<void()>& drawFrame);
+
+}  // namespace cornrow::core::gl

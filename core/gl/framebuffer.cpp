@@ -1,0 +1,73 @@
+#include "core/gl/framebuffer.h"
+
+#include "core/error.h"
+
+#include <algorithm>
+#include <string>
+
+namespace cornrow::core::gl {
+
+Framebuffer::Framebuffer(glm::ivec2 size, ColorFormat format)
+    : size_(size), format_(format), color_(makeTexture()), framebuffer_(makeFramebuffer())
+{
+    GLint maxTexture = 0, maxRenderbuffer = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxRenderbuffer);
+    const int limit = std::min(maxTexture, maxRenderbuffer);
+    if (size.x < 1 || size.y < 1 || size.x > limit || size.y > limit)
+        throw InputError("--size " + std::to_string(size.x) + "x" + std::to_string(size.y) +
+                         ": outside what this OpenGL can render (1.." + std::to_string(limit) + ")");
+    const GLenum internalFormat = format == ColorFormat::RGBA8     ? GL_RGBA8
+                                  : format == ColorFormat::RGBA16F ? GL_RGBA16F
+                                                                   : GL_RGBA32F;
+    GLint previousTexture = 0;
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &previousTexture);
+    glBindTexture(GL_TEXTURE_2D, color_.name());
+    glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internalFormat), size.x, size.y, 0, GL_RGBA,
+                 GL_FLOAT, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(previousTexture));
+
+    ScopedFramebufferBinding restore;
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.name());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_.name(), 0);
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE)
+        throw InternalError("float framebuffer incomplete (status 0x" +
+                            std::to_string(status) + ")");
+}
+
+void Framebuffer::bind() const
+{
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.name());
+    glViewport(0, 0, size_.x, size_.y);
+}
+
+void Framebuffer::clear(glm::vec4 color) const
+{
+    ScopedFramebufferBinding restore;
+    bind();
+    glClearColor(color.r, color.g, color.b, color.a);
+    glClear(GL_COLOR_BUFFER_BIT);
+}
+
+Image Framebuffer::read() const
+{
+    ScopedFramebufferBinding restore;
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_.name());
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    GLint previousAlignment = 4;
+    glGetIntegerv(GL_PACK_ALIGNMENT, &previousAlignment);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    Image glOrder(size_.x, size_.y);
+    glReadPixels(0, 0, size_.x, size_.y, GL_RGBA, GL_FLOAT, glOrder.pixels().data());
+    glPixelStorei(GL_PACK_ALIGNMENT, previousAlignment);
+    // GL's row 0 is the bottom; the image's row 0 is the top.
+    Image image(size_.x, size_.y);
+    for (int y = 0; y < size_.y; ++y)
+        std::copy_n(&glOrder.at(0, size_.y - 1 - y), size_.x, &image.at(0, y));
+    return image;
+}
+
+}  // namespace cornrow::core::gl

@@ -1,0 +1,38 @@
+#pragma once
+// The volume as a 3D texture of normalised values (core/texture_data.h), trilinear, clamped to
+// edge. Keeps the mapping back to data units so windows in data units can be converted.
+
+#include "core/gl/objects.h"
+#include "core/texture_data.h"
+#include "core/volume.h"
+
+namespace cornrow::core::gl {
+
+class VolumeTexture {
+public:
+    // Throws InputError naming the volume when a dimension exceeds GL_MAX_3D_TEXTURE_SIZE or the
+    // driver cannot allocate the texture.
+    explicit VolumeTexture(const Volume& volume);
+
+    GLuint name() const { return texture_.name(); }
+    glm::ivec3 dims() const { return dims_; }
+    TextureFormat format() const { return format_; }
+    // data value = dataAtZero + t * (dataAtOne - dataAtZero)
+    double dataAtZero() const { return dataAtZero_; }
+    double dataAtOne() const { return dataAtOne_; }
+    double toTexture(double dataValue) const
+    {
+        return (dataValue - dataAtZero_) / (dataAtOne_ - dataAtZero_);
+    }
+    std::size_t byteSize() const { return byteSize_; }
+
+private:
+    TextureName texture_;
+    glm::ivec3 dims_;
+    TextureFormat format_;
+    double dataAtZero_ = 0.0;
+    double dataAtOne_ = 1.0;
+    std::size_t byteSize_ = 0;
+};
+
+}  // namespace cornrow::core::gl

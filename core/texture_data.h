@@ -1,0 +1,51 @@
+#pragma once
+// The one explicit step from a volume's stored values to normalised texture values t in [0,1],
+// GL-free so it is tested without a context. Integer types keep every stored value exactly
+// (uint8 -> R8, uint16 and int16 -> R16 unsigned-normalised); float32 is mapped linearly from its
+// finite range onto [0,1] in R32F. The mapping back to data units is kept beside the data so
+// that windows given in data units can be converted to texture units.
+//
+// Non-finite float voxels are replaced here, once, so no shader ever sees them: NaN and -Inf
+// become t = 0 (empty), +Inf becomes t = 1.
+
+#include "core/volume.h"
+
+#include <cstddef>
+#include <vector>
+
+namespace cornrow::core {
+
+enum class TextureFormat { R8, R16, R32F };
+
+constexpr std::size_t bytesPerTexel(TextureFormat format)
+{
+    return format == TextureFormat::R8 ? 1 : format == TextureFormat::R16 ? 2 : 4;
+}
+
+struct NormalisedVoxels {
+    TextureFormat format = TextureFormat::R8;
+    std::vector<std::byte> texels;  // x fastest, as the volume
+    // data value = dataAtZero + t * (dataAtOne - dataAtZero)
+    double dataAtZero = 0.0;
+    double dataAtOne = 1.0;
+
+    double toData(double t) const { return dataAtZero + t * (dataAtOne - dataAtZero); }
+    double toTexture(double dataValue) const
+    {
+        return (dataValue - dataAtZero) / (dataAtOne - dataAtZero);
+    }
+};
+
+NormalisedVoxels normaliseForTexture(const Volume& volume);
+
+// Bytes each GPU resource of this volume would take, as uploaded (drivers may pad RGB to RGBA).
+struct GpuMemoryEstimate {
+    std::size_t scalar3D = 0;        // the 3D texture (axis3d, view, ray)
+    std::size_t stacks2D = 0;        // three stacks of 2D slices (axis2d)
+    std::size_t gradientRgb8 = 0;    // precomputed gradients, RGB8
+    std::size_t gradientRgb16f = 0;  // precomputed gradients, RGB16F
+};
+
+GpuMemoryEstimate estimateGpuMemory(const Volume& volume);
+
+}  // namespace cornrow::core

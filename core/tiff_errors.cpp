@@ -1,0 +1,47 @@
+#include "core/tiff_errors.h"
+
+#include <tiffio.h>
+
+#include <cstdarg>
+#include <cstdio>
+
+namespace cornrow::core {
+
+namespace {
+
+thread_local std::string firstError;
+TIFFErrorHandler savedError = nullptr;
+TIFFErrorHandler savedWarning = nullptr;
+
+void collectError(const char* module, const char* format, va_list args)
+{
+    if (!firstError.empty())
+        return;
+    char text[512];
+    std::vsnprintf(text, sizeof text, format, args);
+    firstError = module ? std::string(module) + ": " + text : std::string(text);
+}
+
+void ignoreWarning(const char*, const char*, va_list) {}
+
+}  // namespace
+
+TiffErrorCapture::TiffErrorCapture()
+{
+    firstError.clear();
+    savedError = TIFFSetErrorHandler(collectError);
+    savedWarning = TIFFSetWarningHandler(ignoreWarning);
+}
+
+TiffErrorCapture::~TiffErrorCapture()
+{
+    TIFFSetErrorHandler(savedError);
+    TIFFSetWarningHandler(savedWarning);
+}
+
+std::string TiffErrorCapture::message(const std::string& fallback) const
+{
+    return firstError.empty() ? fallback : firstError;
+}
+
+}  // namespace cornrow::core

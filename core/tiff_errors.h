@@ -1,0 +1,22 @@
+#pragma once
+// libtiff reports problems through process-wide handlers that print to stderr. While one of these
+// guards lives, libtiff's errors are collected instead (warnings are dropped), so the caller can
+// throw one InputError line that names the file. Not reentrant across threads: TIFF I/O in
+// cornrow happens on one thread.
+
+#include <string>
+
+namespace cornrow::core {
+
+class TiffErrorCapture {
+public:
+    TiffErrorCapture();
+    ~TiffErrorCapture();
+    TiffErrorCapture(const TiffErrorCapture&) = delete;
+    TiffErrorCapture& operator=(const TiffErrorCapture&) = delete;
+
+    // The first error libtiff reported since construction, or `fallback` if none.
+    std::string message(const std::string& fallback) const;
+};
+
+}  // namespace cornrow::core

@@ -1,0 +1,145 @@
+#include "core/transfer_function.h"
+
+#include "core/error.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace cornrow::core {
+
+namespace {
+
+// Presets, in window units t. Opacities are per voxel at the reference distance: small values,
+// since a ray crosses tens to hundreds of voxels.
+std::vector<TransferPoint> presetPoints(std::string_view name)
+{
+    if (name == "ramp")
+        return {{0.0, {0, 0, 0, 0}}, {1.0, {1, 1, 1, 1}}};
+    if (name == "ct-bone")  // soft tissue invisible, bone ivory and nearly opaque
+        return {{0.0, {0, 0, 0, 0}},
+                {0.45, {0.55, 0.25, 0.15, 0.0}},
+                {0.55, {0.9, 0.75, 0.6, 0.25}},
+                {0.75, {1.0, 0.95, 0.85, 0.8}},
+                {1.0, {1.0, 1.0, 1.0, 0.9}}};
+    if (name == "ct-skin")  // a faint skin surface over translucent tissue, bone brighter
+        return {{0.0, {0, 0, 0, 0}},
+                {0.2, {0.8, 0.55, 0.45, 0.0}},
+                {0.3, {0.9, 0.65, 0.55, 0.08}},
+                {0.6, {0.95, 0.85, 0.75, 0.1}},
+                {0.8, {1.0, 1.0, 0.95, 0.6}},
+                {1.0, {1.0, 1.0, 1.0, 0.8}}};
+    if (name == "mri-brain")  // T1: CSF dark and clear, grey matter faint, white matter brighter
+        return {{0.0, {0, 0, 0, 0}},
+                {0.25, {0.3, 0.2, 0.2, 0.0}},
+                {0.45, {0.75, 0.5, 0.45, 0.03}},
+                {0.7, {0.95, 0.85, 0.75, 0.12}},
+                {1.0, {1.0, 1.0, 1.0, 0.3}}};
+    return {};
+}
+
+}  // namespace
+
+TransferFunction::TransferFunction(std::vector<TransferPoint> points, const std::string& source)
+    : points_(std::move(points)), name_(source)
+{
+    if (points_.empty())
+        throw InputError(source + ": transfer function has no points");
+    for (std::size_t i = 0; i < points_.size(); ++i) {
+        const TransferPoint& p = points_[i];
+        const auto bad = [&](const std::string& what) {
+            std::ostringstream s;
+            s << source << ": transfer function point " << i << " " << what;
+            throw InputError(s.str());
+        };
+        if (!std::isfinite(p.t) || p.t < 0.0 || p.t > 1.0)
+            bad("has t outside [0,1]");
+        if (i > 0 && p.t < points_[i - 1].t)
+            bad("has t smaller than the point before (t must ascend)");
+        for (int c = 0; c < 4; ++c)
+            if (!std::isfinite(p.rgba[c]) || p.rgba[c] < 0.0 || p.rgba[c] > 1.0)
+                bad("has a colour or opacity outside [0,1]");
+    }
+}
+
+TransferFunction TransferFunction::preset(std::string_view name)
+{
+    auto points = presetPoints(name);
+    if (points.empty()) {
+        std::string known;
+        for (const auto& n : presetNames())
+            known += (known.empty() ? "" : ", ") + n;
+        throw InputError("--tf " + std::string(name) + ": unknown preset (known: " + known +
+                         "; or a .json file)");
+    }
+    return TransferFunction(std::move(points), std::string(name));
+}
+
+std::vector<std::string> TransferFunction::presetNames()
+{
+    return {"ramp", "ct-bone", "ct-skin", "mri-brain"};
+}
+
+TransferFunction TransferFunction::fromJsonFile(const std::filesystem::path& path)
+{
+    std::ifstream in(path);
+    if (!in)
+        throw InputError(path.string() + ": cannot open transfer function file");
+    nlohmann::json json;
+    try {
+        in >> json;
+    } catch (const nlohmann::json::exception& e) {
+        throw InputError(path.string() + ": not valid JSON (" + std::string(e.what()) + ")");
+    }
+    if (!json.is_object() || !json.contains("points") || !json["points"].is_array())
+        throw InputError(path.string() + ": expected {\"points\": [[t, r, g, b, a], ...]}");
+    std::vector<TransferPoint> points;
+    for (const auto& p : json["points"]) {
+        if (!p.is_array() || p.size() != 5)
+            throw InputError(path.string() + ": each point must be [t, r, g, b, a]");
+        for (const auto& v : p)
+            if (!v.is_number())
+                throw InputError(path.string() + ": point components must be numbers");
+        points.push_back({p[0].get<double>(),
+                          {p[1].get<double>(), p[2].get<double>(), p[3].get<double>(),
+                           p[4].get<double>()}});
+    }
+    return TransferFunction(std::move(points), path.string());
+}
+
+TransferFunction TransferFunction::fromSpec(const std::string& spec)
+{
+    if (spec.size() > 5 && spec.ends_with(".json"))
+        return fromJsonFile(spec);
+    return preset(spec);
+}
+
+glm::dvec4 TransferFunction::evaluate(double t) const
+{
+    if (!(t > points_.front().t))
+        return points_.front().rgba;
+    if (t >= points_.back().t)
+        return points_.back().rgba;
+    for (std::size_t i = 1; i < points_.size(); ++i) {
+        const TransferPoint& b = points_[i];
+        if (t < b.t) {
+            const TransferPoint& a = points_[i - 1];
+            // a.t < t < b.t here, so the span is positive even for a jump (equal t).
+            const double f = (t - a.t) / (b.t - a.t);
+            return a.rgba + (b.rgba - a.rgba) * f;
+        }
+    }
+    return points_.back().rgba;
+}
+
+std::vector<glm::vec4> TransferFunction::lookupTable(int size) const
+{
+    std::vector<glm::vec4> table(static_cast<std::size_t>(size));
+    for (int i = 0; i < size; ++i)
+        table[static_cast<std::size_t>(i)] = glm::vec4(evaluate((i + 0.5) / size));
+    return table;
+}
+
+}  // namespace cornrow::core

@@ -1,0 +1,118 @@
+#include "core/volume.h"
+
+#include "core/error.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace cornrow::core {
+
+std::optional<VoxelType> parseVoxelType(std::string_view name)
+{
+    for (auto type : {VoxelType::UInt8, VoxelType::UInt16, VoxelType::Int16, VoxelType::Float32})
+        if (toString(type) == name)
+            return type;
+    return std::nullopt;
+}
+
+void assertVoxelType(VoxelType actual, VoxelType expected)
+{
+    if (actual != expected)
+        throw InternalError("voxel access as " + std::string(toString(expected)) + " on a " +
+                            std::string(toString(actual)) + " volume");
+}
+
+namespace {
+
+std::size_t physicalMemoryBytes()
+{
+    const long pages = sysconf(_SC_PHYS_PAGES);
+    const long pageSize = sysconf(_SC_PAGESIZE);
+    if (pages <= 0 || pageSize <= 0)
+        return std::numeric_limits<std::size_t>::max();
+    return static_cast<std::size_t>(pages) * static_cast<std::size_t>(pageSize);
+}
+
+std::string dimsText(glm::ivec3 dims)
+{
+    std::ostringstream s;
+    s << dims.x << "x" << dims.y << "x" << dims.z;
+    return s.str();
+}
+
+}  // namespace
+
+std::size_t checkedVoxelCount(const std::string& name, glm::ivec3 dims, VoxelType type)
+{
+    if (dims.x <= 0 || dims.y <= 0 || dims.z <= 0)
+        throw InputError(name + ": dims " + dimsText(dims) + " must all be positive");
+    std::size_t count = 1;
+    for (int axis = 0; axis < 3; ++axis) {
+        const auto d = static_cast<std::size_t>(dims[axis]);
+        if (count > std::numeric_limits<std::size_t>::max() / d)
+            throw InputError(name + ": dims " + dimsText(dims) + " overflow the voxel count");
+        count *= d;
+    }
+    const std::size_t voxelBytes = bytesPerVoxel(type);
+    if (count > std::numeric_limits<std::size_t>::max() / voxelBytes)
+        throw InputError(name + ": dims " + dimsText(dims) + " overflow the byte size");
+    // Half the physical memory: the texture copy and the gradient volume need room beside it.
+    const std::size_t limit = physicalMemoryBytes() / 2;
+    if (count * voxelBytes > limit) {
+        std::ostringstream s;
+        s << name << ": dims " << dimsText(dims) << " of " << toString(type) << " need "
+          << (count * voxelBytes >> 20) << " MiB, more than this machine can hold ("
+          << (limit >> 20) << " MiB)";
+        throw InputError(s.str());
+    }
+    return count;
+}
+
+Volume::Volume(std::string name, glm::ivec3 dims, glm::dvec3 spacing, VoxelType type)
+    : name_(std::move(name)), dims_(dims), spacing_(spacing), type_(type)
+{
+    voxelCount_ = checkedVoxelCount(name_, dims, type);
+    for (int axis = 0; axis < 3; ++axis)
+        if (!(spacing[axis] > 0.0) || !std::isfinite(spacing[axis])) {
+            std::ostringstream s;
+            s << name_ << ": spacing " << spacing.x << "," << spacing.y << "," << spacing.z
+              << " must be positive and finite";
+            throw InputError(s.str());
+        }
+    bytes_.resize(voxelCount_ * bytesPerVoxel(type));
+    indexToWorld_ = glm::dmat4(1.0);
+    for (int axis = 0; axis < 3; ++axis)
+        indexToWorld_[axis][axis] = spacing[axis];
+}
+
+double Volume::value(std::size_t i) const
+{
+    const double stored = visitVoxels(*this, [i](auto span) { return static_cast<double>(span[i]); });
+    return rescale_.isIdentity() ? stored : rescale_.slope * stored + rescale_.intercept;
+}
+
+void Volume::setValue(std::size_t i, double dataValue)
+{
+    const double stored =
+        rescale_.isIdentity() ? dataValue : (dataValue - rescale_.intercept) / rescale_.slope;
+    visitVoxels(*this, [i, stored](auto span) {
+        using T = typename decltype(span)::value_type;
+        if constexpr (std::is_floating_point_v<T>) {
+            span[i] = static_cast<T>(stored);
+        } else {
+            if (std::isnan(stored)) {
+                span[i] = 0;
+                return;
+            }
+            const double lo = std::numeric_limits<T>::lowest();
+            const double hi = std::numeric_limits<T>::max();
+            span[i] = static_cast<T>(std::clamp(std::round(stored), lo, hi));
+        }
+    });
+}
+
+}  // namespace cornrow::core

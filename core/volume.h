@@ -1,0 +1,127 @@
+#pragma once
+// A scalar volume as a file or generator gives it: dims, spacing, voxel type, the stored voxels in
+// that type (x fastest), the linear rescale to data units (NIfTI scl_slope/scl_inter), and the
+// index-to-world transform where the format gives one. Conversion to normalised texture values is
+// a separate, explicit step (texture_data.h); nothing here knows about GL.
+
+#include "core/voxel_type.h"
+
+#include <glm/glm.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace cornrow::core {
+
+// stored value -> data units: slope * stored + intercept.
+struct Rescale {
+    double slope = 1.0;
+    double intercept = 0.0;
+    bool isIdentity() const { return slope == 1.0 && intercept == 0.0; }
+};
+
+// A continuous function the volume samples, over normalised box coordinates p in [0,1]^3
+// (voxel i samples p = (i + 0.5) / dims). Generators set it so a reference can sample exactly.
+using AnalyticField = std::function<double(const glm::dvec3& p)>;
+
+class Volume {
+public:
+    // Zero-filled storage. Throws InputError naming `name` for non-positive dims or spacing, a
+    // voxel count whose byte size overflows, or one larger than this machine's memory.
+    Volume(std::string name, glm::ivec3 dims, glm::dvec3 spacing, VoxelType type);
+
+    const std::string& name() const { return name_; }
+    glm::ivec3 dims() const { return dims_; }
+    glm::dvec3 spacing() const { return spacing_; }
+    VoxelType type() const { return type_; }
+    std::size_t voxelCount() const { return voxelCount_; }
+    std::size_t byteSize() const { return bytes_.size(); }
+    // Physical size of the box, dims times spacing (the renderers centre it at the origin).
+    glm::dvec3 extent() const { return glm::dvec3(dims_) * spacing_; }
+
+    const Rescale& rescale() const { return rescale_; }
+    void setRescale(Rescale rescale) { rescale_ = rescale; }
+
+    // Voxel index (i, j, k, 1) -> scanner/world position in mm. Identity scaled by the spacing
+    // unless the file says otherwise. Metadata only: the renderers use the centred box.
+    const glm::dmat4& indexToWorld() const { return indexToWorld_; }
+    void setIndexToWorld(const glm::dmat4& m) { indexToWorld_ = m; }
+    // Where the transform came from ("spacing", "nifti sform", "nifti qform", ...).
+    const std::string& orientationSource() const { return orientationSource_; }
+    void setOrientationSource(std::string source) { orientationSource_ = std::move(source); }
+
+    const AnalyticField& analytic() const { return analytic_; }
+    void setAnalytic(AnalyticField field) { analytic_ = std::move(field); }
+
+    std::span<std::byte> bytes() { return bytes_; }
+    std::span<const std::byte> bytes() const { return bytes_; }
+
+    // Typed access; T must match type() (asserted).
+    template <typename T> std::span<T> voxels();
+    template <typename T> std::span<const T> voxels() const;
+
+    std::size_t index(int x, int y, int z) const
+    {
+        return (static_cast<std::size_t>(z) * dims_.y + y) * dims_.x + x;
+    }
+    // The value of one voxel in data units (rescale applied). NaN and Inf pass through.
+    double value(std::size_t index) const;
+    double value(int x, int y, int z) const { return value(index(x, y, z)); }
+    // Stores a value given in data units: rescale undone, rounded and clamped to the type's range
+    // for integer types (NaN becomes 0 there).
+    void setValue(std::size_t index, double dataValue);
+
+private:
+    std::string name_;
+    glm::ivec3 dims_;
+    glm::dvec3 spacing_;
+    VoxelType type_;
+    std::size_t voxelCount_ = 0;
+    std::vector<std::byte> bytes_;
+    Rescale rescale_;
+    glm::dmat4 indexToWorld_;
+    std::string orientationSource_ = "spacing";
+    AnalyticField analytic_;
+};
+
+template <typename T> constexpr VoxelType voxelTypeOf();
+template <> constexpr VoxelType voxelTypeOf<std::uint8_t>() { return VoxelType::UInt8; }
+template <> constexpr VoxelType voxelTypeOf<std::uint16_t>() { return VoxelType::UInt16; }
+template <> constexpr VoxelType voxelTypeOf<std::int16_t>() { return VoxelType::Int16; }
+template <> constexpr VoxelType voxelTypeOf<float>() { return VoxelType::Float32; }
+
+void assertVoxelType(VoxelType actual, VoxelType expected);
+
+template <typename T> std::span<T> Volume::voxels()
+{
+    assertVoxelType(type_, voxelTypeOf<std::remove_const_t<T>>());
+    return {reinterpret_cast<T*>(bytes_.data()), voxelCount_};
+}
+
+template <typename T> std::span<const T> Volume::voxels() const
+{
+    assertVoxelType(type_, voxelTypeOf<std::remove_const_t<T>>());
+    return {reinterpret_cast<const T*>(bytes_.data()), voxelCount_};
+}
+
+// Calls f with a typed span of the volume's voxels: visitVoxels(v, [](auto span) { ... }).
+template <typename Volume_, typename F> decltype(auto) visitVoxels(Volume_& volume, F&& f)
+{
+    switch (volume.type()) {
+    case VoxelType::UInt8: return f(volume.template voxels<std::uint8_t>());
+    case VoxelType::UInt16: return f(volume.template voxels<std::uint16_t>());
+    case VoxelType::Int16: return f(volume.template voxels<std::int16_t>());
+    case VoxelType::Float32: break;
+    }
+    return f(volume.template voxels<float>());
+}
+
+// Throws InputError "NAME: ..." for non-positive dims, or dims whose byte size overflows or does
+// not fit this machine's memory. Returns the voxel count. Used by loaders before they read.
+std::size_t checkedVoxelCount(const std::string& name, glm::ivec3 dims, VoxelType type);
+
+}  // namespace cornrow::core

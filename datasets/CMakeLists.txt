@@ -1,0 +1,9 @@
+add_library(cornrow_datasets STATIC
+  generators.cpp
+  nifti_loader.cpp
+  raw_loader.cpp
+  tiff_loader.cpp
+  volume_spec.cpp)
+target_link_libraries(cornrow_datasets
+  PUBLIC cornrow_core
+  PRIVATE TIFF::TIFF ZLIB::ZLIB nlohmann_json::nlohmann_json)

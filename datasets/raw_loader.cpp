@@ -1,0 +1,144 @@
+#include "datasets/raw_loader.h"
+
+#include "core/error.h"
+#include "datasets/byte_order.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <regex>
+#include <sstream>
+
+namespace cornrow::datasets {
+
+namespace {
+
+struct RawLayout {
+    glm::ivec3 dims{0};
+    core::VoxelType type = core::VoxelType::UInt8;
+    glm::dvec3 spacing{1.0};
+    bool bigEndian = false;
+    std::uint64_t headerBytes = 0;
+};
+
+RawLayout layoutFromSidecar(const std::filesystem::path& sidecar)
+{
+    const std::string name = sidecar.string();
+    std::ifstream in(sidecar);
+    if (!in)
+        throw core::InputError(name + ": cannot open sidecar");
+    nlohmann::json json;
+    try {
+        in >> json;
+    } catch (const nlohmann::json::exception& e) {
+        throw core::InputError(name + ": not valid JSON (" + std::string(e.what()) + ")");
+    }
+    if (!json.is_object())
+        throw core::InputError(name + ": expected a JSON object with dims and type");
+    RawLayout layout;
+    const auto triple = [&](const char* key, auto& out, bool required) {
+        if (!json.contains(key)) {
+            if (required)
+                throw core::InputError(name + ": missing \"" + key + "\"");
+            return;
+        }
+        const auto& v = json[key];
+        if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() ||
+            !v[2].is_number())
+            throw core::InputError(name + ": \"" + key + "\" must be an array of three numbers");
+        for (int i = 0; i < 3; ++i) {
+            const double d = v[static_cast<std::size_t>(i)].template get<double>();
+            if constexpr (std::is_same_v<std::decay_t<decltype(out)>, glm::ivec3>) {
+                if (d != std::floor(d) || d < 1 || d > std::numeric_limits<int>::max())
+                    throw core::InputError(name + ": dims must be positive integers");
+                out[i] = static_cast<int>(d);
+            } else {
+                out[i] = d;
+            }
+        }
+    };
+    triple("dims", layout.dims, true);
+    triple("spacing", layout.spacing, false);
+    if (!json.contains("type") || !json["type"].is_string())
+        throw core::InputError(name + ": missing \"type\" (uint8, uint16, int16 or float32)");
+    const auto typeName = json["type"].get<std::string>();
+    const auto type = core::parseVoxelType(typeName);
+    if (!type)
+        throw core::InputError(name + ": unsupported voxel type \"" + typeName +
+                               "\" (uint8, uint16, int16 or float32)");
+    layout.type = *type;
+    if (json.contains("endian")) {
+        const auto endian = json["endian"].is_string() ? json["endian"].get<std::string>() : "";
+        if (endian != "little" && endian != "big")
+            throw core::InputError(name + ": \"endian\" must be \"little\" or \"big\"");
+        layout.bigEndian = endian == "big";
+    }
+    if (json.contains("header_bytes")) {
+        if (!json["header_bytes"].is_number_unsigned())
+            throw core::InputError(name + ": \"header_bytes\" must be a non-negative integer");
+        layout.headerBytes = json["header_bytes"].get<std::uint64_t>();
+    }
+    return layout;
+}
+
+RawLayout layoutFromName(const std::filesystem::path& path)
+{
+    static const std::regex pattern(R"(.*_(\d+)x(\d+)x(\d+)_([a-z0-9]+))");
+    std::smatch m;
+    const std::string stem = path.stem().string();
+    if (!std::regex_match(stem, m, pattern))
+        throw core::InputError(path.string() +
+                               ": no sidecar " + path.filename().string() +
+                               ".json and the name does not follow name_WxHxD_TYPE.raw");
+    RawLayout layout;
+    for (int i = 0; i < 3; ++i) {
+        const std::string digits = m[i + 1].str();
+        if (digits.size() > 9 || std::stol(digits) < 1)
+            throw core::InputError(path.string() + ": dims in the name must be positive integers");
+        layout.dims[i] = std::stoi(digits);
+    }
+    const auto type = core::parseVoxelType(m[4].str());
+    if (!type)
+        throw core::InputError(path.string() + ": unsupported voxel type \"" + m[4].str() +
+                               "\" in the name (uint8, uint16, int16 or float32)");
+    layout.type = *type;
+    return layout;
+}
+
+}  // namespace
+
+core::Volume loadRaw(const std::filesystem::path& path)
+{
+    std::error_code ec;
+    const std::string name = path.string();
+    if (!std::filesystem::is_regular_file(path, ec))
+        throw core::InputError(name + ": no such file");
+    const std::filesystem::path sidecar = path.string() + ".json";
+    const RawLayout layout = std::filesystem::exists(sidecar, ec) ? layoutFromSidecar(sidecar)
+                                                                  : layoutFromName(path);
+    const std::size_t count = core::checkedVoxelCount(name, layout.dims, layout.type);
+    const std::uint64_t expected = count * core::bytesPerVoxel(layout.type) + layout.headerBytes;
+    const std::uint64_t actual = std::filesystem::file_size(path, ec);
+    if (actual != expected) {
+        std::ostringstream s;
+        s << name << ": file has " << actual << " bytes, but dims " << layout.dims.x << "x"
+          << layout.dims.y << "x" << layout.dims.z << " of " << core::toString(layout.type);
+        if (layout.headerBytes)
+            s << " after a " << layout.headerBytes << "-byte header";
+        s << " need " << expected << (actual < expected ? " (truncated?)" : "");
+        throw core::InputError(s.str());
+    }
+    core::Volume volume(name, layout.dims, layout.spacing, layout.type);
+    std::ifstream in(path, std::ios::binary);
+    in.seekg(static_cast<std::streamoff>(layout.headerBytes));
+    const auto bytes = volume.bytes();
+    if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size())))
+        throw core::InputError(name + ": read failed");
+    if (layout.bigEndian == hostIsLittleEndian())
+        swapBytesInPlace(bytes, core::bytesPerVoxel(layout.type));
+    return volume;
+}
+
+}  // namespace cornrow::datasets

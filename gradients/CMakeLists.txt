@@ -1,0 +1,1 @@
+# gradients: nothing to build yet (see README.md)

@@ -1,0 +1,1 @@
+# raycaster: nothing to build yet (see README.md)

@@ -1,0 +1,2 @@
+add_library(cornrow_slicer STATIC slice_view.cpp)
+target_link_libraries(cornrow_slicer PUBLIC cornrow_gl)

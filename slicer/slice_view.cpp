@@ -1,0 +1,69 @@
+#include "slicer/slice_view.h"
+
+#include "core/error.h"
+
+#include <algorithm>
+
+namespace cornrow::slicer {
+
+glm::vec4 fitSliceIntoImage(glm::dvec2 slice, glm::ivec2 image)
+{
+    const double sliceAspect = slice.x / slice.y;
+    const double imageAspect = static_cast<double>(image.x) / image.y;
+    if (sliceAspect >= imageAspect) {
+        const double f = imageAspect / sliceAspect;  // fraction of the image height the slice fills
+        return glm::vec4(1.0, 1.0 / f, 0.0, -(1.0 - f) / (2.0 * f));
+    }
+    const double f = sliceAspect / imageAspect;
+    return glm::vec4(1.0 / f, 1.0, -(1.0 - f) / (2.0 * f), 0.0);
+}
+
+void SliceView::draw(const core::gl::VolumeTexture& volume, glm::dvec3 extent,
+                     const SliceViewSettings& settings, const core::gl::Framebuffer& target)
+{
+    if (settings.axis < 0 || settings.axis > 2)
+        throw core::InternalError("slice axis must be 0, 1 or 2");
+    core::gl::ProgramDescription description{
+        .vertexStage = "common_fullscreen.vert",
+        .fragmentStage = "slicer_slice_view.frag",
+        .chunks = {"common_window.glsl"},
+        .features = {}};
+    description.features.enable("SLICE_AXIS", std::to_string(settings.axis));
+    const core::gl::Program& program = programs_.get(description);
+
+    const glm::dvec2 plane = settings.axis == 0   ? glm::dvec2(extent.z, extent.y)
+                             : settings.axis == 1 ? glm::dvec2(extent.x, extent.z)
+                                                  : glm::dvec2(extent.x, extent.y);
+    // The window in texture units; the texture's own position along the axis is texel-centred,
+    // so a normalised box position maps to the same texture coordinate.
+    const double scale = volume.dataAtOne() - volume.dataAtZero();
+    const glm::vec2 window(static_cast<float>(volume.toTexture(settings.window.centre)),
+                           static_cast<float>(settings.window.width / scale));
+
+    core::gl::ScopedFramebufferBinding restoreFramebuffer;
+    GLint previousProgram = 0, previousTexture = 0, previousUnit = 0, previousVertexArray = 0;
+    glGetIntegerv(GL_CURRENT_PROGRAM, &previousProgram);
+    glGetIntegerv(GL_ACTIVE_TEXTURE, &previousUnit);
+    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &previousVertexArray);
+    glActiveTexture(GL_TEXTURE0);
+    glGetIntegerv(GL_TEXTURE_BINDING_3D, &previousTexture);
+
+    target.bind();
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    program.use();
+    program.set("uVolume", 0);
+    program.set("uSlicePosition", static_cast<float>(std::clamp(settings.position, 0.0, 1.0)));
+    program.set("uImageToSlice", fitSliceIntoImage(plane, target.size()));
+    program.set("uWindow", window);
+    glBindTexture(GL_TEXTURE_3D, volume.name());
+    glBindVertexArray(emptyVertexArray_.name());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+
+    glBindVertexArray(static_cast<GLuint>(previousVertexArray));
+    glBindTexture(GL_TEXTURE_3D, static_cast<GLuint>(previousTexture));
+    glActiveTexture(static_cast<GLenum>(previousUnit));
+    glUseProgram(static_cast<GLuint>(previousProgram));
+}
+
+}  // namespace cornrow::slicer

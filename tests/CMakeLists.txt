@@ -1,0 +1,56 @@
+# Catch2 v2 tests, one executable per unit (tests/<folder>/<unit>_test.cpp), each test case a
+# ctest test through catch_discover_tests. Labels: unit (GL-free), gl (needs a headless context),
+# app (runs the executables), slow; later: quality, stability.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(cornrow_catch_main OBJECT support/catch_main.cpp)
+target_link_libraries(cornrow_catch_main PUBLIC Catch2::Catch2)
+
+add_library(cornrow_test_support STATIC support/volume_writers.cpp)
+target_link_libraries(cornrow_test_support
+  PUBLIC cornrow_core Catch2::Catch2
+  PRIVATE TIFF::TIFF ZLIB::ZLIB nlohmann_json::nlohmann_json)
+
+function(cornrow_add_test source)
+  cmake_parse_arguments(ARG "" "" "LABELS;LIBS" ${ARGN})
+  string(REGEX REPLACE "_test\\.cpp$" "" stem "${source}")
+  string(REPLACE "/" "_" target "test_${stem}")
+  add_executable(${target} ${source} $<TARGET_OBJECTS:cornrow_catch_main>)
+  target_link_libraries(${target} PRIVATE ${ARG_LIBS} cornrow_test_support Catch2::Catch2)
+  catch_discover_tests(${target} TEST_PREFIX "${stem}: " PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()
+
+cornrow_add_test(core/volume_test.cpp LABELS unit)
+cornrow_add_test(core/volume_statistics_test.cpp LABELS unit)
+cornrow_add_test(core/texture_data_test.cpp LABELS unit)
+cornrow_add_test(core/intensity_window_test.cpp LABELS unit)
+cornrow_add_test(core/transfer_function_test.cpp LABELS unit)
+cornrow_add_test(core/shader_composer_test.cpp LABELS unit)
+cornrow_add_test(core/image_io_test.cpp LABELS unit)
+cornrow_add_test(datasets/raw_loader_test.cpp LABELS unit LIBS cornrow_datasets)
+cornrow_add_test(datasets/tiff_loader_test.cpp LABELS unit LIBS cornrow_datasets)
+cornrow_add_test(datasets/nifti_loader_test.cpp LABELS unit LIBS cornrow_datasets)
+cornrow_add_test(datasets/generators_test.cpp LABELS unit LIBS cornrow_datasets)
+cornrow_add_test(datasets/volume_spec_test.cpp LABELS unit LIBS cornrow_datasets)
+cornrow_add_test(app/render_options_test.cpp LABELS unit LIBS cornrow_app)
+
+# The OSMesa context back end: what `cornrow` uses.
+cornrow_add_test(core/gl/headless_context_test.cpp LABELS gl LIBS cornrow_context_osmesa)
+cornrow_add_test(slicer/slice_view_test.cpp LABELS gl LIBS cornrow_context_osmesa cornrow_slicer)
+if(CORNROW_BUILD_EGL)
+  # The same checks through EGL, linked on their own as `cornrow-egl` is.
+  add_executable(test_core_gl_egl_context core/gl/headless_context_test.cpp $<TARGET_OBJECTS:cornrow_catch_main>)
+  target_link_libraries(test_core_gl_egl_context PRIVATE cornrow_context_egl cornrow_test_support Catch2::Catch2)
+  catch_discover_tests(test_core_gl_egl_context TEST_PREFIX "core/gl/egl_context: " PROPERTIES LABELS "gl")
+endif()
+
+# The command line as users and scripts meet it: exit codes, messages, output files.
+cornrow_add_test(app/cli_test.cpp LABELS app LIBS cornrow_core)
+target_compile_definitions(test_app_cli PRIVATE
+  CORNROW_EXE="$<TARGET_FILE:cornrow>"
+  CORNROW_EGL_EXE="$<IF:$<BOOL:${CORNROW_BUILD_EGL}>,$<TARGET_FILE_DIR:cornrow>/cornrow-egl,>")
+add_dependencies(test_app_cli cornrow)
+if(CORNROW_BUILD_EGL)
+  add_dependencies(test_app_cli cornrow-egl)
+endif()
