@@ -2,8 +2,8 @@
 
 #include "shaders/shader_sources.h"
 
+#include <algorithm>
 #include <regex>
-#include <sstream>
 
 namespace cornrow::core {
 
@@ -25,34 +25,39 @@ ComposedShader composeShader(std::string_view stage, const std::vector<std::stri
                              const ShaderFeatures& features)
 {
     ComposedShader shader;
-    std::ostringstream text;
-    text << "#version 330 core\n";
-    shader.parts.emplace_back("<defines>");
-    for (const auto& [name, value] : features.defines())
-        text << "#define " << name << (value.empty() ? "" : " " + value) << "\n";
-    const auto append = [&](std::string_view name) {
-        text << "#line 1 " << shader.parts.size() << "\n" << shaders::source(name) << "\n";
-        shader.parts.emplace_back(name);
+    std::string& text = shader.text;
+    int line = 1;
+    const auto append = [&](std::string_view name, std::string_view part) {
+        shader.parts.push_back({std::string(name), line});
+        text += part;
+        if (!part.empty() && part.back() != '\n')
+            text += '\n';
+        line = 1 + static_cast<int>(std::count(text.begin(), text.end(), '\n'));
     };
+    std::string header = "#version 330 core\n";
+    for (const auto& [name, value] : features.defines())
+        header += "#define " + name + (value.empty() ? "" : " " + value) + "\n";
+    append("<defines>", header);
     for (const auto& chunk : chunks)
-        append(chunk);
-    append(stage);
-    shader.text = text.str();
+        append(chunk, shaders::source(chunk));
+    append(stage, shaders::source(stage));
     return shader;
 }
 
 std::string ComposedShader::annotateLog(const std::string& log) const
 {
-    // Mesa writes "2:14(3): error: ...", NVIDIA "2(14) : error ...".
-    static const std::regex reference(R"((\d+)[:(](\d+)\)?)");
+    static const std::regex reference(R"(\b0(?::(\d+)|\((\d+)\)))");
     std::string out;
-    std::sregex_iterator it(log.begin(), log.end(), reference), end;
     std::size_t last = 0;
-    for (; it != end; ++it) {
+    for (std::sregex_iterator it(log.begin(), log.end(), reference), end; it != end; ++it) {
         const auto& m = *it;
-        const auto part = std::stoul(m[1].str());
+        const int globalLine = std::stoi(m[1].matched ? m[1].str() : m[2].str());
         out += log.substr(last, static_cast<std::size_t>(m.position()) - last);
-        out += part < parts.size() ? parts[part] + ":" + m[2].str() : m.str();
+        const ShaderPart* part = nullptr;
+        for (const auto& p : parts)
+            if (p.firstLine <= globalLine)
+                part = &p;
+        out += part ? part->name + ":" + std::to_string(globalLine - part->firstLine + 1) : m.str();
         last = static_cast<std::size_t>(m.position() + m.length());
     }
     return out + log.substr(last);

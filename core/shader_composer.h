@@ -1,8 +1,10 @@
 #pragma once
 // Assembles one GLSL stage as: `#version 330 core`, one `#define` per enabled feature, the shared
 // chunks in order, the stage file (STYLE.md, after Magnum). A scene's features become #defines,
-// never runtime branches; what a scene does not use is not compiled. `#line` directives number
-// each part so a compiler message can be traced to its file. GL-free, tested without a context.
+// never runtime branches; what a scene does not use is not compiled. The composer remembers where
+// each part starts so a compiler message can be traced to its file and line (Mesa ignores the
+// source-string number of `#line`, so one global numbering is used). GL-free, tested without a
+// context.
 
 #include <map>
 #include <string>
@@ -23,10 +25,16 @@ private:
     std::map<std::string, std::string> defines_;
 };
 
+struct ShaderPart {
+    std::string name;
+    int firstLine;  // 1-based line of the composed text where this part begins
+};
+
 struct ComposedShader {
     std::string text;
-    std::vector<std::string> parts;  // part i is source-string number i in #line directives
-    // Rewrites "i:LINE" and "i(LINE)" references in a compiler log into "FILE:LINE".
+    std::vector<ShaderPart> parts;  // in order
+    // Rewrites "0:LINE(COL)" (Mesa) and "0(LINE)" (NVIDIA) references in a compiler log into
+    // "FILE:LINE(COL)", LINE counted within that file.
     std::string annotateLog(const std::string& log) const;
 };
 

@@ -10,8 +10,6 @@ namespace cornrow::core {
 namespace {
 
 thread_local std::string firstError;
-TIFFErrorHandler savedError = nullptr;
-TIFFErrorHandler savedWarning = nullptr;
 
 void collectError(const char* module, const char* format, va_list args)
 {
@@ -29,14 +27,14 @@ void ignoreWarning(const char*, const char*, va_list) {}
 TiffErrorCapture::TiffErrorCapture()
 {
     firstError.clear();
-    savedError = TIFFSetErrorHandler(collectError);
-    savedWarning = TIFFSetWarningHandler(ignoreWarning);
+    savedError_ = reinterpret_cast<void*>(TIFFSetErrorHandler(collectError));
+    savedWarning_ = reinterpret_cast<void*>(TIFFSetWarningHandler(ignoreWarning));
 }
 
 TiffErrorCapture::~TiffErrorCapture()
 {
-    TIFFSetErrorHandler(savedError);
-    TIFFSetWarningHandler(savedWarning);
+    TIFFSetErrorHandler(reinterpret_cast<TIFFErrorHandler>(savedError_));
+    TIFFSetWarningHandler(reinterpret_cast<TIFFErrorHandler>(savedWarning_));
 }
 
 std::string TiffErrorCapture::message(const std::string& fallback) const

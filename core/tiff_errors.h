@@ -17,6 +17,11 @@ public:
 
     // The first error libtiff reported since construction, or `fallback` if none.
     std::string message(const std::string& fallback) const;
+
+private:
+    // Restored on destruction, so captures nest (an inner one restores the outer's collector).
+    void* savedError_;
+    void* savedWarning_;
 };
 
 }  // namespace cornrow::core

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -118,20 +119,18 @@ TransferFunction TransferFunction::fromSpec(const std::string& spec)
 
 glm::dvec4 TransferFunction::evaluate(double t) const
 {
-    if (!(t > points_.front().t))
+    // Right-continuous: at a jump (two points at one t) the later point wins.
+    const auto after = std::upper_bound(points_.begin(), points_.end(), t,
+                                        [](double v, const TransferPoint& p) { return v < p.t; });
+    if (after == points_.begin())
         return points_.front().rgba;
-    if (t >= points_.back().t)
-        return points_.back().rgba;
-    for (std::size_t i = 1; i < points_.size(); ++i) {
-        const TransferPoint& b = points_[i];
-        if (t < b.t) {
-            const TransferPoint& a = points_[i - 1];
-            // a.t < t < b.t here, so the span is positive even for a jump (equal t).
-            const double f = (t - a.t) / (b.t - a.t);
-            return a.rgba + (b.rgba - a.rgba) * f;
-        }
-    }
-    return points_.back().rgba;
+    if (after == points_.end() || std::isnan(t))
+        return std::isnan(t) ? points_.front().rgba : points_.back().rgba;
+    const TransferPoint& a = *(after - 1);
+    const TransferPoint& b = *after;
+    // a.t <= t < b.t, so the span is positive.
+    const double f = (t - a.t) / (b.t - a.t);
+    return a.rgba + (b.rgba - a.rgba) * f;
 }
 
 std::vector<glm::vec4> TransferFunction::lookupTable(int size) const

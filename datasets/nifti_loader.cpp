@@ -298,11 +298,13 @@ public:
             const int got = gzread(file_.get(), dest + done, want);
             if (got < 0) {
                 int code = Z_OK;
-                const char* message = gzerror(file_.get(), &code);
-                throw core::InputError(name_ + ": cannot read (" +
-                                       std::string(code == Z_ERRNO ? std::strerror(errno)
-                                                                   : message) +
-                                       ")");
+                std::string message = gzerror(file_.get(), &code);
+                if (code == Z_ERRNO)
+                    message = std::strerror(errno);
+                // zlib names the file itself; the line does that already.
+                if (message.starts_with(name_ + ": "))
+                    message.erase(0, name_.size() + 2);
+                throw core::InputError(name_ + ": cannot read (" + message + ")");
             }
             if (got == 0)
                 break;

@@ -23,13 +23,20 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// libtiff's messages may span lines; the contract is one line per error.
-std::string oneLine(std::string text)
+// libtiff's first error since `capture` began, as the parenthesised reason of one InputError
+// line: newlines flattened, and the file name dropped where libtiff repeats it (the line names
+// the file already).
+std::string reason(const core::TiffErrorCapture& capture, const fs::path& file,
+                   const std::string& fallback = "libtiff gave no reason")
 {
+    std::string text = capture.message(fallback);
+    const std::string prefix = file.string() + ": ";
+    for (std::size_t at = text.find(prefix); at != std::string::npos; at = text.find(prefix, at))
+        text.erase(at, prefix.size());
     std::replace_if(text.begin(), text.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
     while (!text.empty() && text.back() == ' ')
         text.pop_back();
-    return text;
+    return text.empty() ? fallback : text;
 }
 
 struct TiffCloser {
@@ -43,7 +50,7 @@ TiffHandle openTiff(const fs::path& file, const core::TiffErrorCapture& capture)
     TiffHandle tif(TIFFOpen(file.c_str(), "r"));
     if (!tif)
         throw core::InputError(file.string() + ": not a TIFF file (" +
-                               oneLine(capture.message("libtiff cannot open it")) + ")");
+                               reason(capture, file, "libtiff cannot open it") + ")");
     return tif;
 }
 
@@ -120,14 +127,14 @@ PageFormat readFormat(TIFF* tif, const std::string& where)
 }
 
 // Reads the current directory's pixels into dest (width * height values, rows in file order).
-void readPixels(TIFF* tif, const PageFormat& format, std::byte* dest, const std::string& where,
-                const core::TiffErrorCapture& capture)
+void readPixels(TIFF* tif, const PageFormat& format, std::byte* dest, const fs::path& file,
+                const std::string& where, const core::TiffErrorCapture& capture)
 {
     const std::size_t valueBytes = core::bytesPerVoxel(format.type);
     const std::size_t rowBytes = format.width * valueBytes;
     const auto fail = [&](const std::string& what) {
         throw core::InputError(where + ": " + what + " (" +
-                               oneLine(capture.message("libtiff gave no reason")) + ")");
+                               reason(capture, file) + ")");
     };
 
     if (!TIFFIsTiled(tif)) {
@@ -305,21 +312,20 @@ core::Volume loadMultiPage(const fs::path& path)
         ++pages;
     }
     // TIFFReadDirectory answers 0 both at the last page and on a broken one: tell them apart.
-    const std::string broken = capture.message("");
-    if (!broken.empty())
-        throw core::InputError(pageLabel(pages) + ": cannot read the page (" + oneLine(broken) +
-                               ")");
+    if (!capture.message("").empty())
+        throw core::InputError(pageLabel(pages) + ": cannot read the page (" +
+                               reason(capture, path) + ")");
 
     core::Volume volume = makeVolume(path, first, pages, calibration);
     const std::size_t slice = sliceBytes(first);
     if (!TIFFSetDirectory(tif.get(), 0))
         throw core::InputError(pageLabel(0) + ": cannot return to the page (" +
-                               oneLine(capture.message("libtiff gave no reason")) + ")");
+                               reason(capture, path) + ")");
     for (std::size_t page = 0; page < pages; ++page) {
         if (page > 0 && !TIFFReadDirectory(tif.get()))
             throw core::InputError(pageLabel(page) + ": cannot read the page (" +
-                                   oneLine(capture.message("libtiff gave no reason")) + ")");
-        readPixels(tif.get(), first, volume.bytes().data() + page * slice, pageLabel(page),
+                                   reason(capture, path) + ")");
+        readPixels(tif.get(), first, volume.bytes().data() + page * slice, path, pageLabel(page),
                    capture);
     }
     return volume;
@@ -397,7 +403,6 @@ std::vector<fs::path> listSlices(const fs::path& folder)
 core::Volume loadFolder(const fs::path& folder)
 {
     const std::vector<fs::path> files = listSlices(folder);
-    const core::TiffErrorCapture capture;
 
     // The first file fixes the format; the file count is the depth, so one pass suffices.
     std::optional<core::Volume> volume;
@@ -405,6 +410,9 @@ core::Volume loadFolder(const fs::path& folder)
     std::size_t slice = 0;
     for (std::size_t k = 0; k < files.size(); ++k) {
         const std::string where = files[k].string();
+        // One capture per file, so a reason is never an earlier file's. Captures must not nest:
+        // each restores the handlers it found.
+        const core::TiffErrorCapture capture;
         const TiffHandle tif = openTiff(files[k], capture);
         const PageFormat format = readFormat(tif.get(), where);
         if (!TIFFLastDirectory(tif.get()))
@@ -419,7 +427,7 @@ core::Volume loadFolder(const fs::path& folder)
                                    describe(format) + ", " + files[0].filename().string() +
                                    " is " + describe(first));
         }
-        readPixels(tif.get(), first, volume->bytes().data() + k * slice, where, capture);
+        readPixels(tif.get(), first, volume->bytes().data() + k * slice, files[k], where, capture);
     }
     return std::move(*volume);
 }

@@ -11,6 +11,7 @@ add_library(cornrow_test_support STATIC support/volume_writers.cpp)
 target_link_libraries(cornrow_test_support
   PUBLIC cornrow_core Catch2::Catch2
   PRIVATE TIFF::TIFF ZLIB::ZLIB nlohmann_json::nlohmann_json)
+target_include_directories(cornrow_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 function(cornrow_add_test source)
   cmake_parse_arguments(ARG "" "" "LABELS;LIBS" ${ARGN})
@@ -29,7 +30,7 @@ cornrow_add_test(core/transfer_function_test.cpp LABELS unit)
 cornrow_add_test(core/shader_composer_test.cpp LABELS unit)
 cornrow_add_test(core/image_io_test.cpp LABELS unit)
 cornrow_add_test(datasets/raw_loader_test.cpp LABELS unit LIBS cornrow_datasets)
-cornrow_add_test(datasets/tiff_loader_test.cpp LABELS unit LIBS cornrow_datasets)
+cornrow_add_test(datasets/tiff_loader_test.cpp LABELS unit LIBS cornrow_datasets TIFF::TIFF)
 cornrow_add_test(datasets/nifti_loader_test.cpp LABELS unit LIBS cornrow_datasets)
 cornrow_add_test(datasets/generators_test.cpp LABELS unit LIBS cornrow_datasets)
 cornrow_add_test(datasets/volume_spec_test.cpp LABELS unit LIBS cornrow_datasets)
@@ -37,7 +38,7 @@ cornrow_add_test(app/render_options_test.cpp LABELS unit LIBS cornrow_app)
 
 # The OSMesa context back end: what `cornrow` uses.
 cornrow_add_test(core/gl/headless_context_test.cpp LABELS gl LIBS cornrow_context_osmesa)
-cornrow_add_test(slicer/slice_view_test.cpp LABELS gl LIBS cornrow_context_osmesa cornrow_slicer)
+cornrow_add_test(slicer/slice_view_test.cpp LABELS gl LIBS cornrow_context_osmesa cornrow_slicer cornrow_datasets)
 if(CORNROW_BUILD_EGL)
   # The same checks through EGL, linked on their own as `cornrow-egl` is.
   add_executable(test_core_gl_egl_context core/gl/headless_context_test.cpp $<TARGET_OBJECTS:cornrow_catch_main>)

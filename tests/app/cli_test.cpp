@@ -1,1 +1,202 @@
+// The command line as a user meets it: exit codes, one-line messages naming the input, output
+// files that are complete or absent. Runs the built executables.
+#include "core/image_io.h"
+#include "support/temp_dir.h"
+#include "support/volume_writers.h"
+
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace test = cornrow::test;
+using cornrow::core::VoxelType;
+
+namespace {
+
+struct Result {
+    int exitCode = -1;
+    bool signalled = false;
+    std::string out, err;
+};
+
+std::string slurp(const std::filesystem::path& path)
+{
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+Result run(const std::string& exe, const std::string& args)
+{
+    test::TempDir dir;
+    const std::string command = exe + " " + args + " >" + (dir / "out").string() + " 2>" + (dir / "err").string();
+    const int status = std::system(command.c_str());
+    Result r;
+    // std::system runs /bin/sh: a child killed by a signal shows as 128 + signal.
+    r.signalled = WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) > 128);
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(dir / "out");
+    r.err = slurp(dir / "err");
+    return r;
+}
+
+Result runCornrow(const std::string& args) { return run(CORNROW_EXE, args); }
+
+// Exit 2, nothing on stdout, one line on stderr that contains `needle`.
+void checkBadInput(const std::string& args, const std::string& needle)
+{
+    INFO("cornrow " << args);
+    const Result r = runCornrow(args);
+    INFO("stderr: " << r.err);
+    CHECK_FALSE(r.signalled);
+    CHECK(r.exitCode == 2);
+    CHECK(r.err.find(needle) != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+}
+
+}  // namespace
+
+TEST_CASE("usage, help and unknown commands", "[app]")
+{
+    CHECK(runCornrow("").exitCode == 2);
+    const Result help = runCornrow("help");
+    CHECK(help.exitCode == 0);
+    CHECK(help.out.find("render") != std::string::npos);
+    checkBadInput("frobnicate", "frobnicate");
+}
+
+TEST_CASE("info on the Marschner-Lobb volume prints its facts", "[app]")
+{
+    const Result r = runCornrow("info synthetic:marschner-lobb:n=64");
+    REQUIRE(r.exitCode == 0);
+    CHECK(r.out.find("64 x 64 x 64") != std::string::npos);
+    CHECK(r.out.find("float32") != std::string::npos);
+    CHECK(r.out.find("histogram") != std::string::npos);
+    CHECK(r.out.find("3D texture R32F: 1.00 MiB") != std::string::npos);
+    const Result j = runCornrow("info synthetic:marschner-lobb:n=64 --json");
+    REQUIRE(j.exitCode == 0);
+    const auto json = nlohmann::json::parse(j.out);
+    CHECK(json["dims"] == nlohmann::json({64, 64, 64}));
+    CHECK(json["range"][0].get<double>() >= 0.0);
+    CHECK(json["range"][1].get<double>() <= 1.0);
+    CHECK(json["range"][1].get<double>() > 0.99);
+    CHECK(json["analytic"] == true);
+}
+
+TEST_CASE("info on the Colin27 MRI from mricron-data", "[app][data]")
+{
+    const char* path = "/usr/share/mricron/templates/ch2.nii.gz";
+    if (!std::filesystem::exists(path)) {
+        WARN("mricron-data is not installed: skipped");
+        return;
+    }
+    const Result r = runCornrow(std::string("info ") + path + " --json");
+    REQUIRE(r.exitCode == 0);
+    const auto json = nlohmann::json::parse(r.out);
+    CHECK(json["dims"] == nlohmann::json({181, 217, 181}));
+    CHECK(json["spacing"] == nlohmann::json({1.0, 1.0, 1.0}));
+    CHECK(json["type"] == "uint8");
+    CHECK(json["orientation_source"] == "nifti sform");
+    CHECK(json["range"][1].get<double>() > 100.0);
+    // It renders: the mid-axial slice has brain in the middle and air in the corner.
+    test::TempDir dir;
+    const auto png = (dir / "ch2.png").string();
+    REQUIRE(runCornrow(std::string("render --volume ") + path + " --size 128x128 --out-float " + png + ".tif").exitCode == 0);
+    const auto image = cornrow::core::readImage(png + ".tif");
+    CHECK(image.at(64, 64).r > 0.1f);
+    CHECK(image.at(2, 2).r < 0.05f);
+}
+
+TEST_CASE("render writes PNG, float TIFF and stats JSON", "[app]")
+{
+    test::TempDir dir;
+    const auto png = (dir / "a.png").string(), tif = (dir / "a.tif").string(), stats = (dir / "a.json").string();
+    const Result r = runCornrow("render --volume synthetic:sphere:n=32 --size 64x48 --frames 3 --out " + png +
+                             " --out-float " + tif + " --stats " + stats);
+    INFO(r.err);
+    REQUIRE(r.exitCode == 0);
+    const auto image = cornrow::core::readImage(tif);
+    CHECK(image.width() == 64);
+    CHECK(image.height() == 48);
+    CHECK(image.at(32, 24).r == Approx(1.0f));  // inside the sphere, window = data range
+    CHECK(image.at(32, 1).r == 0.0f);
+    CHECK(cornrow::core::readImage(png).width() == 64);
+    const auto json = nlohmann::json::parse(slurp(stats));
+    for (const char* key : {"mode", "compositing", "slices", "step", "sample_distance", "width", "height",
+                            "frames", "frame_ms", "gpu_ms", "gl_renderer", "volume"})
+        CHECK(json.contains(key));
+    CHECK(json["frames"] == 3);
+    CHECK(json["frame_ms"]["median"].get<double>() > 0.0);
+    CHECK(json["volume"]["dims"] == nlohmann::json({32, 32, 32}));
+    if (json["gl_renderer"].get<std::string>().find("llvmpipe") != std::string::npos)
+        CHECK(json["gpu_ms"]["median"].is_null());
+}
+
+TEST_CASE("cornrow-egl renders the same picture through EGL", "[app][gl]")
+{
+    const std::string egl = CORNROW_EGL_EXE;
+    if (egl.empty()) {
+        WARN("built without EGL");
+        return;
+    }
+    test::TempDir dir;
+    const auto a = (dir / "a.tif").string(), b = (dir / "b.tif").string();
+    REQUIRE(runCornrow("render --size 32x32 --out-float " + a).exitCode == 0);
+    const Result r = run(egl, "render --size 32x32 --out-float " + b + " --stats " + (dir / "s.json").string());
+    INFO(r.err);
+    REQUIRE(r.exitCode == 0);
+    CHECK(cornrow::core::readImage(a).pixels() == cornrow::core::readImage(b).pixels());
+    CHECK(nlohmann::json::parse(slurp(dir / "s.json"))["gl_backend"] == "egl");
+}
+
+TEST_CASE("every bad input is exit 2 with one line naming it", "[app]")
+{
+    test::TempDir dir;
+    const auto d = [&](const std::string& name) { return (dir / name).string(); };
+    const auto volume = test::makeTestVolume(VoxelType::UInt8, {4, 4, 4});
+    const auto raw = [&](const std::string& name, const std::string& sidecar) {
+        test::writeRaw(dir / name, volume);
+        if (!sidecar.empty())
+            std::ofstream(d(name) + ".json") << sidecar;
+        return d(name);
+    };
+    checkBadInput("info " + d("missing.nii"), "missing.nii");
+    checkBadInput("info " + raw("trunc.raw", R"({"dims": [4, 4, 8], "type": "uint8"})"), "truncated");
+    checkBadInput("info " + raw("size.raw", R"({"dims": [4, 4, 2], "type": "uint8"})"), "size.raw");
+    checkBadInput("info " + raw("type.raw", R"({"dims": [4, 4, 4], "type": "float64"})"), "float64");
+    checkBadInput("info " + raw("zero.raw", R"({"dims": [0, 4, 4], "type": "uint8"})"), "zero.raw");
+    checkBadInput("info " + raw("neg.raw", R"({"dims": [4, -4, 4], "type": "uint8"})"), "neg.raw");
+    checkBadInput("info " + raw("ovf.raw", R"({"dims": [2000000000, 2000000000, 2000000000], "type": "float32"})"), "overflow");
+    checkBadInput("info " + raw("mem.raw", R"({"dims": [100000, 100000, 100000], "type": "uint8"})"), "more than this machine can hold");
+    checkBadInput("info synthetic:teapot", "teapot");
+    checkBadInput("info synthetic:sphere:n=0", "n=0");
+    std::ofstream(d("junk.tif")) << "II*\0garbage";
+    checkBadInput("info " + d("junk.tif"), "junk.tif");
+    std::ofstream(d("junk.nii")) << std::string(400, 'x');
+    checkBadInput("info " + d("junk.nii"), "junk.nii");
+    std::ofstream(d("short.nii")) << "short";
+    checkBadInput("info " + d("short.nii"), "short.nii");
+    // GL limits: llvmpipe's 3D textures stop at 2048 (real GPUs at 2048 to 16384).
+    checkBadInput("render --volume synthetic:constant:dims=17000x1x1", "GL_MAX_3D_TEXTURE_SIZE");
+    checkBadInput("render --bogus", "--bogus");
+    checkBadInput("render --slices many", "--slices");
+    checkBadInput("render --size", "--size");
+    checkBadInput("render --tf " + d("none.json"), "none.json");
+    checkBadInput("render --mode ray", "--mode ray");
+}
+
+TEST_CASE("a failing render leaves no output file behind", "[app]")
+{
+    test::TempDir dir;
+    const auto png = (dir / "a.png").string();
+    checkBadInput("render --volume synthetic:nope --out " + png, "nope");
+    checkBadInput("render --volume synthetic:constant:dims=17000x1x1 --out " + png, "GL_MAX_3D_TEXTURE_SIZE");
+    checkBadInput("render --out " + (dir / "no" / "a.png").string(), "does not exist");
+    CHECK(std::filesystem::is_empty(dir.path()));
+}

@@ -64,13 +64,15 @@ std::vector<char> readFile(const fs::path& path)
 
 void writeFile(const fs::path& path, const std::vector<char>& bytes)
 {
-    std::ofstream(path, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    std::ofstream(path, std::ios::binary)
+        .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
 // A header for hand-made data of `datatype` with `bitpix` bits, dims kDims.
 test::NiftiHeader headerFor(std::int16_t datatype, std::int16_t bitpix)
 {
-    test::NiftiHeader h = test::niftiHeaderFor(test::makeTestVolume(core::VoxelType::UInt8, kDims, kSpacing));
+    test::NiftiHeader h =
+        test::niftiHeaderFor(test::makeTestVolume(core::VoxelType::UInt8, kDims, kSpacing));
     h.datatype = datatype;
     h.bitpix = bitpix;
     return h;
@@ -221,7 +223,9 @@ TEST_CASE("loadNifti geometry: sform, qform, spacing only", "[datasets]")
 
     SECTION("a general sform, stored as m[column][row]")
     {
-        h.srow = {{{0.0f, -0.75f, 0.1f, 10.0f}, {0.5f, 0.0f, 0.2f, -20.0f}, {0.0f, 0.0f, 1.25f, 30.0f}}};
+        h.srow = {{{0.0f, -0.75f, 0.1f, 10.0f},
+                   {0.5f, 0.0f, 0.2f, -20.0f},
+                   {0.0f, 0.0f, 1.25f, 30.0f}}};
         test::writeNiftiFile(path, h, written.bytes(), false, bigEndian);
         const core::Volume loaded = loadNifti(path);
         CHECK(loaded.orientationSource() == "nifti sform");
@@ -415,6 +419,12 @@ TEST_CASE("loadNifti refuses bad input with one line naming the file", "[dataset
         write(volume.bytes());
         requireInputError(path, "dim[1] is 0");
     }
+    SECTION("more voxels than memory")
+    {
+        h.dim = {3, 30000, 30000, 30000, 1, 1, 1, 1};
+        write(volume.bytes());
+        requireInputError(path, "more than this machine can hold");
+    }
     SECTION("zero spacing")
     {
         h.pixdim[3] = 0.0f;
@@ -426,6 +436,12 @@ TEST_CASE("loadNifti refuses bad input with one line naming the file", "[dataset
         h.voxOffset = 300.0f;
         write(volume.bytes());
         requireInputError(path, "vox_offset 300");
+    }
+    SECTION("an absurd vox_offset")
+    {
+        h.voxOffset = 1e30f;
+        write(volume.bytes());
+        requireInputError(path, "vox_offset 1e+30 is not usable");
     }
     SECTION("truncated voxel data")
     {
@@ -467,7 +483,7 @@ TEST_CASE("loadNifti refuses a damaged gzip stream", "[datasets]")
         for (std::size_t i = bytes.size() / 3; i < bytes.size() / 3 + 64; ++i)
             bytes[i] = static_cast<char>(~bytes[i]);
         writeFile(path, bytes);
-        requireInputError(path, "");
+        requireInputError(path, "cannot read (incorrect data check)");
     }
 }
 

@@ -166,7 +166,6 @@ TEST_CASE("loadTiff reads a folder of pages in natural name order", "[datasets]"
 TEST_CASE("loadTiff takes .TIFF names in any case from a folder", "[datasets]")
 {
     const TempDir dir;
-    const core::Volume written = test::makeTestVolume(core::VoxelType::UInt8, {5, 4, 2}, kSpacing);
     test::writeTiffStack(dir / "b.TIFF", test::makeTestVolume(core::VoxelType::UInt8, {5, 4, 1}));
     test::writeTiffStack(dir / "a.Tif", test::makeTestVolume(core::VoxelType::UInt8, {5, 4, 1}));
     const core::Volume loaded = loadTiff(dir.path());
@@ -296,6 +295,23 @@ TEST_CASE("loadTiff refuses bad input with one line naming the file", "[datasets
         test::writeTiffStack(path, test::makeTestVolume(core::VoxelType::UInt16, {37, 21, 5}));
         fs::resize_file(path, fs::file_size(path) / 2);
         requireInputError(path, "");
+    }
+    SECTION("damaged compressed pixels")
+    {
+        const fs::path path = dir / "z.tif";
+        test::TiffOptions options;
+        options.deflate = true;
+        options.tiled = GENERATE(false, true);
+        test::writeTiffStack(path, test::makeTestVolume(core::VoxelType::UInt16, {37, 21, 5}),
+                             options);
+        // Page 1's pixel data follows the 8-byte header; its directory comes after it.
+        std::fstream file(path, std::ios::in | std::ios::out | std::ios::binary);
+        file.seekp(40);
+        for (int i = 0; i < 64; ++i)
+            file.put('\x55');
+        file.close();
+        requireInputError(path, options.tiled ? "page 1: cannot read the tile at 0,0"
+                                              : "page 1: cannot read row");
     }
     SECTION("an empty folder")
     {

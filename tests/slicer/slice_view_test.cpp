@@ -1,1 +1,114 @@
+#include "slicer/slice_view.h"
+
+#include "core/gl/headless_context.h"
+#include "datasets/volume_spec.h"
+
 #include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace cornrow;
+
+namespace {
+
+struct Rendered {
+    core::Image image;
+    GLint programAfter = -1, framebufferAfter = -1;
+};
+
+Rendered render(const core::Volume& volume, const slicer::SliceViewSettings& settings, glm::ivec2 size)
+{
+    const core::gl::VolumeTexture texture(volume);
+    const core::gl::Framebuffer target(size, core::gl::ColorFormat::RGBA32F);
+    core::gl::ProgramCache programs;
+    slicer::SliceView view(programs);
+    view.draw(texture, volume.extent(), settings, target);
+    Rendered r;
+    glGetIntegerv(GL_CURRENT_PROGRAM, &r.programAfter);
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &r.framebufferAfter);
+    r.image = target.read();
+    return r;
+}
+
+}  // namespace
+
+TEST_CASE("slice of a float ramp: every pixel is its texel's value, no GL state leaks", "[gl]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto ramp = datasets::loadVolume("synthetic:ramp:n=16");  // voxel i holds (i + 0.5) / 16
+    const auto r = render(ramp, {2, 0.5, {0.5, 1.0}}, {16, 16});
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x) {
+            const float expected = (x + 0.5f) / 16.0f;
+            CHECK(r.image.at(x, y).r == Approx(expected).margin(1e-6));
+            CHECK(r.image.at(x, y).a == 1.0f);
+        }
+    CHECK(r.programAfter == 0);
+    CHECK(r.framebufferAfter == 0);
+}
+
+TEST_CASE("the window is applied in data units for integer volumes", "[gl]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    // uint8 ramp: stored round(255 (i + 0.5) / 8) = 16, 48, 80, 112, 143, 175, 207, 239.
+    const auto ramp = datasets::loadVolume("synthetic:ramp:dims=8x1x1,type=uint8");
+    const auto r = render(ramp, {2, 0.5, {112.0, 64.0}}, {8, 1});  // window 80..144
+    const float expected[] = {0, 0, 0, 0.5f, 63.0f / 64.0f, 1, 1, 1};
+    for (int x = 0; x < 8; ++x)
+        CHECK(r.image.at(x, 0).r == Approx(expected[x]).margin(1e-5));
+}
+
+TEST_CASE("window width 0 is a step, never NaN", "[gl][stability]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto ramp = datasets::loadVolume("synthetic:ramp:n=8");
+    const auto r = render(ramp, {2, 0.5, {0.5, 0.0}}, {8, 8});
+    for (int x = 0; x < 8; ++x) {
+        const float v = r.image.at(x, 4).r;
+        CHECK_FALSE(std::isnan(v));
+        CHECK(v == (x >= 4 ? 1.0f : 0.0f));
+    }
+}
+
+TEST_CASE("slice orientation follows the camera convention of CLI.md", "[gl]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    // z slice, seen from +z: +y is up, so the top row holds the largest y.
+    const auto rampY = datasets::loadVolume("synthetic:ramp:n=8,axis=y");
+    const auto top = render(rampY, {2, 0.5, {0.5, 1.0}}, {8, 8});
+    CHECK(top.image.at(3, 0).r == Approx(7.5f / 8));
+    CHECK(top.image.at(3, 7).r == Approx(0.5f / 8));
+    // x slice, seen from +x: right is -z.
+    const auto rampZ = datasets::loadVolume("synthetic:ramp:n=8,axis=z");
+    const auto side = render(rampZ, {0, 0.5, {0.5, 1.0}}, {8, 8});
+    CHECK(side.image.at(0, 3).r == Approx(7.5f / 8));
+    CHECK(side.image.at(7, 3).r == Approx(0.5f / 8));
+}
+
+TEST_CASE("the slice keeps its physical aspect, letterboxed in black", "[gl]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    // 32 x 8 mm: fills the width of a square image and the middle quarter of its height.
+    const auto flat = datasets::loadVolume("synthetic:constant:dims=16x8x2,spacing=2,1,1");
+    const auto r = render(flat, {2, 0.5, {0.5, 1.0}}, {64, 64});
+    CHECK(r.image.at(32, 32) == glm::vec4(1.0f));
+    CHECK(r.image.at(32, 23) == glm::vec4(0.0f));
+    CHECK(r.image.at(32, 25) == glm::vec4(1.0f));
+    CHECK(r.image.at(32, 40) == glm::vec4(0.0f));
+    CHECK(slicer::fitSliceIntoImage({2.0, 1.0}, {100, 100}) == glm::vec4(1.0f, 2.0f, 0.0f, -0.5f));
+}
+
+TEST_CASE("the program is compiled once per feature set", "[gl]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto volume = datasets::loadVolume("synthetic:sphere:n=8");
+    const core::gl::VolumeTexture texture(volume);
+    const core::gl::Framebuffer target({8, 8}, core::gl::ColorFormat::RGBA32F);
+    core::gl::ProgramCache programs;
+    slicer::SliceView view(programs);
+    view.draw(texture, volume.extent(), {2, 0.5, {0.5, 1.0}}, target);
+    view.draw(texture, volume.extent(), {2, 0.3, {0.2, 1.0}}, target);
+    CHECK(programs.size() == 1);
+    view.draw(texture, volume.extent(), {0, 0.5, {0.5, 1.0}}, target);
+    CHECK(programs.size() == 2);
+}

@@ -27,7 +27,8 @@ namespace fs = std::filesystem;
 void writeBytes(const fs::path& path, std::span<const std::byte> bytes)
 {
     std::ofstream out(path, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    out.write(reinterpret_cast<const char*>(bytes.data()),
+              static_cast<std::streamsize>(bytes.size()));
     if (!out)
         throw std::runtime_error(path.string() + ": cannot write");
 }
@@ -204,7 +205,8 @@ core::Volume makeTestVolume(core::VoxelType type, glm::ivec3 dims, glm::dvec3 sp
             else if constexpr (std::is_same_v<T, std::int16_t>)
                 span[i] = static_cast<T>(static_cast<long>((i * 4099 + 258) % 65536) - 32768);
             else
-                span[i] = static_cast<float>(i) * 0.37f - 100.0f + 1e-3f * static_cast<float>(i % 7);
+                span[i] = static_cast<float>(i) * 0.37f - 100.0f +
+                          1e-3f * static_cast<float>(i % 7);
         }
         if constexpr (std::is_same_v<T, float>) {
             if (n >= 8) {
@@ -228,7 +230,8 @@ bool sameVoxels(const core::Volume& a, const core::Volume& b)
 void writeRaw(const fs::path& path, const core::Volume& volume, bool bigEndian)
 {
     core::writeAtomically(path, [&](const fs::path& temp) {
-        writeBytes(temp, inByteOrder(volume.bytes(), core::bytesPerVoxel(volume.type()), bigEndian));
+        writeBytes(temp,
+                   inByteOrder(volume.bytes(), core::bytesPerVoxel(volume.type()), bigEndian));
     });
 }
 
@@ -319,10 +322,13 @@ void writeNiftiFile(const fs::path& path, const NiftiHeader& header,
                     std::span<const std::byte> voxels, bool gzip, bool bigEndian)
 {
     std::vector<std::byte> file = encodeNiftiHeader(header, bigEndian);
-    if (std::isfinite(header.voxOffset) && header.voxOffset > 352.0f)
+    // Padding stops at 1 MiB: tests also write absurd offsets to see them refused.
+    if (std::isfinite(header.voxOffset) && header.voxOffset > 352.0f &&
+        header.voxOffset <= static_cast<float>(1 << 20))
         file.resize(static_cast<std::size_t>(header.voxOffset), std::byte{0});
     // Swap only where the data divides into values: tests pass mismatched bitpix on purpose.
-    const std::size_t valueBytes = header.bitpix >= 8 ? static_cast<std::size_t>(header.bitpix) / 8 : 1;
+    const std::size_t valueBytes =
+        header.bitpix >= 8 ? static_cast<std::size_t>(header.bitpix) / 8 : 1;
     const bool divisible = valueBytes > 0 && voxels.size() % valueBytes == 0;
     const std::vector<std::byte> data =
         inByteOrder(voxels, divisible ? valueBytes : 1, bigEndian);
