@@ -38,8 +38,9 @@ target_compile_definitions(cornrow_defaults INTERFACE GLM_FORCE_CXX17
   $<$<CONFIG:Debug>:CORNROW_GL_DEBUG=1>)
 target_include_directories(cornrow_defaults INTERFACE ${PROJECT_SOURCE_DIR})
 if(CORNROW_SANITIZE)
+  # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++'s <regex> once ASan instruments it.
   target_compile_options(cornrow_defaults INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-    -fno-sanitize-recover=undefined)
+    -fno-sanitize-recover=undefined -Wno-maybe-uninitialized)
   target_link_options(cornrow_defaults INTERFACE -fsanitize=address,undefined)
 endif()
 

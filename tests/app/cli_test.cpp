@@ -35,7 +35,7 @@ std::string slurp(const std::filesystem::path& path)
 Result run(const std::string& exe, const std::string& args)
 {
     test::TempDir dir;
-    const std::string command = exe + " " + args + " >" + (dir / "out").string() + " 2>" + (dir / "err").string();
+    const std::string command = "'" + exe + "' " + args + " >" + (dir / "out").string() + " 2>" + (dir / "err").string();
     const int status = std::system(command.c_str());
     Result r;
     // std::system runs /bin/sh: a child killed by a signal shows as 128 + signal.
