@@ -25,6 +25,10 @@ if ((${#missing[@]})); then
 fi
 
 build=${CORNROW_BUILD_DIR:-build}
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCORNROW_WERROR="${CORNROW_WERROR:-OFF}" -DCORNROW_SANITIZE="${CORNROW_SANITIZE:-OFF}" >/dev/null
+# Options are passed only when set, so a build folder keeps its settings between runs (flipping
+# one would rebuild everything).
+options=()
+[ -z "${CORNROW_WERROR:-}" ] || options+=("-DCORNROW_WERROR=$CORNROW_WERROR")
+[ -z "${CORNROW_SANITIZE:-}" ] || options+=("-DCORNROW_SANITIZE=$CORNROW_SANITIZE")
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "${options[@]}" >/dev/null
 cmake --build "$build" -j "$(nproc)"
