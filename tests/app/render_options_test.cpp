@@ -1,22 +1,16 @@
 #include "app/render_options.h"
 
-#include "core/error.h"
+#include "support/input_error.h"
 
 #include <catch2/catch.hpp>
 
 using namespace cornrow::app;
-using cornrow::core::InputError;
 
 namespace {
 
 std::string errorOf(const std::vector<std::string>& args)
 {
-    try {
-        parseRenderOptions(args);
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "no error";
+    return cornrow::test::inputErrorText([&] { parseRenderOptions(args); });
 }
 
 }  // namespace

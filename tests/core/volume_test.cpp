@@ -1,6 +1,7 @@
 #include "core/volume.h"
 
 #include "core/error.h"
+#include "support/input_error.h"
 
 #include <catch2/catch.hpp>
 
@@ -8,7 +9,6 @@
 #include <cstdint>
 #include <limits>
 
-using cornrow::core::InputError;
 using cornrow::core::Volume;
 using cornrow::core::VoxelType;
 
@@ -73,14 +73,7 @@ TEST_CASE("typed access with the wrong type is a bug, not a silent reinterpretat
 
 TEST_CASE("bad dims and spacing are input errors naming the volume", "[core]")
 {
-    const auto message = [](auto&& f) {
-        try {
-            f();
-        } catch (const InputError& e) {
-            return std::string(e.what());
-        }
-        return std::string("no error");
-    };
+    const auto message = cornrow::test::inputErrorText;
     CHECK_THAT(message([] { Volume("vol.raw", {0, 4, 4}, glm::dvec3(1.0), VoxelType::UInt8); }),
                Catch::Contains("vol.raw") && Catch::Contains("positive"));
     CHECK_THAT(message([] { Volume("vol.raw", {4, -1, 4}, glm::dvec3(1.0), VoxelType::UInt8); }),

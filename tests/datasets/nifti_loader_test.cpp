@@ -6,8 +6,9 @@
 #include "datasets/nifti_loader.h"
 
 #include "core/error.h"
-#include "tests/support/temp_dir.h"
-#include "tests/support/volume_writers.h"
+#include "support/temp_dir.h"
+#include "support/input_error.h"
+#include "support/volume_writers.h"
 
 #include <catch2/catch.hpp>
 

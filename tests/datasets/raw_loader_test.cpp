@@ -1,6 +1,7 @@
 #include "datasets/raw_loader.h"
 
 #include "core/error.h"
+#include "support/input_error.h"
 #include "support/temp_dir.h"
 #include "support/volume_writers.h"
 
@@ -8,7 +9,6 @@
 
 #include <fstream>
 
-using cornrow::core::InputError;
 using cornrow::core::VoxelType;
 using cornrow::datasets::loadRaw;
 namespace test = cornrow::test;
@@ -17,12 +17,7 @@ namespace {
 
 std::string errorOf(const std::filesystem::path& path)
 {
-    try {
-        loadRaw(path);
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "no error";
+    return test::inputErrorText([&] { loadRaw(path); });
 }
 
 }  // namespace

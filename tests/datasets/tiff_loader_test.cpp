@@ -6,8 +6,9 @@
 
 #include "core/error.h"
 #include "core/tiff_errors.h"
-#include "tests/support/temp_dir.h"
-#include "tests/support/volume_writers.h"
+#include "support/temp_dir.h"
+#include "support/input_error.h"
+#include "support/volume_writers.h"
 
 #include <catch2/catch.hpp>
 #include <tiffio.h>

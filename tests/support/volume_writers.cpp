@@ -1,4 +1,4 @@
-#include "tests/support/volume_writers.h"
+#include "support/volume_writers.h"
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -354,16 +354,6 @@ void writeNifti(const fs::path& path, const core::Volume& volume, bool gzip, boo
                 core::Rescale rescale)
 {
     writeNiftiFile(path, niftiHeaderFor(volume, rescale), volume.bytes(), gzip, bigEndian);
-}
-
-std::optional<std::string> inputErrorMessage(const std::function<void()>& load)
-{
-    try {
-        load();
-    } catch (const core::InputError& e) {
-        return std::string(e.what());
-    }
-    return std::nullopt;
 }
 
 }  // namespace cornrow::test

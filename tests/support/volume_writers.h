@@ -91,10 +91,6 @@ void writeNiftiFile(const std::filesystem::path& path, const NiftiHeader& header
 void writeNifti(const std::filesystem::path& path, const core::Volume& volume, bool gzip,
                 bool bigEndian, core::Rescale rescale = {});
 
-// The message of the core::InputError that `load` throws; nullopt if it returns normally. Other
-// exceptions pass through, so the test reports them as they are.
-std::optional<std::string> inputErrorMessage(const std::function<void()>& load);
-
 // Host-order bytes of any trivially copyable values, for hand-made voxel data.
 template <typename T> std::vector<std::byte> bytesOf(std::span<const T> values)
 {

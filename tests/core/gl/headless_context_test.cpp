@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
 #include <cstring>
 
 using namespace cornrow::core;
@@ -101,4 +102,19 @@ TEST_CASE("framebuffer sizes beyond the driver's limits are input errors", "[gl]
     const auto context = gl::HeadlessContext::create();
     const int limit = context->info().maxTextureSize;
     CHECK_THROWS_WITH(gl::Framebuffer({limit + 1, 4}, gl::ColorFormat::RGBA32F), Catch::Contains("--size"));
+}
+
+TEST_CASE("CORNROW_GL_DEBUG=1 routes KHR_debug messages to the log", "[gl]")
+{
+    ::setenv("CORNROW_GL_DEBUG", "1", 1);
+    const auto context = gl::HeadlessContext::create();
+    ::unsetenv("CORNROW_GL_DEBUG");
+    if (!context->info().khrDebug) {
+        WARN("this driver has no KHR_debug");
+        return;
+    }
+    CHECK(glIsEnabled(GL_DEBUG_OUTPUT));
+    GLvoid* callback = nullptr;
+    glGetPointerv(GL_DEBUG_CALLBACK_FUNCTION, &callback);
+    CHECK(callback != nullptr);
 }
