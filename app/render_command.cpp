@@ -14,42 +14,65 @@
 #include "core/image_io.h"
 #include "core/volume_statistics.h"
 #include "datasets/volume_spec.h"
+#include "gradients/gradient_filter.h"
+#include "slicer/slice_renderer.h"
 #include "slicer/slice_view.h"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <fstream>
+#include <optional>
 #include <iostream>
 
 namespace cornrow::app {
 
 namespace {
 
-nlohmann::json statsJson(const RenderOptions& o, const core::Volume& volume,
-                         const core::gl::FrameTimes& times, const core::gl::GlInfo& gl,
-                         std::string_view backend, const core::IntensityWindow& window)
+// What one render did, for the stats JSON: the plan's slices and distances where a slicer ran.
+struct RenderSummary {
+    core::gl::FrameTimes times;
+    std::optional<int> slices;
+    std::optional<double> step, sampleDistance;
+    std::size_t textureBytes = 0;
+};
+
+nlohmann::json optional(const std::optional<double>& v)
+{
+    return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+nlohmann::json statsJson(const RenderOptions& o, const core::Volume& volume, const RenderSummary& r,
+                         const core::gl::GlInfo& gl, std::string_view backend, const core::IntensityWindow& window)
 {
     nlohmann::json j;
     j["mode"] = toString(o.mode);
     j["compositing"] = o.mode == Mode::Slice ? nlohmann::json(nullptr) : nlohmann::json(toString(o.compositing));
-    // A slice view samples one plane: no slice spacing, no sample distance along a ray.
-    j["slices"] = 1;
-    j["step"] = nullptr;
-    j["sample_distance"] = nullptr;
+    j["slices"] = r.slices ? nlohmann::json(*r.slices) : nlohmann::json(nullptr);
+    j["step"] = optional(r.step);
+    j["sample_distance"] = optional(r.sampleDistance);
     j["width"] = o.size.x;
     j["height"] = o.size.y;
     j["frames"] = o.frames;
-    j["frame_ms"] = {{"median", times.medianMs}, {"p90", times.p90Ms}, {"min", times.minMs}, {"max", times.maxMs}};
-    j["gpu_ms"] = {{"median", times.gpuMedianMs ? nlohmann::json(*times.gpuMedianMs) : nlohmann::json(nullptr)}};
+    j["frame_ms"] = {{"median", r.times.medianMs}, {"p90", r.times.p90Ms}, {"min", r.times.minMs}, {"max", r.times.maxMs}};
+    j["gpu_ms"] = {{"median", optional(r.times.gpuMedianMs)}};
     j["gl_renderer"] = gl.renderer;
     j["gl_version"] = gl.version;
     j["gl_backend"] = backend;
+    j["texture_bytes"] = r.textureBytes;
     j["window"] = {{"centre", window.centre}, {"width", window.width}};
     j["volume"] = {{"name", volume.name()},
                    {"dims", {volume.dims().x, volume.dims().y, volume.dims().z}},
                    {"spacing", {volume.spacing().x, volume.spacing().y, volume.spacing().z}},
                    {"type", core::toString(volume.type())}};
     return j;
+}
+
+core::gl::ColorFormat colorFormat(TargetFormat f)
+{
+    return f == TargetFormat::Rgba8 ? core::gl::ColorFormat::RGBA8
+           : f == TargetFormat::Rgba16F ? core::gl::ColorFormat::RGBA16F
+                                        : core::gl::ColorFormat::RGBA32F;
 }
 
 void writeJson(const std::string& path, const nlohmann::json& json)
@@ -67,10 +90,10 @@ void writeJson(const std::string& path, const nlohmann::json& json)
 int runRender(const std::vector<std::string>& args)
 {
     const RenderOptions o = parseRenderOptions(args);
-    if (o.mode != Mode::Slice)
+    if (o.mode == Mode::Ray || o.mode == Mode::Reference)
         throw core::InputError("--mode " + toString(o.mode) +
-                               ": not in this build yet (available: slice; the slicer and the ray "
-                               "caster are being built)");
+                               ": not in this build yet (available: axis2d, axis3d, view, slice; the ray "
+                               "caster and the reference are being built)");
     // Check the output folders before the work, not after it.
     for (const auto& path : {o.out, o.outFloat, o.stats})
         if (path) {
@@ -96,13 +119,61 @@ int runRender(const std::vector<std::string>& args)
     }
 
     const auto context = core::gl::HeadlessContext::create();
-    const core::gl::VolumeTexture texture(volume);
-    const core::gl::Framebuffer target(o.size, core::gl::ColorFormat::RGBA32F);
+    const core::gl::Framebuffer target(o.size, colorFormat(o.target));
     core::gl::ProgramCache programs;
-    slicer::SliceView view(programs);
-    const slicer::SliceViewSettings settings{o.sliceAxis, o.slicePosition, window};
-    const auto times = core::gl::timeFrames(o.frames, context->info().timerQueriesTrusted,
-                                            [&] { view.draw(texture, volume.extent(), settings, target); });
+    core::gl::SceneTextures textures(volume);
+    RenderSummary summary;
+    if (o.mode == Mode::Slice) {
+        slicer::SliceView view(programs);
+        const slicer::SliceViewSettings settings{o.sliceAxis, o.slicePosition, window};
+        summary.times = core::gl::timeFrames(o.frames, context->info().timerQueriesTrusted, [&] {
+            view.draw(textures.scalar3D(), volume.extent(), settings, target);
+        });
+        summary.slices = 1;
+    } else {
+        core::Scene scene;
+        scene.volume = &volume;
+        scene.classifier.window = window;
+        scene.classifier.transferFunction = core::TransferFunction::fromSpec(o.transferFunction);
+        scene.classifier.opacityCorrection = o.opacityCorrection;
+        const glm::dvec3 spacing = volume.spacing();
+        scene.classifier.referenceDistance = std::min({spacing.x, spacing.y, spacing.z});
+        scene.lighting.enabled = o.lighting;
+        scene.showGradients = o.showGradients;
+        scene.compositing = o.compositing;
+        scene.iso = o.iso.value_or(window.centre);
+        scene.clip = o.clip;
+        if (o.gradients == GradientSource::OnTheFly && scene.needsGradients())
+            throw core::InputError("--gradients onthefly: the slicers use precomputed gradient textures "
+                                   "(rgb8 or rgb16f); on-the-fly gradients are the ray caster's");
+        scene.gradientPacking = o.gradients == GradientSource::Rgb8 ? core::GradientPacking::Rgb8
+                                                                    : core::GradientPacking::Rgb16F;
+        // Gradients only when the scene uses them: computed once, before the timed frames.
+        core::GradientVolume gradientVolume;
+        if (scene.needsGradients() && scene.compositing != core::Compositing::Mip) {
+            gradientVolume = gradients::computeGradients(volume, o.gradientFilter == GradientFilter::Sobel
+                                                                     ? gradients::GradientMethod::Sobel
+                                                                     : gradients::GradientMethod::CentralDifference);
+            scene.gradients = &gradientVolume;
+        }
+        const core::Camera camera = core::makeCamera({o.projection, o.azimuth, o.elevation, o.zoom},
+                                                     volume.extent(), o.size);
+        slicer::SlicingSettings settings;
+        settings.method = o.mode == Mode::Axis2D ? slicer::SlicingMethod::Axis2D
+                          : o.mode == Mode::Axis3D ? slicer::SlicingMethod::Axis3D
+                                                   : slicer::SlicingMethod::ViewAligned;
+        settings.slices = o.slices;
+        settings.step = o.step;
+        slicer::SliceRenderer renderer(programs, textures);
+        slicer::SlicePlan plan;
+        summary.times = core::gl::timeFrames(o.frames, context->info().timerQueriesTrusted, [&] {
+            plan = renderer.draw(scene, camera, settings, target);
+        });
+        summary.slices = plan.count();
+        summary.step = plan.step();
+        summary.sampleDistance = plan.sampleDistance(camera.forward);
+    }
+    summary.textureBytes = textures.bytesUploaded();
     const core::Image image = target.read();
 
     if (o.out)
@@ -110,9 +181,9 @@ int runRender(const std::vector<std::string>& args)
     if (o.outFloat)
         core::writeFloatTiff(*o.outFloat, image);
     if (o.stats)
-        writeJson(*o.stats, statsJson(o, volume, times, context->info(), context->backend(), window));
+        writeJson(*o.stats, statsJson(o, volume, summary, context->info(), context->backend(), window));
     std::cout << "rendered " << toString(o.mode) << " of " << volume.name() << " at " << o.size.x << "x"
-              << o.size.y << ": " << times.medianMs << " ms median of " << o.frames << " frame"
+              << o.size.y << ": " << summary.times.medianMs << " ms median of " << o.frames << " frame"
               << (o.frames == 1 ? "" : "s") << " on " << context->info().renderer;
     if (o.out)
         std::cout << " -> " << *o.out;

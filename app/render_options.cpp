@@ -186,6 +186,29 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args)
         {"--out", [&](auto& f, auto& v) { o.out = withExtension(f, v, {".png"}); }},
         {"--out-float", [&](auto& f, auto& v) { o.outFloat = withExtension(f, v, {".tif", ".tiff"}); }},
         {"--stats", [&](auto& f, auto& v) { o.stats = withExtension(f, v, {".json"}); }},
+        {"--gradient-filter", [&](auto& f, auto& v) {
+             o.gradientFilter = choice<GradientFilter>(f, v, {{"central", GradientFilter::CentralDifference},
+                                                              {"sobel", GradientFilter::Sobel}});
+         }},
+        {"--target", [&](auto& f, auto& v) {
+             o.target = choice<TargetFormat>(f, v, {{"rgba8", TargetFormat::Rgba8}, {"rgba16f", TargetFormat::Rgba16F},
+                                                    {"rgba32f", TargetFormat::Rgba32F}});
+         }},
+        {"--clip", [&](auto& f, auto& v) {
+             double c[6];
+             std::size_t start = 0;
+             for (int i = 0; i < 6; ++i) {
+                 const std::size_t comma = v.find(',', start);
+                 if ((i < 5) == (comma == std::string::npos))
+                     bad(f, "x0,y0,z0,x1,y1,z1 in [0,1] (normalised box coordinates)", v);
+                 c[i] = number(f, v.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+                 start = comma + 1;
+             }
+             o.clip = {{c[0], c[1], c[2]}, {c[3], c[4], c[5]}};
+             for (int i = 0; i < 3; ++i)
+                 if (!(o.clip.min[i] >= 0.0 && o.clip.max[i] <= 1.0 && o.clip.min[i] < o.clip.max[i]))
+                     bad(f, "0 <= min < max <= 1 on every axis", v);
+         }},
         {"--slice-axis", [&](auto& f, auto& v) { o.sliceAxis = choice<int>(f, v, {{"x", 0}, {"y", 1}, {"z", 2}}); }},
         {"--slice-position", [&](auto& f, auto& v) {
              o.slicePosition = number(f, v);
@@ -196,6 +219,7 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args)
     const std::map<std::string, std::function<void()>> switches{
         {"--lighting", [&] { o.lighting = true; }},
         {"--jitter", [&] { o.jitter = true; }},
+        {"--show-gradients", [&] { o.showGradients = true; }},
     };
     for (std::size_t i = 0; i < args.size(); ++i) {
         std::string flag = args[i];
@@ -238,8 +262,8 @@ std::vector<std::string> flagsWithoutEffect(const RenderOptions& o)
         used.insert({"--slice-axis", "--slice-position"});
     } else {
         used.insert({"--compositing", "--iso", "--slices", "--step", "--tf", "--lighting",
-                     "--gradients", "--opacity-correction", "--projection", "--azimuth",
-                     "--elevation", "--zoom"});
+                     "--gradients", "--gradient-filter", "--show-gradients", "--opacity-correction",
+                     "--projection", "--azimuth", "--elevation", "--zoom", "--clip", "--target"});
         if (o.mode == Mode::Ray || o.mode == Mode::Reference)
             used.insert({"--jitter", "--early-exit"});
     }

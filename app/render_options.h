@@ -2,7 +2,10 @@
 // The flags of `cornrow render` (../shared/CLI.md), parsed and validated without GL or files
 // beyond the transfer function. Every malformed flag throws InputError naming the flag.
 
+#include "core/box.h"
+#include "core/camera.h"
 #include "core/intensity_window.h"
+#include "core/scene.h"
 
 #include <glm/glm.hpp>
 
@@ -14,16 +17,18 @@
 namespace cornrow::app {
 
 enum class Mode { Axis2D, Axis3D, View, Ray, Reference, Slice };
-enum class Compositing { Dvr, Mip, Iso };
+using core::Compositing;
 enum class GradientSource { Rgb8, Rgb16F, OnTheFly };
-enum class Projection { Perspective, Ortho };
+enum class GradientFilter { CentralDifference, Sobel };
+enum class TargetFormat { Rgba8, Rgba16F, Rgba32F };
+using core::Projection;
 
 std::string toString(Mode mode);
 std::string toString(Compositing compositing);
 
 struct RenderOptions {
     std::string volume;  // spec; the built-in default scene when not given
-    Mode mode = Mode::Slice;
+    Mode mode = Mode::View;
     Compositing compositing = Compositing::Dvr;
     std::optional<double> iso;
     std::optional<int> slices;
@@ -32,6 +37,10 @@ struct RenderOptions {
     std::string transferFunction = "ramp";
     bool lighting = false;
     GradientSource gradients = GradientSource::Rgb16F;
+    GradientFilter gradientFilter = GradientFilter::CentralDifference;
+    bool showGradients = false;
+    TargetFormat target = TargetFormat::Rgba32F;
+    core::Box clip{glm::dvec3(0.0), glm::dvec3(1.0)};  // normalised box coordinates
     bool opacityCorrection = true;
     bool jitter = false;
     double earlyExit = 0.99;

@@ -1,6 +1,8 @@
 # cornrow_core: the GL-free model (volumes, images, classification maths, shader composition).
 add_library(cornrow_core STATIC
   atomic_file.cpp
+  camera.cpp
+  gradient_volume.cpp
   image_io.cpp
   shader_composer.cpp
   texture_data.cpp
@@ -20,6 +22,8 @@ add_library(cornrow_gl STATIC
   gl/gl_info.cpp
   gl/program.cpp
   gl/program_cache.cpp
+  gl/scene_textures.cpp
+  gl/texture_upload.cpp
   gl/volume_texture.cpp)
 target_link_libraries(cornrow_gl PUBLIC cornrow_core GLEW::GLEW)
 

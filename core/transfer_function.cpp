@@ -137,7 +137,7 @@ std::vector<glm::vec4> TransferFunction::lookupTable(int size) const
 {
     std::vector<glm::vec4> table(static_cast<std::size_t>(size));
     for (int i = 0; i < size; ++i)
-        table[static_cast<std::size_t>(i)] = glm::vec4(evaluate((i + 0.5) / size));
+        table[static_cast<std::size_t>(i)] = glm::vec4(evaluate(size > 1 ? static_cast<double>(i) / (size - 1) : 0.0));
     return table;
 }
 

@@ -31,7 +31,8 @@ public:
     static std::vector<std::string> presetNames();
 
     glm::dvec4 evaluate(double t) const;
-    // `size` samples at t = (i + 0.5) / size, matching a GL texture's texel centres.
+    // `size` samples at t = i / (size - 1): both ends exact; a texture samples it at
+    // (t (size - 1) + 0.5) / size.
     std::vector<glm::vec4> lookupTable(int size) const;
 
     const std::vector<TransferPoint>& points() const { return points_; }

@@ -1,1 +1,2 @@
-# gradients: nothing to build yet (see README.md)
+add_library(cornrow_gradients STATIC gradient_filter.cpp)
+target_link_libraries(cornrow_gradients PUBLIC cornrow_core)

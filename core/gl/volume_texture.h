@@ -3,10 +3,13 @@
 // edge. Keeps the mapping back to data units so windows in data units can be converted.
 
 #include "core/gl/objects.h"
+#include "core/gl/texture_upload.h"
 #include "core/texture_data.h"
 #include "core/volume.h"
 
 namespace cornrow::core::gl {
+
+TexelLayout scalarLayout(TextureFormat format);
 
 class VolumeTexture {
 public:

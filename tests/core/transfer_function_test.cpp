@@ -16,9 +16,10 @@ TEST_CASE("the ramp preset is grey t with opacity t", "[core]")
     CHECK(tf.evaluate(0.25) == glm::dvec4(0.25));
     CHECK(tf.evaluate(-1.0) == glm::dvec4(0.0));
     CHECK(tf.evaluate(2.0) == glm::dvec4(1.0));
-    const auto table = tf.lookupTable(4);
-    CHECK(table[0].a == Approx(0.125));
-    CHECK(table[3].r == Approx(0.875));
+    const auto table = tf.lookupTable(5);
+    CHECK(table[0].a == 0.0f);
+    CHECK(table[1].a == Approx(0.25));
+    CHECK(table[4].r == 1.0f);
 }
 
 TEST_CASE("every preset is valid", "[core]")

@@ -1,0 +1,102 @@
+#include "core/gl/scene_textures.h"
+
+#include "core/gl/texture_upload.h"
+#include "core/texture_data.h"
+
+namespace cornrow::core::gl {
+
+namespace {
+
+constexpr int kTransferTableSize = 1024;
+
+TexelLayout gradientLayout(GradientPacking packing)
+{
+    return packing == GradientPacking::Rgb8 ? TexelLayout{GL_RGB8, GL_RGB, GL_UNSIGNED_BYTE, 3}
+                                            : TexelLayout{GL_RGB16F, GL_RGB, GL_HALF_FLOAT, 6};
+}
+
+}  // namespace
+
+const NormalisedVoxels& SceneTextures::normalised()
+{
+    if (!normalised_)
+        normalised_ = normaliseForTexture(volume_);
+    return *normalised_;
+}
+
+double SceneTextures::dataAtZero() { return normalised().dataAtZero; }
+double SceneTextures::dataAtOne() { return normalised().dataAtOne; }
+
+const VolumeTexture& SceneTextures::scalar3D()
+{
+    if (!scalar3D_) {
+        scalar3D_ = std::make_unique<VolumeTexture>(volume_);
+        bytesUploaded_ += scalar3D_->byteSize();
+    }
+    return *scalar3D_;
+}
+
+GLuint SceneTextures::scalarStack(int axis)
+{
+    TextureName& stack = scalarStacks_[static_cast<std::size_t>(axis)];
+    if (!stack.name()) {
+        const NormalisedVoxels& n = normalised();
+        stack = uploadStack(volume_.name(), volume_.dims(), n.texels, scalarLayout(n.format), axis);
+        bytesUploaded_ += n.texels.size();
+    }
+    return stack.name();
+}
+
+const PackedGradients& SceneTextures::packed(const GradientVolume& gradients, GradientPacking packing)
+{
+    auto it = packed_.find(packing);
+    if (it == packed_.end())
+        it = packed_.emplace(packing, packGradients(gradients, packing)).first;
+    return it->second;
+}
+
+float SceneTextures::gradientScale(const GradientVolume& gradients, GradientPacking packing)
+{
+    return packed(gradients, packing).scale;
+}
+
+GLuint SceneTextures::gradients3D(const GradientVolume& gradients, GradientPacking packing)
+{
+    TextureName& texture = gradients3D_[packing];
+    if (!texture.name()) {
+        const PackedGradients& p = packed(gradients, packing);
+        texture = upload3D(volume_.name() + " gradients", p.dims, p.texels, gradientLayout(packing));
+        bytesUploaded_ += p.texels.size();
+    }
+    return texture.name();
+}
+
+GLuint SceneTextures::gradientStack(const GradientVolume& gradients, GradientPacking packing, int axis)
+{
+    TextureName& texture = gradientStacks_[{packing, axis}];
+    if (!texture.name()) {
+        const PackedGradients& p = packed(gradients, packing);
+        texture = uploadStack(volume_.name() + " gradients", p.dims, p.texels, gradientLayout(packing), axis);
+        bytesUploaded_ += p.texels.size();
+    }
+    return texture.name();
+}
+
+GLuint SceneTextures::transferFunction(const TransferFunction& tf)
+{
+    const auto same = [&] {
+        if (tf.points().size() != transferPoints_.size())
+            return false;
+        for (std::size_t i = 0; i < transferPoints_.size(); ++i)
+            if (tf.points()[i].t != transferPoints_[i].t || tf.points()[i].rgba != transferPoints_[i].rgba)
+                return false;
+        return true;
+    };
+    if (!transferFunction_.name() || !same()) {
+        transferFunction_ = uploadLookupTable(tf.lookupTable(kTransferTableSize));
+        transferPoints_ = tf.points();
+    }
+    return transferFunction_.name();
+}
+
+}  // namespace cornrow::core::gl

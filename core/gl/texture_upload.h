@@ -1,0 +1,37 @@
+#pragma once
+// Texture uploads shared by every renderer: 3D textures, stacks of 2D slices (2D array textures,
+// one layer per voxel layer along an axis, for axis-aligned 2D slicing) and 1D lookup tables.
+// Each checks the driver's limits first and throws InputError naming `label` when they are
+// exceeded or the driver runs out of memory. Bindings and unpack state are restored.
+
+#include "core/gl/objects.h"
+
+#include <glm/glm.hpp>
+
+#include <cstddef>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace cornrow::core::gl {
+
+struct TexelLayout {
+    GLenum internalFormat;
+    GLenum format;
+    GLenum type;
+    std::size_t bytes;  // per texel, as uploaded
+};
+
+// Trilinear, clamped to edge.
+TextureName upload3D(const std::string& label, glm::ivec3 dims, std::span<const std::byte> texels,
+                     const TexelLayout& layout);
+
+// Layers along `axis` (0 x, 1 y, 2 z); each layer is the 2D image of the other two axes in order
+// (z stack: x, y; y stack: x, z; x stack: y, z). Bilinear within a layer, none between layers.
+TextureName uploadStack(const std::string& label, glm::ivec3 dims, std::span<const std::byte> texels,
+                        const TexelLayout& layout, int axis);
+
+// RGBA32F, linear, clamped: entries at t = i / (n - 1), sampled at (t (n - 1) + 0.5) / n.
+TextureName uploadLookupTable(const std::vector<glm::vec4>& table);
+
+}  // namespace cornrow::core::gl

@@ -1,0 +1,28 @@
+// Classification shared by every GPU renderer (CLI.md): value -> window (common_window.glsl) ->
+// t -> transfer function -> opacity correction. The C++ twin is core/classifier.h.
+// Features: OPACITY_CORRECTION.
+uniform sampler1D uTransferFunction;
+uniform float uTransferSize;  // entries of the lookup table, sampled at t = i / (size - 1)
+
+vec4 transferFunction(float t)
+{
+    return texture(uTransferFunction, (t * (uTransferSize - 1.0) + 0.5) / uTransferSize);
+}
+
+// Straight colour and opacity for one sample; distanceRatio = ds / ds0, the distance this sample
+// stands for over the reference distance. a' = 1 - (1 - a)^(ds/ds0) (Engel et al., Real-Time
+// Volume Graphics, 9.1), exact at a = 0 and a = 1.
+vec4 classify(float value, float distanceRatio)
+{
+    vec4 c = transferFunction(applyWindow(value));
+    float a = clamp(c.a, 0.0, 1.0);
+#ifdef OPACITY_CORRECTION
+    a = a >= 1.0 ? 1.0 : 1.0 - pow(1.0 - a, distanceRatio);
+#endif
+    return vec4(c.rgb, a);
+}
+
+vec4 premultiply(vec4 c)
+{
+    return vec4(c.rgb * c.a, c.a);
+}

@@ -1,0 +1,38 @@
+// Gradients and Blinn-Phong shading shared by every GPU renderer. The gradient comes from a
+// precomputed texture (GRADIENT_RGB8: (g / scale + 1) / 2; GRADIENT_RGB16F: g / scale) in world
+// units. A headlight: light and eye in the same direction, so H = V. Normals are two-sided;
+// below the magnitude threshold a sample is left unlit rather than normalising a zero vector.
+uniform float uGradientScale;      // the largest gradient magnitude (world units)
+uniform float uGradientThreshold;  // magnitude below which a sample is unlit (world units)
+uniform vec4 uLightTerms;          // ambient, diffuse, specular, shininess
+
+vec3 decodeGradient(vec3 texel)
+{
+#ifdef GRADIENT_RGB8
+    return (texel * 2.0 - 1.0) * uGradientScale;
+#else
+    return texel * uGradientScale;
+#endif
+}
+
+// colour: straight (not premultiplied); toEye: unit vector from the sample towards the eye.
+vec3 shade(vec3 colour, vec3 gradient, vec3 toEye)
+{
+    float magnitude = length(gradient);
+    if (!(magnitude > uGradientThreshold))
+        return colour;
+    vec3 n = -gradient / magnitude;  // outward for a dense object: values fall along n
+    if (dot(n, toEye) < 0.0)
+        n = -n;
+    float cosine = max(dot(n, toEye), 0.0);
+    float diffuse = uLightTerms.x + uLightTerms.y * cosine;
+    float specular = uLightTerms.z * pow(cosine, uLightTerms.w);
+    return colour * diffuse + vec3(specular);
+}
+
+// The gradient direction as a colour (mgrView's gradient display).
+vec3 gradientColour(vec3 gradient)
+{
+    float magnitude = length(gradient);
+    return magnitude > uGradientThreshold ? gradient / magnitude * 0.5 + 0.5 : vec3(0.5);
+}

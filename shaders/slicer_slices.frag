@@ -1,0 +1,80 @@
+// One fragment of one slice: sample, classify, shade, and leave compositing to the blend unit
+// (front to back with the under operator for DVR, GL_MAX for MIP).
+// Features:
+//   SOURCE_STACKS + STACK_AXIS 0|1|2  axis2d: a stack of 2D slices, bilinear within a layer;
+//     INTERMEDIATE                    blend the two nearest layers (Rezk-Salama et al. 2000)
+//   SOURCE_3D                         axis3d and view: the 3D texture, trilinear
+//   COMPOSITE_MIP                     the windowed value as grey for max blending (no TF)
+//   LIGHTING, SHOW_GRADIENTS, GRADIENT_RGB8 | GRADIENT_RGB16F, OPACITY_CORRECTION, ORTHO
+in vec3 vWorld;
+in vec3 vTexture;
+out vec4 fragColor;
+
+uniform vec3 uEye;            // perspective: the eye in world space
+uniform vec3 uForward;        // ortho: the viewing direction
+uniform vec3 uPlaneNormal;    // unit normal of the slice planes
+uniform float uPlaneSpacing;  // distance between planes over the reference distance ds0
+
+#ifdef SOURCE_STACKS
+uniform sampler2DArray uScalar;
+uniform sampler2DArray uGradient;
+uniform float uLayers;  // voxel layers along STACK_AXIS
+#if STACK_AXIS == 0
+#define LAYER_UV(p) p.yz
+#define LAYER_COORD(p) p.x
+#elif STACK_AXIS == 1
+#define LAYER_UV(p) p.xz
+#define LAYER_COORD(p) p.y
+#else
+#define LAYER_UV(p) p.xy
+#define LAYER_COORD(p) p.z
+#endif
+
+// Two layers and the weight between them; without INTERMEDIATE the nearest layer alone.
+vec4 sampleStack(sampler2DArray stack, vec3 p)
+{
+    float layer = LAYER_COORD(p) * uLayers - 0.5;
+#ifdef INTERMEDIATE
+    float below = floor(layer);
+    vec4 a = texture(stack, vec3(LAYER_UV(p), clamp(below, 0.0, uLayers - 1.0)));
+    vec4 b = texture(stack, vec3(LAYER_UV(p), clamp(below + 1.0, 0.0, uLayers - 1.0)));
+    return mix(a, b, layer - below);
+#else
+    return texture(stack, vec3(LAYER_UV(p), clamp(floor(layer + 0.5), 0.0, uLayers - 1.0)));
+#endif
+}
+float sampleScalar(vec3 p) { return sampleStack(uScalar, p).r; }
+vec3 sampleGradient(vec3 p) { return decodeGradient(sampleStack(uGradient, p).rgb); }
+#else
+uniform sampler3D uScalar;
+uniform sampler3D uGradient;
+float sampleScalar(vec3 p) { return texture(uScalar, p).r; }
+vec3 sampleGradient(vec3 p) { return decodeGradient(texture(uGradient, p).rgb); }
+#endif
+
+void main()
+{
+#ifdef ORTHO
+    vec3 ray = uForward;
+#else
+    vec3 ray = normalize(vWorld - uEye);
+#endif
+    float value = sampleScalar(vTexture);
+#ifdef COMPOSITE_MIP
+    fragColor = vec4(applyWindow(value));
+#else
+    // The distance along this ray between two planes: spacing / |cos(ray, normal)|.
+    float distanceRatio = uPlaneSpacing / max(abs(dot(ray, uPlaneNormal)), 1e-6);
+    vec4 c = classify(value, distanceRatio);
+#if defined(LIGHTING) || defined(SHOW_GRADIENTS)
+    vec3 gradient = sampleGradient(vTexture);
+#endif
+#ifdef SHOW_GRADIENTS
+    c.rgb = gradientColour(gradient);
+#endif
+#ifdef LIGHTING
+    c.rgb = shade(c.rgb, gradient, -ray);
+#endif
+    fragColor = premultiply(c);
+#endif
+}

@@ -1,0 +1,50 @@
+#pragma once
+// Where a slicer puts its planes for one view, GL-free. Three methods:
+//   Axis2D       planes perpendicular to the stack axis (the dominant axis of the view
+//                direction), one per voxel layer by default; other counts blend two layers.
+//   Axis3D       the same planes, any number, through the 3D texture (trilinear).
+//   ViewAligned  planes perpendicular to the view direction, one voxel apart by default.
+// `slices` sets the count over the clip box's extent along the plane normal; `step` (in voxels of
+// the smallest spacing) sets the spacing. Planes are centred on the clip box, so axis3d and view
+// cut the same planes at azimuth 0.
+
+#include "core/camera.h"
+#include "core/scene.h"
+#include "slicer/slice_geometry.h"
+
+#include <optional>
+
+namespace cornrow::slicer {
+
+enum class SlicingMethod { Axis2D, Axis3D, ViewAligned };
+
+struct SlicingSettings {
+    SlicingMethod method = SlicingMethod::ViewAligned;
+    std::optional<int> slices;
+    std::optional<double> step;  // voxels
+};
+
+struct SlicePlan {
+    SlicingMethod method = SlicingMethod::ViewAligned;
+    int stackAxis = -1;        // axis-aligned methods: 0 x, 1 y, 2 z
+    glm::dvec3 normal{0.0};    // unit, pointing away from the camera
+    double spacing = 0.0;      // world units between planes
+    double referenceDistance = 1.0;  // ds0: the smallest voxel spacing
+    bool intermediate = false; // axis2d planes that fall between voxel layers
+    std::vector<Polygon> polygons;  // front to back
+
+    int count() const { return static_cast<int>(polygons.size()); }
+    double step() const { return spacing / referenceDistance; }  // voxels
+    // The distance between samples along the central ray, in voxels: step / |cos(theta)|.
+    double sampleDistance(const glm::dvec3& forward) const
+    {
+        return step() / std::max(std::abs(glm::dot(forward, normal)), 1e-6);
+    }
+};
+
+// Throws InputError when the settings ask for more planes than kMaxSlices.
+SlicePlan planSlices(const core::Scene& scene, const core::Camera& camera, const SlicingSettings& settings);
+
+inline constexpr int kMaxSlices = 1 << 16;
+
+}  // namespace cornrow::slicer

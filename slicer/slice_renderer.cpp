@@ -1,0 +1,181 @@
+#include "slicer/slice_renderer.h"
+
+#include "core/error.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace cornrow::slicer {
+
+namespace {
+
+// Saves and restores every piece of GL state the draw changes.
+class ScopedDrawState {
+public:
+    ScopedDrawState()
+    {
+        blend_ = glIsEnabled(GL_BLEND);
+        depth_ = glIsEnabled(GL_DEPTH_TEST);
+        cull_ = glIsEnabled(GL_CULL_FACE);
+        glGetIntegerv(GL_BLEND_SRC_RGB, &srcRgb_);
+        glGetIntegerv(GL_BLEND_DST_RGB, &dstRgb_);
+        glGetIntegerv(GL_BLEND_SRC_ALPHA, &srcAlpha_);
+        glGetIntegerv(GL_BLEND_DST_ALPHA, &dstAlpha_);
+        glGetIntegerv(GL_BLEND_EQUATION_RGB, &equationRgb_);
+        glGetIntegerv(GL_BLEND_EQUATION_ALPHA, &equationAlpha_);
+        glGetIntegerv(GL_CURRENT_PROGRAM, &program_);
+        glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vertexArray_);
+        glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &arrayBuffer_);
+        glGetIntegerv(GL_ACTIVE_TEXTURE, &activeTexture_);
+        for (int unit = 0; unit < 3; ++unit) {
+            glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
+            glGetIntegerv(GL_TEXTURE_BINDING_3D, &textures3D_[unit]);
+            glGetIntegerv(GL_TEXTURE_BINDING_2D_ARRAY, &texturesArray_[unit]);
+            glGetIntegerv(GL_TEXTURE_BINDING_1D, &textures1D_[unit]);
+        }
+    }
+    ~ScopedDrawState()
+    {
+        for (int unit = 0; unit < 3; ++unit) {
+            glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
+            glBindTexture(GL_TEXTURE_3D, static_cast<GLuint>(textures3D_[unit]));
+            glBindTexture(GL_TEXTURE_2D_ARRAY, static_cast<GLuint>(texturesArray_[unit]));
+            glBindTexture(GL_TEXTURE_1D, static_cast<GLuint>(textures1D_[unit]));
+        }
+        glActiveTexture(static_cast<GLenum>(activeTexture_));
+        glBindBuffer(GL_ARRAY_BUFFER, static_cast<GLuint>(arrayBuffer_));
+        glBindVertexArray(static_cast<GLuint>(vertexArray_));
+        glUseProgram(static_cast<GLuint>(program_));
+        glBlendEquationSeparate(static_cast<GLenum>(equationRgb_), static_cast<GLenum>(equationAlpha_));
+        glBlendFuncSeparate(static_cast<GLenum>(srcRgb_), static_cast<GLenum>(dstRgb_),
+                            static_cast<GLenum>(srcAlpha_), static_cast<GLenum>(dstAlpha_));
+        blend_ ? glEnable(GL_BLEND) : glDisable(GL_BLEND);
+        depth_ ? glEnable(GL_DEPTH_TEST) : glDisable(GL_DEPTH_TEST);
+        cull_ ? glEnable(GL_CULL_FACE) : glDisable(GL_CULL_FACE);
+    }
+    ScopedDrawState(const ScopedDrawState&) = delete;
+    ScopedDrawState& operator=(const ScopedDrawState&) = delete;
+
+private:
+    GLboolean blend_, depth_, cull_;
+    GLint srcRgb_ = 0, dstRgb_ = 0, srcAlpha_ = 0, dstAlpha_ = 0, equationRgb_ = 0, equationAlpha_ = 0;
+    GLint program_ = 0, vertexArray_ = 0, arrayBuffer_ = 0, activeTexture_ = 0;
+    GLint textures3D_[3] = {}, texturesArray_[3] = {}, textures1D_[3] = {};
+};
+
+}  // namespace
+
+SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& camera, const SlicingSettings& settings,
+                              const core::gl::Framebuffer& target)
+{
+    if (scene.compositing == core::Compositing::Iso)
+        throw core::InputError("--compositing iso: the slicers composite DVR and MIP; isosurfaces need --mode ray");
+    if (scene.needsGradients() && !scene.gradients)
+        throw core::InternalError("the scene needs gradients but has none");
+    const SlicePlan plan = planSlices(scene, camera, settings);
+    const bool stacks = settings.method == SlicingMethod::Axis2D;
+    const bool mip = scene.compositing == core::Compositing::Mip;
+    const bool gradients = !mip && scene.needsGradients();
+
+    core::ShaderFeatures features;
+    if (stacks) {
+        features.enable("SOURCE_STACKS").enable("STACK_AXIS", std::to_string(plan.stackAxis));
+        if (plan.intermediate)
+            features.enable("INTERMEDIATE");
+    } else {
+        features.enable("SOURCE_3D");
+    }
+    if (mip)
+        features.enable("COMPOSITE_MIP");
+    if (!mip && scene.classifier.opacityCorrection)
+        features.enable("OPACITY_CORRECTION");
+    if (!mip && scene.lighting.enabled)
+        features.enable("LIGHTING");
+    if (!mip && scene.showGradients)
+        features.enable("SHOW_GRADIENTS");
+    if (gradients)
+        features.enable(scene.gradientPacking == core::GradientPacking::Rgb8 ? "GRADIENT_RGB8" : "GRADIENT_RGB16F");
+    if (camera.projection == core::Projection::Ortho)
+        features.enable("ORTHO");
+    const core::gl::Program& program = programs_.get(
+        {.vertexStage = "slicer_slices.vert",
+         .fragmentStage = "slicer_slices.frag",
+         .chunks = {"common_window.glsl", "common_classify.glsl", "common_shade.glsl"},
+         .features = features});
+
+    const std::vector<glm::vec3> vertices = triangulate(plan.polygons);
+    ScopedDrawState restore;
+    core::gl::ScopedFramebufferBinding restoreFramebuffer;
+
+    // Textures: scalar on unit 0, transfer function on 1, gradients on 2. Only what the
+    // features use is bound (and so uploaded).
+    const core::Volume& volume = *scene.volume;
+    glActiveTexture(GL_TEXTURE0);
+    if (stacks)
+        glBindTexture(GL_TEXTURE_2D_ARRAY, textures_.scalarStack(plan.stackAxis));
+    else
+        glBindTexture(GL_TEXTURE_3D, textures_.scalar3D().name());
+    if (!mip) {
+        glActiveTexture(GL_TEXTURE1);
+        glBindTexture(GL_TEXTURE_1D, textures_.transferFunction(scene.classifier.transferFunction));
+    }
+    if (gradients) {
+        glActiveTexture(GL_TEXTURE2);
+        if (stacks)
+            glBindTexture(GL_TEXTURE_2D_ARRAY, textures_.gradientStack(*scene.gradients, scene.gradientPacking, plan.stackAxis));
+        else
+            glBindTexture(GL_TEXTURE_3D, textures_.gradients3D(*scene.gradients, scene.gradientPacking));
+    }
+
+    program.use();
+    program.set("uScalar", 0);
+    program.set("uTransferFunction", 1);
+    program.set("uGradient", 2);
+    const core::Box box = scene.worldBox();
+    program.set("uViewProjection", glm::mat4(camera.viewProjection()));
+    program.set("uBoxMin", glm::vec3(box.min));
+    program.set("uBoxSize", glm::vec3(box.size()));
+    program.set("uEye", glm::vec3(camera.eye));
+    program.set("uForward", glm::vec3(camera.forward));
+    program.set("uPlaneNormal", glm::vec3(plan.normal));
+    program.set("uPlaneSpacing", static_cast<float>(plan.spacing / scene.classifier.referenceDistance));
+    program.set("uTransferSize", 1024.0f);
+    if (stacks)
+        program.set("uLayers", static_cast<float>(volume.dims()[plan.stackAxis]));
+    // The window in texture units.
+    const double scale = textures_.dataAtOne() - textures_.dataAtZero();
+    const auto& window = scene.classifier.window;
+    program.set("uWindow", glm::vec2(static_cast<float>((window.centre - textures_.dataAtZero()) / scale),
+                                     static_cast<float>(window.width / scale)));
+    if (gradients) {
+        const float gradientScale = textures_.gradientScale(*scene.gradients, scene.gradientPacking);
+        program.set("uGradientScale", gradientScale);
+        program.set("uGradientThreshold", static_cast<float>(scene.lighting.gradientThreshold * scene.gradients->maxMagnitude));
+        program.set("uLightTerms", glm::vec4(scene.lighting.ambient, scene.lighting.diffuse, scene.lighting.specular,
+                                             scene.lighting.shininess));
+    }
+
+    target.bind();
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glEnable(GL_BLEND);
+    if (mip) {
+        glBlendEquation(GL_MAX);
+        glBlendFunc(GL_ONE, GL_ONE);
+    } else {
+        // Front to back, premultiplied: dst += (1 - dst.a) * src.
+        glBlendEquation(GL_FUNC_ADD);
+        glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);
+    }
+    glBindVertexArray(vertexArray_.name());
+    glBindBuffer(GL_ARRAY_BUFFER, vertices_.name());
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(glm::vec3)), vertices.data(),
+                 GL_STREAM_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size()));
+    return plan;
+}
+
+}  // namespace cornrow::slicer

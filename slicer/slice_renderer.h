@@ -1,0 +1,40 @@
+#pragma once
+// SliceRenderer: object-order texture slicing. Axis-aligned planes through three stacks of 2D
+// textures (axis2d, the classic method, with optional blended intermediate slices), axis-aligned
+// planes through the 3D texture (axis3d), or view-aligned planes through it (view), all drawn in
+// one call, front to back, into the caller's float framebuffer.
+// Supports: DVR (the under operator: dst += (1 - dst.a) src, premultiplied) with per-fragment
+// opacity correction for the real distance between planes along each ray, MIP (max blending of
+// the windowed value), Blinn-Phong lighting and gradient display from precomputed gradient
+// textures (RGB8 or RGB16F), any clip box. Leaves out: isosurfaces (the ray caster's), on-the-fly
+// gradients, pre-integration.
+
+#include "core/camera.h"
+#include "core/gl/framebuffer.h"
+#include "core/gl/program_cache.h"
+#include "core/gl/scene_textures.h"
+#include "core/scene.h"
+#include "slicer/slice_plan.h"
+
+namespace cornrow::slicer {
+
+class SliceRenderer {
+public:
+    SliceRenderer(core::gl::ProgramCache& programs, core::gl::SceneTextures& textures)
+        : programs_(programs), textures_(textures)
+    {
+    }
+
+    // Clears `target` and composites the slices into it. Throws InputError for settings the
+    // slicer cannot render (isosurfaces, too many planes).
+    SlicePlan draw(const core::Scene& scene, const core::Camera& camera, const SlicingSettings& settings,
+                   const core::gl::Framebuffer& target);
+
+private:
+    core::gl::ProgramCache& programs_;
+    core::gl::SceneTextures& textures_;
+    core::gl::VertexArrayName vertexArray_ = core::gl::makeVertexArray();
+    core::gl::BufferName vertices_ = core::gl::makeBuffer();
+};
+
+}  // namespace cornrow::slicer
