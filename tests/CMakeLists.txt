@@ -34,10 +34,15 @@ cornrow_add_test(datasets/tiff_loader_test.cpp LABELS unit LIBS cornrow_datasets
 cornrow_add_test(datasets/nifti_loader_test.cpp LABELS unit LIBS cornrow_datasets)
 cornrow_add_test(datasets/generators_test.cpp LABELS unit LIBS cornrow_datasets)
 cornrow_add_test(datasets/volume_spec_test.cpp LABELS unit LIBS cornrow_datasets)
+cornrow_add_test(core/camera_test.cpp LABELS unit)
+cornrow_add_test(gradients/gradient_filter_test.cpp LABELS unit LIBS cornrow_gradients cornrow_datasets)
+cornrow_add_test(slicer/slice_geometry_test.cpp LABELS unit LIBS cornrow_slicer)
+cornrow_add_test(slicer/slice_plan_test.cpp LABELS unit LIBS cornrow_slicer cornrow_datasets)
 cornrow_add_test(app/render_options_test.cpp LABELS unit LIBS cornrow_app)
 
 # The OSMesa context back end: what `cornrow` uses.
 cornrow_add_test(core/gl/headless_context_test.cpp LABELS gl LIBS cornrow_context_osmesa)
+cornrow_add_test(slicer/slice_renderer_test.cpp LABELS gl LIBS cornrow_context_osmesa cornrow_slicer cornrow_datasets cornrow_gradients)
 cornrow_add_test(slicer/slice_view_test.cpp LABELS gl LIBS cornrow_context_osmesa cornrow_slicer cornrow_datasets)
 if(CORNROW_BUILD_EGL)
   # The same checks through EGL, linked on their own as `cornrow-egl` is.

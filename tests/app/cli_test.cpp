@@ -107,7 +107,7 @@ TEST_CASE("info on the Colin27 MRI from mricron-data", "[app][data]")
     // It renders: the mid-axial slice has brain in the middle and air in the corner.
     test::TempDir dir;
     const auto png = (dir / "ch2.png").string();
-    REQUIRE(runCornrow(std::string("render --volume ") + path + " --size 128x128 --out-float " + png + ".tif").exitCode == 0);
+    REQUIRE(runCornrow(std::string("render --mode slice --volume ") + path + " --size 128x128 --out-float " + png + ".tif").exitCode == 0);
     const auto image = cornrow::core::readImage(png + ".tif");
     CHECK(image.at(64, 64).r > 0.1f);
     CHECK(image.at(2, 2).r < 0.05f);
@@ -117,7 +117,7 @@ TEST_CASE("render writes PNG, float TIFF and stats JSON", "[app]")
 {
     test::TempDir dir;
     const auto png = (dir / "a.png").string(), tif = (dir / "a.tif").string(), stats = (dir / "a.json").string();
-    const Result r = runCornrow("render --volume synthetic:sphere:n=32 --size 64x48 --frames 3 --out " + png +
+    const Result r = runCornrow("render --mode slice --volume synthetic:sphere:n=32 --size 64x48 --frames 3 --out " + png +
                              " --out-float " + tif + " --stats " + stats);
     INFO(r.err);
     REQUIRE(r.exitCode == 0);
@@ -136,6 +136,32 @@ TEST_CASE("render writes PNG, float TIFF and stats JSON", "[app]")
     CHECK(json["volume"]["dims"] == nlohmann::json({32, 32, 32}));
     if (json["gl_renderer"].get<std::string>().find("llvmpipe") != std::string::npos)
         CHECK(json["gpu_ms"]["median"].is_null());
+}
+
+TEST_CASE("the slicer modes render the MRI lit and unlit and report their planes", "[app][data]")
+{
+    const char* path = "/usr/share/mricron/templates/ch2.nii.gz";
+    if (!std::filesystem::exists(path)) {
+        WARN("mricron-data is not installed: skipped");
+        return;
+    }
+    test::TempDir dir;
+    for (const std::string mode : {"axis2d", "axis3d", "view"})
+        for (const std::string extra : {" --azimuth 0", " --azimuth 45 --elevation 15 --lighting"}) {
+            INFO(mode << extra);
+            const auto tif = (dir / "a.tif").string(), stats = (dir / "a.json").string();
+            const Result r = runCornrow("render --volume " + std::string(path) + " --mode " + mode + extra +
+                                        " --tf mri-brain --size 96x96 --out-float " + tif + " --stats " + stats);
+            INFO(r.err);
+            REQUIRE(r.exitCode == 0);
+            const auto image = cornrow::core::readImage(tif);
+            CHECK(image.at(48, 48).a > 0.3f);  // the head
+            CHECK(image.at(1, 1).a < 0.01f);   // air around it
+            const auto json = nlohmann::json::parse(slurp(stats));
+            CHECK(json["mode"] == mode);
+            CHECK(json["slices"].get<int>() > 100);
+            CHECK(json["sample_distance"].get<double>() >= 1.0);
+        }
 }
 
 TEST_CASE("cornrow-egl renders the same picture through EGL", "[app][gl]")

@@ -1,0 +1,304 @@
+#include "slicer/slice_renderer.h"
+
+#include "core/gl/headless_context.h"
+#include "datasets/volume_spec.h"
+#include "gradients/gradient_filter.h"
+#include "support/image_stats.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace cornrow;
+using slicer::SlicingMethod;
+
+namespace {
+
+struct Setup {
+    core::Projection projection = core::Projection::Ortho;
+    double azimuth = 0.0, elevation = 0.0;
+    SlicingMethod method = SlicingMethod::ViewAligned;
+    std::optional<int> slices;
+    std::optional<double> step;
+    glm::ivec2 size{48, 48};
+    core::gl::ColorFormat format = core::gl::ColorFormat::RGBA32F;
+};
+
+core::Scene sceneOf(const core::Volume& volume, const std::string& tf, core::IntensityWindow window = {0.5, 1.0})
+{
+    core::Scene scene;
+    scene.volume = &volume;
+    scene.classifier.window = window;
+    scene.classifier.transferFunction =
+        tf.empty() ? core::TransferFunction::preset("ramp") : core::TransferFunction::fromSpec(tf);
+    return scene;
+}
+
+core::TransferFunction constantTf(double opacity)
+{
+    return core::TransferFunction({{0.0, {1, 1, 1, opacity}}}, "constant");
+}
+
+core::Image render(const core::Scene& scene, const Setup& s, slicer::SlicePlan* planOut = nullptr,
+                   std::size_t* uploaded = nullptr)
+{
+    core::gl::ProgramCache programs;
+    core::gl::SceneTextures textures(*scene.volume);
+    slicer::SliceRenderer renderer(programs, textures);
+    const core::gl::Framebuffer target(s.size, s.format);
+    const auto camera = core::makeCamera({s.projection, s.azimuth, s.elevation, 1.0}, scene.volume->extent(), s.size);
+    const auto plan = renderer.draw(scene, camera, {s.method, s.slices, s.step}, target);
+    if (planOut)
+        *planOut = plan;
+    if (uploaded)
+        *uploaded = textures.bytesUploaded();
+    return target.read();
+}
+
+}  // namespace
+
+TEST_CASE("axis3d and view agree at azimuth 0, where they cut the same planes", "[gl][slicer]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=32");
+    auto scene = sceneOf(ml, "");
+    scene.classifier.transferFunction = core::TransferFunction({{0, {0, 0, 0, 0}}, {1, {1, 1, 1, 0.1}}}, "faint");
+    for (auto projection : {core::Projection::Ortho, core::Projection::Perspective}) {
+        Setup s;
+        s.projection = projection;
+        s.method = SlicingMethod::Axis3D;
+        const auto axis = render(scene, s);
+        s.method = SlicingMethod::ViewAligned;
+        const auto view = render(scene, s);
+        s.method = SlicingMethod::Axis2D;
+        const auto stacks = render(scene, s);
+        // Same planes, same samples: only rasterisation order may differ (llvmpipe 22.3: exact).
+        CHECK(test::rmse(axis, view) < 1e-5);
+        // 2D stacks sample voxel layers bilinearly where the 3D texture is trilinear on the same
+        // planes: the same values at the layer centres.
+        CHECK(test::rmse(axis, stacks) < 1e-4);
+        CHECK(test::mean(view, 3) > 0.1);  // not empty
+    }
+}
+
+TEST_CASE("at azimuth 45 the axis-aligned modes differ from view-aligned slicing", "[gl][slicer]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=32");
+    auto scene = sceneOf(ml, "");
+    scene.classifier.transferFunction = core::TransferFunction({{0, {0, 0, 0, 0}}, {1, {1, 1, 1, 0.1}}}, "faint");
+    Setup s;
+    s.azimuth = 45;
+    s.elevation = 10;
+    s.method = SlicingMethod::ViewAligned;
+    const auto view = render(scene, s);
+    s.method = SlicingMethod::Axis3D;
+    const auto axis3d = render(scene, s);
+    s.method = SlicingMethod::Axis2D;
+    const auto axis2d = render(scene, s);
+    const double e3 = test::rmse(axis3d, view), e2 = test::rmse(axis2d, view);
+    INFO("rmse against view at azimuth 45: axis3d " << e3 << ", axis2d " << e2);
+    CHECK(e3 > 1e-3);
+    CHECK(e2 > 1e-3);
+    // On voxel layers, bilinear within a 2D slice is trilinear in 3D: the two axis modes agree.
+    CHECK(test::rmse(axis2d, axis3d) < 1e-4);
+    // So do blended intermediate slices (linear between two bilinear layers, Rezk-Salama et al.).
+    s.slices = 45;
+    const auto blended = render(scene, s);
+    s.method = SlicingMethod::Axis3D;
+    CHECK(test::rmse(blended, render(scene, s)) < 1e-4);
+}
+
+TEST_CASE("opacity correction keeps the image when the slice count doubles", "[gl][slicer]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=32");
+    auto scene = sceneOf(ml, "");
+    // Faint enough that doubling the samples without correction nearly doubles the brightness.
+    scene.classifier.transferFunction = core::TransferFunction({{0, {0, 0, 0, 0}}, {1, {1, 1, 1, 0.02}}}, "faint");
+    for (auto method : {SlicingMethod::Axis2D, SlicingMethod::Axis3D, SlicingMethod::ViewAligned}) {
+        CAPTURE(static_cast<int>(method));
+        Setup s;
+        s.method = method;
+        s.azimuth = 30;
+        s.slices = 32;
+        const auto coarse = render(scene, s);
+        s.slices = 64;
+        const auto fine = render(scene, s);
+        const double change = std::abs(test::mean(fine, 0) / test::mean(coarse, 0) - 1.0);
+        CHECK(change < 0.03);
+        scene.classifier.opacityCorrection = false;
+        const auto fineOff = render(scene, s);
+        s.slices = 32;
+        const auto coarseOff = render(scene, s);
+        scene.classifier.opacityCorrection = true;
+        const double changeOff = std::abs(test::mean(fineOff, 0) / test::mean(coarseOff, 0) - 1.0);
+        INFO("mean brightness change, 32 -> 64 slices: with correction " << change << ", without " << changeOff);
+        CHECK(changeOff > 0.3);
+    }
+}
+
+TEST_CASE("opacity correction is exact on a constant volume, and grows with the view angle", "[gl][slicer]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto constant = datasets::loadVolume("synthetic:constant:n=32");
+    auto scene = sceneOf(constant, "");
+    scene.classifier.transferFunction = constantTf(0.05);
+    for (int slices : {8, 32, 100}) {
+        Setup s;
+        s.method = SlicingMethod::Axis3D;
+        s.slices = slices;
+        const auto image = render(scene, s);
+        // 32 voxels of opacity 0.05 each, however many slices carry them.
+        CHECK(image.at(24, 24).a == Approx(1.0 - std::pow(0.95, 32.0)).epsilon(1e-4));
+        s.azimuth = 30;
+        const auto oblique = render(scene, s);
+        // The central ray crosses the z faces: 32 / cos(30 deg) voxels of path.
+        CHECK(oblique.at(24, 24).a == Approx(1.0 - std::pow(0.95, 32.0 / std::cos(M_PI / 6))).epsilon(1e-4));
+    }
+}
+
+TEST_CASE("a thousand faint slices: an 8-bit target loses the image, a float target keeps it", "[gl][slicer][stability]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto constant = datasets::loadVolume("synthetic:constant:n=16");
+    auto scene = sceneOf(constant, "");
+    scene.classifier.transferFunction = constantTf(0.001);
+    scene.classifier.opacityCorrection = false;  // each slice adds exactly 0.001 of what is left
+    Setup s;
+    s.method = SlicingMethod::Axis3D;
+    s.slices = 1000;
+    s.size = {16, 16};
+    const double expected = 1.0 - std::pow(0.999, 1000.0);  // 0.632
+    s.format = core::gl::ColorFormat::RGBA32F;
+    const auto f32 = render(scene, s);
+    CHECK(f32.at(8, 8).a == Approx(expected).epsilon(1e-3));
+    CHECK(f32.at(8, 8).r == Approx(expected).epsilon(1e-3));
+    s.format = core::gl::ColorFormat::RGBA8;
+    const auto u8 = render(scene, s);
+    INFO("alpha after 1000 slices of 0.001: float " << f32.at(8, 8).a << ", 8-bit " << u8.at(8, 8).a);
+    CHECK(u8.at(8, 8).a < 0.05);  // every 0.001 rounds away below half an 8-bit step
+}
+
+TEST_CASE("MIP of a sphere of value v is v inside its silhouette and 0 outside", "[gl][slicer]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto sphere = datasets::loadVolume("synthetic:sphere:n=32,value=0.7,radius=0.3");
+    auto scene = sceneOf(sphere, "", {0.5, 1.0});  // t = value on [0, 1]
+    scene.compositing = core::Compositing::Mip;
+    for (auto method : {SlicingMethod::Axis2D, SlicingMethod::Axis3D, SlicingMethod::ViewAligned})
+        for (double azimuth : {0.0, 45.0}) {
+            Setup s;
+            s.method = method;
+            s.azimuth = azimuth;
+            s.size = {64, 64};
+            const auto image = render(scene, s);
+            // Ortho spans the box: the silhouette's radius is 0.3 of the image width.
+            for (int y = 0; y < 64; ++y)
+                for (int x = 0; x < 64; ++x) {
+                    const double r = std::hypot(x + 0.5 - 32, y + 0.5 - 32) / 64;
+                    if (r < 0.2)
+                        CHECK(image.at(x, y).r == Approx(0.7).margin(1e-4));
+                    else if (r > 0.36)
+                        CHECK(image.at(x, y).r == 0.0f);
+                }
+        }
+}
+
+TEST_CASE("the lit sphere's highlight lies where the headlight puts it", "[gl][slicer]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto sphere = datasets::loadVolume("synthetic:sphere:n=48,radius=0.35");
+    auto scene = sceneOf(sphere, "");
+    // An opaque shell at the half-value surface.
+    scene.classifier.transferFunction = core::TransferFunction({{0.4, {0.8, 0.8, 0.8, 0}}, {0.6, {0.8, 0.8, 0.8, 1}}}, "shell");
+    scene.lighting.enabled = true;
+    const auto gradients = gradients::computeGradients(sphere);
+    scene.gradients = &gradients;
+    for (auto projection : {core::Projection::Ortho, core::Projection::Perspective})
+        for (double azimuth : {0.0, 30.0}) {
+            Setup s;
+            s.projection = projection;
+            s.azimuth = azimuth;
+            s.elevation = 20;
+            s.size = {64, 64};
+            const auto image = render(scene, s);
+            glm::ivec2 brightest(0);
+            for (int y = 0; y < 64; ++y)
+                for (int x = 0; x < 64; ++x)
+                    if (image.at(x, y).r > image.at(brightest.x, brightest.y).r)
+                        brightest = {x, y};
+            // With the light at the eye, the highlight is where the normal faces the eye: the
+            // middle of the disc for a sphere at the centre.
+            INFO("brightest pixel " << brightest.x << "," << brightest.y);
+            CHECK(std::hypot(brightest.x + 0.5 - 32, brightest.y + 0.5 - 32) < 3.0);
+            CHECK(image.at(brightest.x, brightest.y).r > image.at(32, 12).r + 0.2f);  // dimmer towards the rim
+        }
+}
+
+TEST_CASE("window width 0 and NaN voxels give no NaN", "[gl][slicer][stability]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=16");
+    ml.setValue(ml.index(8, 8, 8), std::nan(""));
+    auto scene = sceneOf(ml, "", {0.5, 0.0});
+    const auto gradients = gradients::computeGradients(ml);
+    scene.gradients = &gradients;
+    scene.lighting.enabled = true;
+    for (auto method : {SlicingMethod::Axis2D, SlicingMethod::Axis3D, SlicingMethod::ViewAligned}) {
+        Setup s;
+        s.method = method;
+        s.azimuth = 45;
+        const auto image = render(scene, s);
+        CHECK(test::allFinite(image));
+        for (const auto& p : image.pixels()) {
+            CHECK(p.a >= 0.0f);
+            CHECK(p.a <= 1.0f + 1e-6f);
+        }
+    }
+}
+
+TEST_CASE("clip box, lazy uploads and no leaked GL state", "[gl][slicer]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto constant = datasets::loadVolume("synthetic:constant:dims=16x16x8");
+    auto scene = sceneOf(constant, "");
+    scene.classifier.transferFunction = constantTf(0.2);
+    std::size_t uploaded = 0;
+    Setup s;
+    s.method = SlicingMethod::Axis2D;
+    s.size = {32, 32};
+    render(scene, s, nullptr, &uploaded);
+    CHECK(uploaded == 16 * 16 * 8 * 4);  // float32: one stack (z) of R32F, nothing else
+    s.method = SlicingMethod::ViewAligned;
+    render(scene, s, nullptr, &uploaded);
+    CHECK(uploaded == 16 * 16 * 8 * 4);  // the 3D texture alone
+    GLint program = -1;
+    glGetIntegerv(GL_CURRENT_PROGRAM, &program);
+    CHECK(program == 0);
+    CHECK_FALSE(glIsEnabled(GL_BLEND));
+
+    scene.clip = {{0.0, 0.0, 0.0}, {0.5, 1.0, 1.0}};
+    const auto clipped = render(scene, s);
+    CHECK(clipped.at(8, 16).a > 0.5f);
+    CHECK(clipped.at(24, 16).a == 0.0f);  // x > 0.5 is clipped away
+}
+
+TEST_CASE("gradients shown as colour", "[gl][slicer]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto ramp = datasets::loadVolume("synthetic:ramp:n=16");
+    auto scene = sceneOf(ramp, "");
+    scene.classifier.transferFunction = constantTf(1.0);
+    scene.showGradients = true;
+    const auto gradients = gradients::computeGradients(ramp);
+    scene.gradients = &gradients;
+    for (auto packing : {core::GradientPacking::Rgb8, core::GradientPacking::Rgb16F}) {
+        scene.gradientPacking = packing;
+        const auto image = render(scene, Setup{});
+        // The gradient is +x everywhere: colour (1, 0.5, 0.5).
+        CHECK(image.at(24, 24).r == Approx(1.0).margin(0.01));
+        CHECK(image.at(24, 24).g == Approx(0.5).margin(0.01));
+        CHECK(image.at(24, 24).b == Approx(0.5).margin(0.01));
+    }
+}
