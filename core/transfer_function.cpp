@@ -19,6 +19,12 @@ std::vector<TransferPoint> presetPoints(std::string_view name)
 {
     if (name == "ramp")
         return {{0.0, {0, 0, 0, 0}}, {1.0, {1, 1, 1, 1}}};
+    if (name == "mid-band")  // a soft band at the middle of the window: the half-value surface
+        return {{0.0, {0, 0, 0, 0}},
+                {0.42, {0.9, 0.7, 0.4, 0.0}},
+                {0.5, {0.9, 0.7, 0.4, 0.5}},
+                {0.58, {0.9, 0.7, 0.4, 0.0}},
+                {1.0, {0, 0, 0, 0}}};
     if (name == "ct-bone")  // soft tissue invisible, bone ivory and nearly opaque
         return {{0.0, {0, 0, 0, 0}},
                 {0.45, {0.55, 0.25, 0.15, 0.0}},
@@ -80,7 +86,7 @@ TransferFunction TransferFunction::preset(std::string_view name)
 
 std::vector<std::string> TransferFunction::presetNames()
 {
-    return {"ramp", "ct-bone", "ct-skin", "mri-brain"};
+    return {"ramp", "mid-band", "ct-bone", "ct-skin", "mri-brain"};
 }
 
 TransferFunction TransferFunction::fromJsonFile(const std::filesystem::path& path)

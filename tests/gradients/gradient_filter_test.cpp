@@ -71,5 +71,5 @@ TEST_CASE("packing error: RGB8 within half a step of 255, RGB16F within half pre
     CHECK(worst8 <= std::sqrt(3.0) * scale / 255.0 + 1e-7);
     CHECK(worst16 <= std::sqrt(3.0) * scale / 2048.0);
     CHECK(worst16 < worst8 / 4);
-    INFO("worst packing error, fraction of the largest magnitude: rgb8 " << worst8 / scale << ", rgb16f " << worst16 / scale);
+    WARN("worst packing error, fraction of the largest magnitude: rgb8 " << worst8 / scale << ", rgb16f " << worst16 / scale);
 }

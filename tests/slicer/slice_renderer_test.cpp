@@ -97,7 +97,7 @@ TEST_CASE("at azimuth 45 the axis-aligned modes differ from view-aligned slicing
     s.method = SlicingMethod::Axis2D;
     const auto axis2d = render(scene, s);
     const double e3 = test::rmse(axis3d, view), e2 = test::rmse(axis2d, view);
-    INFO("rmse against view at azimuth 45: axis3d " << e3 << ", axis2d " << e2);
+    WARN("rmse against view at azimuth 45: axis3d " << e3 << ", axis2d " << e2);
     CHECK(e3 > 1e-3);
     CHECK(e2 > 1e-3);
     // On voxel layers, bilinear within a 2D slice is trilinear in 3D: the two axis modes agree.
@@ -133,7 +133,7 @@ TEST_CASE("opacity correction keeps the image when the slice count doubles", "[g
         const auto coarseOff = render(scene, s);
         scene.classifier.opacityCorrection = true;
         const double changeOff = std::abs(test::mean(fineOff, 0) / test::mean(coarseOff, 0) - 1.0);
-        INFO("mean brightness change, 32 -> 64 slices: with correction " << change << ", without " << changeOff);
+        WARN("mean brightness change, 32 -> 64 slices: with correction " << change << ", without " << changeOff);
         CHECK(changeOff > 0.3);
     }
 }
@@ -176,7 +176,7 @@ TEST_CASE("a thousand faint slices: an 8-bit target loses the image, a float tar
     CHECK(f32.at(8, 8).r == Approx(expected).epsilon(1e-3));
     s.format = core::gl::ColorFormat::RGBA8;
     const auto u8 = render(scene, s);
-    INFO("alpha after 1000 slices of 0.001: float " << f32.at(8, 8).a << ", 8-bit " << u8.at(8, 8).a);
+    WARN("alpha after 1000 slices of 0.001: float " << f32.at(8, 8).a << ", 8-bit " << u8.at(8, 8).a);
     CHECK(u8.at(8, 8).a < 0.05);  // every 0.001 rounds away below half an 8-bit step
 }
 
