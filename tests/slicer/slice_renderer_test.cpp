@@ -302,3 +302,30 @@ TEST_CASE("gradients shown as colour", "[gl][slicer]")
         CHECK(image.at(24, 24).b == Approx(0.5).margin(0.01));
     }
 }
+
+TEST_CASE("8-bit against 16-bit-float gradient textures: the lighting error of each", "[gl][slicer]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=48");
+    auto scene = sceneOf(ml, "mid-band");
+    scene.lighting.enabled = true;
+    const auto central = gradients::computeGradients(ml);
+    const auto sobel = gradients::computeGradients(ml, gradients::GradientMethod::Sobel);
+    Setup s;
+    s.azimuth = 30;
+    s.elevation = 20;
+    s.size = {96, 96};
+    scene.gradients = &central;
+    scene.gradientPacking = core::GradientPacking::Rgb16F;
+    const auto rgb16f = render(scene, s);
+    scene.gradientPacking = core::GradientPacking::Rgb8;
+    const auto rgb8 = render(scene, s);
+    scene.gradients = &sobel;
+    const auto sobel8 = render(scene, s);
+    const double packingError = test::rmse(rgb8, rgb16f, 0), filterError = test::rmse(sobel8, rgb8, 0);
+    WARN("lit Marschner-Lobb, red channel RMSE: rgb8 against rgb16f " << packingError
+         << "; Sobel against central differences (both rgb8) " << filterError);
+    CHECK(packingError > 0.0);      // 8 bits do change the shading...
+    CHECK(packingError < 0.02);     // ...by little next to the image's range
+    CHECK(filterError > packingError);  // the filter matters more than the packing
+}
