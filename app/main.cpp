@@ -24,9 +24,11 @@ volume SPEC: a .raw (with NAME.raw.json sidecar, or named name_WxHxD_TYPE.raw), 
   Without SPEC: the built-in default scene, synthetic:marschner-lobb:n=64.
 
 render flags:
-  --volume SPEC --mode slice|axis2d|axis3d|view|ray|reference
+  --volume SPEC --mode axis2d|axis3d|view|slice (default view; ray, reference: coming)
   --compositing dvr|mip|iso --iso VALUE --slices N --step S --window C,W
-  --tf PRESET|FILE.json --lighting --gradients rgb8|rgb16f|onthefly
+  --tf PRESET|FILE.json (ramp mid-band ct-bone ct-skin mri-brain) --lighting
+  --gradients rgb8|rgb16f|onthefly --gradient-filter central|sobel --show-gradients
+  --target rgba32f|rgba16f|rgba8 --clip x0,y0,z0,x1,y1,z1 (normalised box)
   --opacity-correction on|off --jitter --early-exit A
   --projection perspective|ortho --azimuth DEG --elevation DEG --zoom Z
   --size WxH --frames N --out FILE.png --out-float FILE.tif --stats FILE.json

@@ -39,6 +39,12 @@ core::TransferFunction constantTf(double opacity)
     return core::TransferFunction({{0.0, {1, 1, 1, opacity}}}, "constant");
 }
 
+// Grey t with opacity rising to `maxOpacity`: faint enough to see through the whole volume.
+core::TransferFunction faintRamp(double maxOpacity)
+{
+    return core::TransferFunction({{0, {0, 0, 0, 0}}, {1, {1, 1, 1, maxOpacity}}}, "faint");
+}
+
 core::Image render(const core::Scene& scene, const Setup& s, slicer::SlicePlan* planOut = nullptr,
                    std::size_t* uploaded = nullptr)
 {
@@ -62,7 +68,7 @@ TEST_CASE("axis3d and view agree at azimuth 0, where they cut the same planes", 
     const auto context = core::gl::HeadlessContext::create();
     const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=32");
     auto scene = sceneOf(ml, "");
-    scene.classifier.transferFunction = core::TransferFunction({{0, {0, 0, 0, 0}}, {1, {1, 1, 1, 0.1}}}, "faint");
+    scene.classifier.transferFunction = faintRamp(0.1);
     for (auto projection : {core::Projection::Ortho, core::Projection::Perspective}) {
         Setup s;
         s.projection = projection;
@@ -86,7 +92,7 @@ TEST_CASE("at azimuth 45 the axis-aligned modes differ from view-aligned slicing
     const auto context = core::gl::HeadlessContext::create();
     const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=32");
     auto scene = sceneOf(ml, "");
-    scene.classifier.transferFunction = core::TransferFunction({{0, {0, 0, 0, 0}}, {1, {1, 1, 1, 0.1}}}, "faint");
+    scene.classifier.transferFunction = faintRamp(0.1);
     Setup s;
     s.azimuth = 45;
     s.elevation = 10;
@@ -115,7 +121,7 @@ TEST_CASE("opacity correction keeps the image when the slice count doubles", "[g
     const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=32");
     auto scene = sceneOf(ml, "");
     // Faint enough that doubling the samples without correction nearly doubles the brightness.
-    scene.classifier.transferFunction = core::TransferFunction({{0, {0, 0, 0, 0}}, {1, {1, 1, 1, 0.02}}}, "faint");
+    scene.classifier.transferFunction = faintRamp(0.02);
     for (auto method : {SlicingMethod::Axis2D, SlicingMethod::Axis3D, SlicingMethod::ViewAligned}) {
         CAPTURE(static_cast<int>(method));
         Setup s;
