@@ -15,6 +15,7 @@
 #include "core/volume_statistics.h"
 #include "datasets/volume_spec.h"
 #include "gradients/gradient_filter.h"
+#include "raycaster/ray_caster.h"
 #include "slicer/slice_renderer.h"
 #include "slicer/slice_view.h"
 
@@ -34,6 +35,7 @@ struct RenderSummary {
     core::gl::FrameTimes times;
     std::optional<int> slices;
     std::optional<double> step, sampleDistance;
+    std::optional<double> samplesPerRay;
     std::size_t textureBytes = 0;
 };
 
@@ -59,6 +61,7 @@ nlohmann::json statsJson(const RenderOptions& o, const core::Volume& volume, con
     j["gl_renderer"] = gl.renderer;
     j["gl_version"] = gl.version;
     j["gl_backend"] = backend;
+    j["samples_per_ray"] = optional(r.samplesPerRay);
     j["texture_bytes"] = r.textureBytes;
     j["window"] = {{"centre", window.centre}, {"width", window.width}};
     j["volume"] = {{"name", volume.name()},
@@ -90,10 +93,9 @@ void writeJson(const std::string& path, const nlohmann::json& json)
 int runRender(const std::vector<std::string>& args)
 {
     const RenderOptions o = parseRenderOptions(args);
-    if (o.mode == Mode::Ray || o.mode == Mode::Reference)
-        throw core::InputError("--mode " + toString(o.mode) +
-                               ": not in this build yet (available: axis2d, axis3d, view, slice; the ray "
-                               "caster and the reference are being built)");
+    if (o.mode == Mode::Reference)
+        throw core::InputError("--mode reference: not in this build yet (available: axis2d, axis3d, view, ray, "
+                               "slice; the reference renderer is being built)");
     // Check the output folders before the work, not after it.
     for (const auto& path : {o.out, o.outFloat, o.stats})
         if (path) {
@@ -143,14 +145,16 @@ int runRender(const std::vector<std::string>& args)
         scene.compositing = o.compositing;
         scene.iso = o.iso.value_or(window.centre);
         scene.clip = o.clip;
-        if (o.gradients == GradientSource::OnTheFly && scene.needsGradients())
+        const bool ray = o.mode == Mode::Ray;
+        const bool onTheFly = o.gradients == GradientSource::OnTheFly;
+        if (onTheFly && !ray && scene.needsGradients())
             throw core::InputError("--gradients onthefly: the slicers use precomputed gradient textures "
                                    "(rgb8 or rgb16f); on-the-fly gradients are the ray caster's");
         scene.gradientPacking = o.gradients == GradientSource::Rgb8 ? core::GradientPacking::Rgb8
                                                                     : core::GradientPacking::Rgb16F;
         // Gradients only when the scene uses them: computed once, before the timed frames.
         core::GradientVolume gradientVolume;
-        if (scene.needsGradients() && scene.compositing != core::Compositing::Mip) {
+        if (scene.needsGradients() && scene.compositing != core::Compositing::Mip && !onTheFly) {
             gradientVolume = gradients::computeGradients(volume, o.gradientFilter == GradientFilter::Sobel
                                                                      ? gradients::GradientMethod::Sobel
                                                                      : gradients::GradientMethod::CentralDifference);
@@ -158,6 +162,18 @@ int runRender(const std::vector<std::string>& args)
         }
         const core::Camera camera = core::makeCamera({o.projection, o.azimuth, o.elevation, o.zoom},
                                                      volume.extent(), o.size);
+        if (ray) {
+            raycaster::RayCaster caster(programs, textures);
+            const raycaster::RayCastSettings settings{o.step.value_or(1.0), o.jitter, o.earlyExit, onTheFly};
+            if (o.slices)
+                throw core::InputError("--slices: the ray caster takes --step S (in voxels)");
+            summary.times = core::gl::timeFrames(o.frames, context->info().timerQueriesTrusted, [&] {
+                caster.draw(scene, camera, settings, target);
+            });
+            summary.step = settings.step;
+            summary.sampleDistance = settings.step;
+            summary.samplesPerRay = caster.meanSamplesPerRay();
+        } else {
         slicer::SlicingSettings settings;
         settings.method = o.mode == Mode::Axis2D ? slicer::SlicingMethod::Axis2D
                           : o.mode == Mode::Axis3D ? slicer::SlicingMethod::Axis3D
@@ -172,6 +188,7 @@ int runRender(const std::vector<std::string>& args)
         summary.slices = plan.count();
         summary.step = plan.step();
         summary.sampleDistance = plan.sampleDistance(camera.forward);
+        }
     }
     summary.textureBytes = textures.bytesUploaded();
     const core::Image image = target.read();

@@ -1,1 +1,2 @@
-# raycaster: nothing to build yet (see README.md)
+add_library(cornrow_raycaster STATIC ray_caster.cpp)
+target_link_libraries(cornrow_raycaster PUBLIC cornrow_gl)

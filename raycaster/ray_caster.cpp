@@ -1,0 +1,214 @@
+#include "raycaster/ray_caster.h"
+
+#include "core/error.h"
+
+#include <algorithm>
+#include <array>
+#include <vector>
+
+namespace cornrow::raycaster {
+
+namespace {
+
+// The 12 triangles of a box, counter-clockwise seen from outside.
+std::vector<glm::vec3> boxTriangles(const core::Box& b)
+{
+    const auto corner = [&](int i) {
+        return glm::vec3(i & 1 ? b.max.x : b.min.x, i & 2 ? b.max.y : b.min.y, i & 4 ? b.max.z : b.min.z);
+    };
+    // Faces as corner indices, counter-clockwise from outside.
+    const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    std::vector<glm::vec3> v;
+    for (const auto& f : faces)
+        for (int i : {0, 1, 2, 0, 2, 3})
+            v.push_back(corner(f[i]));
+    return v;
+}
+
+struct SavedState {
+    SavedState()
+    {
+        glGetIntegerv(GL_CURRENT_PROGRAM, &program);
+        glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vertexArray);
+        glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &arrayBuffer);
+        glGetIntegerv(GL_ACTIVE_TEXTURE, &activeTexture);
+        glGetIntegerv(GL_CULL_FACE_MODE, &cullMode);
+        cull = glIsEnabled(GL_CULL_FACE);
+        blend = glIsEnabled(GL_BLEND);
+        depth = glIsEnabled(GL_DEPTH_TEST);
+        for (int unit = 0; unit < 5; ++unit) {
+            glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
+            glGetIntegerv(GL_TEXTURE_BINDING_2D, &textures2D[unit]);
+            glGetIntegerv(GL_TEXTURE_BINDING_3D, &textures3D[unit]);
+            glGetIntegerv(GL_TEXTURE_BINDING_1D, &textures1D[unit]);
+        }
+    }
+    ~SavedState()
+    {
+        for (int unit = 0; unit < 5; ++unit) {
+            glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
+            glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(textures2D[unit]));
+            glBindTexture(GL_TEXTURE_3D, static_cast<GLuint>(textures3D[unit]));
+            glBindTexture(GL_TEXTURE_1D, static_cast<GLuint>(textures1D[unit]));
+        }
+        glActiveTexture(static_cast<GLenum>(activeTexture));
+        glBindBuffer(GL_ARRAY_BUFFER, static_cast<GLuint>(arrayBuffer));
+        glBindVertexArray(static_cast<GLuint>(vertexArray));
+        glUseProgram(static_cast<GLuint>(program));
+        glCullFace(static_cast<GLenum>(cullMode));
+        cull ? glEnable(GL_CULL_FACE) : glDisable(GL_CULL_FACE);
+        blend ? glEnable(GL_BLEND) : glDisable(GL_BLEND);
+        depth ? glEnable(GL_DEPTH_TEST) : glDisable(GL_DEPTH_TEST);
+    }
+    SavedState(const SavedState&) = delete;
+    SavedState& operator=(const SavedState&) = delete;
+
+    GLint program = 0, vertexArray = 0, arrayBuffer = 0, activeTexture = 0, cullMode = 0;
+    GLboolean cull = GL_FALSE, blend = GL_FALSE, depth = GL_FALSE;
+    GLint textures2D[5] = {}, textures3D[5] = {}, textures1D[5] = {};
+};
+
+}  // namespace
+
+void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const RayCastSettings& s,
+                     const core::gl::Framebuffer& target)
+{
+    if (scene.showGradients)
+        throw core::InputError("--show-gradients: shown by the slicers; the ray caster shades with them");
+    const bool iso = scene.compositing == core::Compositing::Iso;
+    const bool mip = scene.compositing == core::Compositing::Mip;
+    const bool lit = scene.lighting.enabled && !mip;
+    if (lit && !s.onTheFlyGradients && !scene.gradients)
+        throw core::InternalError("the scene is lit but has no gradients");
+    const glm::ivec2 size = target.size();
+    const core::gl::Program& proxy = programs_.get({.vertexStage = "raycast_proxy.vert",
+                                                    .fragmentStage = "raycast_proxy.frag",
+                                                    .chunks = {},
+                                                    .features = {}});
+    core::ShaderFeatures features;
+    features.enable(iso ? "COMPOSITE_ISO" : mip ? "COMPOSITE_MIP" : "COMPOSITE_DVR");
+    if (!mip && !iso && scene.classifier.opacityCorrection)
+        features.enable("OPACITY_CORRECTION");
+    if (lit) {
+        features.enable("LIGHTING");
+        features.enable(s.onTheFlyGradients ? "GRADIENT_ONTHEFLY"
+                        : scene.gradientPacking == core::GradientPacking::Rgb8 ? "GRADIENT_RGB8"
+                                                                               : "GRADIENT_RGB16F");
+    }
+    if (s.jitter)
+        features.enable("JITTER");
+    const core::gl::Program& caster = programs_.get(
+        {.vertexStage = "common_fullscreen.vert",
+         .fragmentStage = "raycast.frag",
+         .chunks = {"common_window.glsl", "common_classify.glsl", "common_shade.glsl"},
+         .features = features});
+
+    SavedState restore;
+    core::gl::ScopedFramebufferBinding restoreFramebuffer;
+
+    // Entry and exit points of the clip box.
+    if (!entry_ || entry_->size() != size) {
+        entry_ = std::make_unique<core::gl::Framebuffer>(size, core::gl::ColorFormat::RGBA32F);
+        exit_ = std::make_unique<core::gl::Framebuffer>(size, core::gl::ColorFormat::RGBA32F);
+        samples_ = std::make_unique<core::gl::Framebuffer>(size, core::gl::ColorFormat::RGBA32F);
+    }
+    const core::gl::Framebuffer& entry = *entry_;
+    const core::gl::Framebuffer& exit = *exit_;
+    const std::vector<glm::vec3> box = boxTriangles(scene.worldClipBox());
+    glBindVertexArray(boxArray_.name());
+    glBindBuffer(GL_ARRAY_BUFFER, boxVertices_.name());
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(box.size() * sizeof(glm::vec3)), box.data(), GL_STREAM_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+    glDisable(GL_BLEND);
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_CULL_FACE);
+    proxy.use();
+    proxy.set("uViewProjection", glm::mat4(camera.viewProjection()));
+    for (const auto& [framebuffer, culled] : {std::pair{&entry, GL_BACK}, std::pair{&exit, GL_FRONT}}) {
+        framebuffer->bind();
+        glClearColor(0, 0, 0, 0);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glCullFace(culled);
+        glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(box.size()));
+    }
+    glDisable(GL_CULL_FACE);
+
+    // The colour target and the sample counter, drawn together.
+    core::gl::FramebufferName framebuffer = core::gl::makeFramebuffer();
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer.name());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target.colorTexture(), 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, samples_->colorTexture(), 0);
+    const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+    glDrawBuffers(2, buffers);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw core::InternalError("ray caster framebuffer incomplete");
+    glViewport(0, 0, size.x, size.y);
+
+    const core::Volume& volume = *scene.volume;
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, entry.colorTexture());
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, exit.colorTexture());
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_3D, textures_.scalar3D().name());
+    if (!mip) {
+        glActiveTexture(GL_TEXTURE3);
+        glBindTexture(GL_TEXTURE_1D, textures_.transferFunction(scene.classifier.transferFunction));
+    }
+    if (lit && !s.onTheFlyGradients) {
+        glActiveTexture(GL_TEXTURE4);
+        glBindTexture(GL_TEXTURE_3D, textures_.gradients3D(*scene.gradients, scene.gradientPacking));
+    }
+    caster.use();
+    caster.set("uEntry", 0);
+    caster.set("uExit", 1);
+    caster.set("uScalar", 2);
+    caster.set("uTransferFunction", 3);
+    caster.set("uGradient", 4);
+    caster.set("uTransferSize", 1024.0f);
+    const core::Box worldBox = scene.worldBox();
+    caster.set("uInverseViewProjection", glm::mat4(glm::inverse(camera.viewProjection())));
+    caster.set("uEye", glm::vec3(camera.eye));
+    caster.set("uBoxMin", glm::vec3(worldBox.min));
+    caster.set("uBoxSize", glm::vec3(worldBox.size()));
+    const double ds0 = scene.classifier.referenceDistance;
+    caster.set("uStep", static_cast<float>(s.step * ds0));
+    caster.set("uReferenceDistance", static_cast<float>(ds0));
+    caster.set("uEarlyExit", static_cast<float>(s.earlyExit));
+    const double zero = textures_.dataAtZero(), scale = textures_.dataAtOne() - textures_.dataAtZero();
+    caster.set("uIso", static_cast<float>((scene.iso - zero) / scale));
+    caster.set("uVoxel", glm::vec3(1.0f) / glm::vec3(volume.dims()));
+    caster.set("uSpacing", glm::vec3(volume.spacing()));
+    caster.set("uDataScale", static_cast<float>(scale));
+    const auto& window = scene.classifier.window;
+    caster.set("uWindow", glm::vec2(static_cast<float>((window.centre - zero) / scale), static_cast<float>(window.width / scale)));
+    if (lit) {
+        const float gradientScale = s.onTheFlyGradients ? 1.0f : textures_.gradientScale(*scene.gradients, scene.gradientPacking);
+        const float maxMagnitude = scene.gradients ? scene.gradients->maxMagnitude : static_cast<float>(scale);
+        caster.set("uGradientScale", gradientScale);
+        caster.set("uGradientThreshold", static_cast<float>(scene.lighting.gradientThreshold * maxMagnitude));
+        caster.set("uLightTerms", glm::vec4(scene.lighting.ambient, scene.lighting.diffuse, scene.lighting.specular,
+                                            scene.lighting.shininess));
+    }
+    glBindVertexArray(emptyArray_.name());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+
+}
+
+double RayCaster::meanSamplesPerRay() const
+{
+    if (!samples_)
+        return 0.0;
+    double total = 0.0;
+    std::size_t rays = 0;
+    const core::Image counts = samples_->read();
+    for (const auto& p : counts.pixels())
+        if (p.r > 0.0f) {
+            total += p.r;
+            ++rays;
+        }
+    return rays ? total / static_cast<double>(rays) : 0.0;
+}
+
+}  // namespace cornrow::raycaster
