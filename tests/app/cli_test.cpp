@@ -164,6 +164,23 @@ TEST_CASE("the slicer modes render the MRI lit and unlit and report their planes
         }
 }
 
+TEST_CASE("the ray caster renders DVR, MIP and isosurfaces and reports its samples", "[app]")
+{
+    test::TempDir dir;
+    const auto stats = (dir / "a.json").string();
+    for (const std::string extra : {"--tf mid-band --lighting", "--compositing mip", "--compositing iso --iso 0.5 --lighting",
+                                   "--tf mid-band --lighting --gradients onthefly --jitter --step 1/2"}) {
+        INFO(extra);
+        const Result r = runCornrow("render --mode ray --size 48x48 --azimuth 30 " + extra + " --stats " + stats);
+        INFO(r.err);
+        REQUIRE(r.exitCode == 0);
+        const auto json = nlohmann::json::parse(slurp(stats));
+        CHECK(json["mode"] == "ray");
+        CHECK(json["samples_per_ray"].get<double>() > 1.0);
+        CHECK(json["slices"].is_null());
+    }
+}
+
 TEST_CASE("cornrow-egl renders the same picture through EGL", "[app][gl]")
 {
     const std::string egl = CORNROW_EGL_EXE;
@@ -214,7 +231,10 @@ TEST_CASE("every bad input is exit 2 with one line naming it", "[app]")
     checkBadInput("render --slices many", "--slices");
     checkBadInput("render --size", "--size");
     checkBadInput("render --tf " + d("none.json"), "none.json");
-    checkBadInput("render --mode ray", "--mode ray");
+    checkBadInput("render --mode reference", "--mode reference");
+    checkBadInput("render --mode ray --slices 10", "--slices");
+    checkBadInput("render --mode view --compositing iso --iso 0.5", "--compositing iso");
+    checkBadInput("render --mode view --lighting --gradients onthefly", "onthefly");
 }
 
 TEST_CASE("a failing render leaves no output file behind", "[app]")

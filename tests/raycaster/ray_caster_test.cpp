@@ -1,0 +1,256 @@
+#include "raycaster/ray_caster.h"
+
+#include "core/gl/headless_context.h"
+#include "datasets/volume_spec.h"
+#include "gradients/gradient_filter.h"
+#include "slicer/slice_renderer.h"
+#include "support/image_stats.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+
+using namespace cornrow;
+
+namespace {
+
+struct View {
+    core::Projection projection = core::Projection::Ortho;
+    double azimuth = 0.0, elevation = 0.0, zoom = 1.0;
+    glm::ivec2 size{48, 48};
+};
+
+core::Scene sceneOf(const core::Volume& volume, core::TransferFunction tf, core::IntensityWindow window = {0.5, 1.0})
+{
+    core::Scene scene;
+    scene.volume = &volume;
+    scene.classifier.window = window;
+    scene.classifier.transferFunction = std::move(tf);
+    return scene;
+}
+
+core::TransferFunction faintRamp(double maxOpacity)
+{
+    return core::TransferFunction({{0, {0, 0, 0, 0}}, {1, {1, 1, 1, maxOpacity}}}, "faint");
+}
+
+core::Camera cameraFor(const core::Scene& scene, const View& v)
+{
+    return core::makeCamera({v.projection, v.azimuth, v.elevation, v.zoom}, scene.volume->extent(), v.size);
+}
+
+core::Image cast(const core::Scene& scene, const View& v, const raycaster::RayCastSettings& s,
+                 double* samplesPerRay = nullptr)
+{
+    core::gl::ProgramCache programs;
+    core::gl::SceneTextures textures(*scene.volume);
+    raycaster::RayCaster caster(programs, textures);
+    const core::gl::Framebuffer target(v.size, core::gl::ColorFormat::RGBA32F);
+    caster.draw(scene, cameraFor(scene, v), s, target);
+    if (samplesPerRay)
+        *samplesPerRay = caster.meanSamplesPerRay();
+    return target.read();
+}
+
+core::Image slice(const core::Scene& scene, const View& v, double step)
+{
+    core::gl::ProgramCache programs;
+    core::gl::SceneTextures textures(*scene.volume);
+    slicer::SliceRenderer renderer(programs, textures);
+    const core::gl::Framebuffer target(v.size, core::gl::ColorFormat::RGBA32F);
+    renderer.draw(scene, cameraFor(scene, v), {slicer::SlicingMethod::ViewAligned, {}, step}, target);
+    return target.read();
+}
+
+}  // namespace
+
+TEST_CASE("ray-cast MIP of a constant-value sphere is its value inside the silhouette, 0 outside", "[gl][raycaster]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto sphere = datasets::loadVolume("synthetic:sphere:n=32,value=0.7,radius=0.3");
+    auto scene = sceneOf(sphere, core::TransferFunction::preset("ramp"));
+    scene.compositing = core::Compositing::Mip;
+    for (double azimuth : {0.0, 45.0, 90.0}) {
+        View v;
+        v.azimuth = azimuth;
+        v.size = {64, 64};
+        const auto image = cast(scene, v, {});
+        CHECK(test::allFinite(image));
+        for (int y = 0; y < 64; ++y)
+            for (int x = 0; x < 64; ++x) {
+                const double r = std::hypot(x + 0.5 - 32, y + 0.5 - 32) / 64;
+                if (r < 0.2)
+                    CHECK(image.at(x, y).r == Approx(0.7).margin(1e-4));
+                else if (r > 0.36)
+                    CHECK(image.at(x, y).r == 0.0f);
+            }
+    }
+}
+
+TEST_CASE("halving the step changes the DVR image by shrinking amounts", "[gl][raycaster]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=32");
+    const auto scene = sceneOf(ml, faintRamp(0.1));
+    View v;
+    v.azimuth = 30;
+    v.elevation = 20;
+    std::vector<core::Image> images;
+    const std::vector<double> steps{4.0, 2.0, 1.0, 0.5, 0.25, 0.125, 0.0625};
+    for (double step : steps)
+        images.push_back(cast(scene, v, {.step = step, .jitter = false, .earlyExit = 1.0}));
+    std::vector<double> change;
+    for (std::size_t k = 0; k + 1 < images.size(); ++k)
+        change.push_back(test::rmse(images[k], images[k + 1]));
+    std::string orders;
+    for (std::size_t k = 0; k + 1 < change.size(); ++k) {
+        CHECK(change[k + 1] < change[k]);
+        orders += " " + std::to_string(std::log2(change[k] / change[k + 1]));
+    }
+    WARN("DVR change when the step halves (4 -> 1/16 voxel): " << change.front() << " ... " << change.back()
+         << "; observed orders" << orders);
+}
+
+TEST_CASE("ray caster and view-aligned slicer at matched spacing evaluate nearly the same sum", "[gl][raycaster]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=32");
+    const auto scene = sceneOf(ml, faintRamp(0.1));
+    // Azimuth 0, ortho: both take the midpoints of the same unit intervals along every ray.
+    View v;
+    const double same = test::rmse(cast(scene, v, {.step = 1.0, .jitter = false, .earlyExit = 1.0}), slice(scene, v, 1.0));
+    CHECK(same < 1e-5);
+    // Oblique: inside the box both are midpoint sums with the same ds at another phase, which
+    // moves each by about the step-refinement change. At the box boundary they differ by up to one
+    // sample: the slicer's planes stop at fixed offsets, the ray's last interval ends at the exit.
+    // One sample of this transfer function carries at most opacity 0.1: that bounds every pixel.
+    v.azimuth = 30;
+    v.elevation = 20;
+    const auto ray1 = cast(scene, v, {.step = 1.0, .jitter = false, .earlyExit = 1.0});
+    const auto view1 = slice(scene, v, 1.0);
+    double worst = 0;
+    for (std::size_t i = 0; i < ray1.pixels().size(); ++i)
+        worst = std::max(worst, static_cast<double>(std::abs(ray1.pixels()[i].a - view1.pixels()[i].a)));
+    const double oblique = test::rmse(ray1, view1);
+    // Refined, both converge to the same integral.
+    const double refined = test::rmse(cast(scene, v, {.step = 1.0 / 16, .jitter = false, .earlyExit = 1.0}),
+                                      slice(scene, v, 1.0 / 8));
+    WARN("ray against view-aligned at matched spacing 1: azimuth 0 RMSE " << same << "; azimuth 30 RMSE " << oblique
+         << ", largest alpha difference " << worst << "; ray 1/16 against view 1/8: " << refined);
+    CHECK(worst <= 0.1);
+    CHECK(oblique < 0.01);
+    CHECK(refined < oblique / 4);
+}
+
+TEST_CASE("the isosurface of a sphere lands at the analytic radius", "[gl][raycaster]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    // Value 1 inside radius 0.35 of the box, falling linearly over one voxel: 0.5 on the radius.
+    const auto sphere = datasets::loadVolume("synthetic:sphere:n=64,radius=0.35");
+    auto scene = sceneOf(sphere, core::TransferFunction::preset("ramp"));
+    scene.compositing = core::Compositing::Iso;
+    scene.iso = 0.5;
+    for (double azimuth : {0.0, 30.0}) {
+        View v;
+        v.azimuth = azimuth;
+        v.size = {128, 128};  // two pixels per voxel
+        const auto image = cast(scene, v, {.step = 1.0, .jitter = false, .earlyExit = 0.99});
+        double hit = 0;
+        for (const auto& p : image.pixels())
+            hit += p.a;
+        // Ortho spans the box: the silhouette's area gives its radius, in voxels.
+        const double radius = std::sqrt(hit / std::numbers::pi) / 2.0;
+        WARN("isosurface radius at azimuth " << azimuth << ": " << radius << " voxels (analytic 22.4)");
+        CHECK(radius == Approx(22.4).margin(0.25));
+    }
+}
+
+TEST_CASE("early termination changes alpha by less than 1 - A and saves samples", "[gl][raycaster]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=32");
+    const auto scene = sceneOf(ml, faintRamp(0.5));
+    View v;
+    v.azimuth = 20;
+    double samplesAll = 0, samplesEarly = 0;
+    const auto all = cast(scene, v, {.step = 0.5, .jitter = false, .earlyExit = 1.0}, &samplesAll);
+    const auto early = cast(scene, v, {.step = 0.5, .jitter = false, .earlyExit = 0.99}, &samplesEarly);
+    double worst = 0;
+    for (std::size_t i = 0; i < all.pixels().size(); ++i)
+        for (int c = 0; c < 4; ++c)
+            worst = std::max(worst, static_cast<double>(std::abs(all.pixels()[i][c] - early.pixels()[i][c])));
+    WARN("early termination at 0.99: largest change " << worst << ", samples per ray " << samplesAll << " -> "
+         << samplesEarly);
+    CHECK(worst <= 0.01 + 1e-6);
+    CHECK(samplesEarly < 0.8 * samplesAll);
+}
+
+TEST_CASE("a camera inside the volume and rays parallel to faces render sensibly", "[gl][raycaster][stability]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=32");
+    const auto scene = sceneOf(ml, faintRamp(0.1));
+    View inside;
+    inside.projection = core::Projection::Perspective;
+    inside.zoom = 20;
+    const auto image = cast(scene, inside, {});
+    CHECK(test::allFinite(image));
+    // Every ray starts at the near plane inside the box: the whole image is covered, and less
+    // opaque than from outside (the rays are half as long).
+    for (const auto& p : image.pixels())
+        CHECK(p.a > 0.05f);
+    View outside;
+    outside.projection = core::Projection::Perspective;
+    CHECK(image.at(24, 24).a < cast(scene, outside, {}).at(24, 24).a);
+    for (const auto& [az, el] : {std::pair{0.0, 0.0}, std::pair{90.0, 0.0}, std::pair{0.0, 90.0}}) {
+        View axial;
+        axial.azimuth = az;
+        axial.elevation = el;
+        CHECK(test::allFinite(cast(scene, axial, {})));
+    }
+}
+
+TEST_CASE("gradients: precomputed against on-the-fly; jitter is deterministic", "[gl][raycaster]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=48");
+    auto scene = sceneOf(ml, core::TransferFunction::preset("mid-band"));
+    scene.lighting.enabled = true;
+    const auto gradients = gradients::computeGradients(ml);
+    scene.gradients = &gradients;
+    View v;
+    v.azimuth = 30;
+    v.elevation = 20;
+    v.size = {96, 96};
+    scene.gradientPacking = core::GradientPacking::Rgb16F;
+    const auto rgb16f = cast(scene, v, {});
+    scene.gradientPacking = core::GradientPacking::Rgb8;
+    const auto rgb8 = cast(scene, v, {});
+    const auto live = cast(scene, v, {.step = 1.0, .jitter = false, .earlyExit = 0.99, .onTheFlyGradients = true});
+    const double e8 = test::rmse(rgb8, rgb16f, 0), eLive = test::rmse(live, rgb16f, 0);
+    WARN("lit ray cast, red RMSE against RGB16F gradients: RGB8 " << e8 << ", on the fly " << eLive);
+    CHECK(e8 < 0.02);
+    CHECK(eLive < 0.02);  // the same central differences, at samples instead of voxels
+    const auto jitterA = cast(scene, v, {.step = 1.0, .jitter = true, .earlyExit = 0.99});
+    const auto jitterB = cast(scene, v, {.step = 1.0, .jitter = true, .earlyExit = 0.99});
+    CHECK(jitterA.pixels() == jitterB.pixels());
+    CHECK(test::rmse(jitterA, rgb8) > 0.0);
+}
+
+TEST_CASE("the ray caster honours the clip box and leaves no GL state behind", "[gl][raycaster]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto constant = datasets::loadVolume("synthetic:constant:dims=16x16x8");
+    auto scene = sceneOf(constant, core::TransferFunction({{0.0, {1, 1, 1, 0.2}}}, "constant"));
+    scene.clip = {{0.0, 0.0, 0.0}, {0.5, 1.0, 1.0}};
+    View v;
+    v.size = {32, 32};
+    const auto image = cast(scene, v, {});
+    CHECK(image.at(8, 16).a == Approx(1.0 - std::pow(0.8, 8.0)).epsilon(1e-4));
+    CHECK(image.at(24, 16).a == 0.0f);
+    GLint program = -1;
+    glGetIntegerv(GL_CURRENT_PROGRAM, &program);
+    CHECK(program == 0);
+    CHECK_FALSE(glIsEnabled(GL_CULL_FACE));
+}
