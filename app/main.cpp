@@ -24,7 +24,7 @@ volume SPEC: a .raw (with NAME.raw.json sidecar, or named name_WxHxD_TYPE.raw), 
   Without SPEC: the built-in default scene, synthetic:marschner-lobb:n=64.
 
 render flags:
-  --volume SPEC --mode axis2d|axis3d|view|slice (default view; ray, reference: coming)
+  --volume SPEC --mode axis2d|axis3d|view|ray|slice (default view; reference: coming)
   --compositing dvr|mip|iso --iso VALUE --slices N --step S --window C,W
   --tf PRESET|FILE.json (ramp mid-band ct-bone ct-skin mri-brain) --lighting
   --gradients rgb8|rgb16f|onthefly --gradient-filter central|sobel --show-gradients
