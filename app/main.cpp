@@ -15,6 +15,7 @@ constexpr const char* kUsage = R"(usage: cornrow COMMAND [ARGS]
 commands:
   info [SPEC] [--json]       dims, type, spacing, value range, histogram, GPU memory of a volume
   render [FLAGS]             render headless to PNG / float TIFF / stats JSON (see render flags)
+  compare A B [--json]       RMSE, PSNR, max abs error, SSIM and cornrow measure of A against B
   help                       this text
 
 volume SPEC: a .raw (with NAME.raw.json sidecar, or named name_WxHxD_TYPE.raw), .tif/.tiff,
@@ -24,7 +25,7 @@ volume SPEC: a .raw (with NAME.raw.json sidecar, or named name_WxHxD_TYPE.raw), 
   Without SPEC: the built-in default scene, synthetic:marschner-lobb:n=64.
 
 render flags:
-  --volume SPEC --mode axis2d|axis3d|view|ray|slice (default view; reference: coming)
+  --volume SPEC --mode axis2d|axis3d|view|ray|reference|slice (default view)
   --compositing dvr|mip|iso --iso VALUE --slices N --step S --window C,W
   --tf PRESET|FILE.json (ramp mid-band ct-bone ct-skin mri-brain) --lighting
   --gradients rgb8|rgb16f|onthefly --gradient-filter central|sobel --show-gradients
@@ -32,6 +33,7 @@ render flags:
   --opacity-correction on|off --jitter --early-exit A
   --projection perspective|ortho --azimuth DEG --elevation DEG --zoom Z
   --size WxH --frames N --out FILE.png --out-float FILE.tif --stats FILE.json
+  --reference-source grid|analytic           (--mode reference; step default 1/16)
   --slice-axis x|y|z --slice-position F     (--mode slice)
 
 exit codes: 0 success, 2 bad input or usage, 1 internal error
@@ -57,7 +59,9 @@ int main(int argc, char** argv)
             return cornrow::app::runInfo(args);
         if (command == "render")
             return cornrow::app::runRender(args);
-        throw cornrow::core::InputError("'" + command + "': unknown command (info, render, help)");
+        if (command == "compare")
+            return cornrow::app::runCompare(args);
+        throw cornrow::core::InputError("'" + command + "': unknown command (info, render, compare, help)");
     } catch (const cornrow::core::InputError& e) {
         std::cerr << "cornrow " << command << ": " << e.what() << "\n";
         return 2;

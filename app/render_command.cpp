@@ -16,12 +16,14 @@
 #include "datasets/volume_spec.h"
 #include "gradients/gradient_filter.h"
 #include "raycaster/ray_caster.h"
+#include "raycaster/reference_renderer.h"
 #include "slicer/slice_renderer.h"
 #include "slicer/slice_view.h"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <fstream>
 #include <optional>
 #include <iostream>
@@ -93,9 +95,6 @@ void writeJson(const std::string& path, const nlohmann::json& json)
 int runRender(const std::vector<std::string>& args)
 {
     const RenderOptions o = parseRenderOptions(args);
-    if (o.mode == Mode::Reference)
-        throw core::InputError("--mode reference: not in this build yet (available: axis2d, axis3d, view, ray, "
-                               "slice; the reference renderer is being built)");
     // Check the output folders before the work, not after it.
     for (const auto& path : {o.out, o.outFloat, o.stats})
         if (path) {
@@ -125,6 +124,7 @@ int runRender(const std::vector<std::string>& args)
     core::gl::ProgramCache programs;
     core::gl::SceneTextures textures(volume);
     RenderSummary summary;
+    std::optional<core::Image> reference;  // --mode reference renders on the CPU, not into `target`
     if (o.mode == Mode::Slice) {
         slicer::SliceView view(programs);
         const slicer::SliceViewSettings settings{o.sliceAxis, o.slicePosition, window};
@@ -162,7 +162,29 @@ int runRender(const std::vector<std::string>& args)
         }
         const core::Camera camera = core::makeCamera({o.projection, o.azimuth, o.elevation, o.zoom},
                                                      volume.extent(), o.size);
-        if (ray) {
+        if (o.mode == Mode::Reference) {
+            if (o.slices)
+                throw core::InputError("--slices: the reference takes --step S (in voxels, default 1/16)");
+            const raycaster::ReferenceSettings settings{
+                o.step.value_or(1.0 / 16),
+                o.analyticReference ? raycaster::ReferenceSource::Analytic : raycaster::ReferenceSource::Grid};
+            // CPU work: timed without a warm-up frame, and written straight into the image.
+            core::Image image;
+            std::vector<double> ms;
+            for (int f = 0; f < o.frames; ++f) {
+                const auto start = std::chrono::steady_clock::now();
+                image = raycaster::renderReference(scene, camera, o.size, settings);
+                ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+            }
+            summary.times.wallMs = ms;
+            summary.times.medianMs = core::gl::percentile(ms, 0.5);
+            summary.times.p90Ms = core::gl::percentile(ms, 0.9);
+            summary.times.minMs = *std::min_element(ms.begin(), ms.end());
+            summary.times.maxMs = *std::max_element(ms.begin(), ms.end());
+            summary.step = settings.step;
+            summary.sampleDistance = settings.step;
+            reference = std::move(image);
+        } else if (ray) {
             raycaster::RayCaster caster(programs, textures);
             const raycaster::RayCastSettings settings{o.step.value_or(1.0), o.jitter, o.earlyExit, onTheFly};
             if (o.slices)
@@ -191,7 +213,7 @@ int runRender(const std::vector<std::string>& args)
         }
     }
     summary.textureBytes = textures.bytesUploaded();
-    const core::Image image = target.read();
+    const core::Image image = reference ? std::move(*reference) : target.read();
 
     if (o.out)
         core::writePng(*o.out, image);

@@ -209,6 +209,9 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args)
                  if (!(o.clip.min[i] >= 0.0 && o.clip.max[i] <= 1.0 && o.clip.min[i] < o.clip.max[i]))
                      bad(f, "0 <= min < max <= 1 on every axis", v);
          }},
+        {"--reference-source", [&](auto& f, auto& v) {
+             o.analyticReference = choice<bool>(f, v, {{"grid", false}, {"analytic", true}});
+         }},
         {"--slice-axis", [&](auto& f, auto& v) { o.sliceAxis = choice<int>(f, v, {{"x", 0}, {"y", 1}, {"z", 2}}); }},
         {"--slice-position", [&](auto& f, auto& v) {
              o.slicePosition = number(f, v);
@@ -264,8 +267,10 @@ std::vector<std::string> flagsWithoutEffect(const RenderOptions& o)
         used.insert({"--compositing", "--iso", "--slices", "--step", "--tf", "--lighting",
                      "--gradients", "--gradient-filter", "--show-gradients", "--opacity-correction",
                      "--projection", "--azimuth", "--elevation", "--zoom", "--clip", "--target"});
-        if (o.mode == Mode::Ray || o.mode == Mode::Reference)
+        if (o.mode == Mode::Ray)
             used.insert({"--jitter", "--early-exit"});
+        if (o.mode == Mode::Reference)
+            used.insert("--reference-source");
     }
     std::vector<std::string> unused;
     for (const auto& flag : o.given)

@@ -49,6 +49,7 @@ struct RenderOptions {
     glm::ivec2 size{512, 512};
     int frames = 1;
     std::optional<std::string> out, outFloat, stats;
+    bool analyticReference = false;  // --reference-source analytic
     // --mode slice
     int sliceAxis = 2;
     double slicePosition = 0.5;

@@ -4,6 +4,7 @@ add_library(cornrow_core STATIC
   camera.cpp
   gradient_volume.cpp
   image_io.cpp
+  image_metrics.cpp
   shader_composer.cpp
   texture_data.cpp
   tiff_errors.cpp

@@ -1,0 +1,215 @@
+#include "raycaster/reference_renderer.h"
+
+#include "core/error.h"
+#include "core/parallel.h"
+#include "core/volume_statistics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace cornrow::raycaster {
+
+namespace {
+
+// Trilinear reconstruction with GL's conventions for a 3D texture with linear filtering and
+// clamp-to-edge: texel centres at (i + 0.5) / n.
+class GridField {
+public:
+    GridField(const core::Volume& volume, const core::GradientVolume* gradients)
+        : dims_(volume.dims()), gradients_(gradients)
+    {
+        const auto stats = core::computeStatistics(volume, 1);
+        values_.resize(volume.voxelCount());
+        for (std::size_t i = 0; i < values_.size(); ++i) {
+            const double v = volume.value(i);
+            values_[i] = std::isnan(v) ? stats.min : std::isinf(v) ? (v > 0 ? stats.max : stats.min) : v;
+        }
+    }
+
+    double value(const glm::dvec3& p) const
+    {
+        return interpolate<double>(p, [this](std::size_t i) { return values_[i]; });
+    }
+
+    glm::dvec3 gradient(const glm::dvec3& p) const
+    {
+        return interpolate<glm::dvec3>(p, [this](std::size_t i) { return glm::dvec3(gradients_->gradients[i]); });
+    }
+
+private:
+    template <typename T, typename F> T interpolate(const glm::dvec3& p, F&& at) const
+    {
+        glm::dvec3 u = p * glm::dvec3(dims_) - 0.5;
+        glm::ivec3 i0, i1;
+        glm::dvec3 f;
+        for (int a = 0; a < 3; ++a) {
+            u[a] = std::clamp(u[a], 0.0, static_cast<double>(dims_[a] - 1));
+            i0[a] = static_cast<int>(std::floor(u[a]));
+            i1[a] = std::min(i0[a] + 1, dims_[a] - 1);
+            f[a] = u[a] - i0[a];
+        }
+        const auto index = [this](int x, int y, int z) {
+            return (static_cast<std::size_t>(z) * dims_.y + y) * dims_.x + x;
+        };
+        T c[2][2][2];
+        for (int dz = 0; dz < 2; ++dz)
+            for (int dy = 0; dy < 2; ++dy)
+                for (int dx = 0; dx < 2; ++dx)
+                    c[dz][dy][dx] = at(index(dx ? i1.x : i0.x, dy ? i1.y : i0.y, dz ? i1.z : i0.z));
+        const auto lerp = [](const T& a, const T& b, double t) { return a + (b - a) * t; };
+        const T y0 = lerp(lerp(c[0][0][0], c[0][0][1], f.x), lerp(c[0][1][0], c[0][1][1], f.x), f.y);
+        const T y1 = lerp(lerp(c[1][0][0], c[1][0][1], f.x), lerp(c[1][1][0], c[1][1][1], f.x), f.y);
+        return lerp(y0, y1, f.z);
+    }
+
+    glm::ivec3 dims_;
+    std::vector<double> values_;
+    const core::GradientVolume* gradients_;
+};
+
+struct Ray {
+    glm::dvec3 origin, direction;
+};
+
+// Slab intersection with the box; directions parallel to a face give infinities, not NaN.
+bool clipRay(const Ray& ray, const core::Box& box, double& t0, double& t1)
+{
+    t0 = 0.0;
+    t1 = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a) {
+        if (ray.direction[a] == 0.0) {
+            if (ray.origin[a] < box.min[a] || ray.origin[a] > box.max[a])
+                return false;
+            continue;
+        }
+        double near = (box.min[a] - ray.origin[a]) / ray.direction[a];
+        double far = (box.max[a] - ray.origin[a]) / ray.direction[a];
+        if (near > far)
+            std::swap(near, far);
+        t0 = std::max(t0, near);
+        t1 = std::min(t1, far);
+    }
+    return t1 > t0;
+}
+
+glm::dvec3 shade(const core::Lighting& l, const glm::dvec3& colour, const glm::dvec3& gradient,
+                 const glm::dvec3& toEye, double threshold)
+{
+    const double magnitude = glm::length(gradient);
+    if (!(magnitude > threshold))
+        return colour;
+    glm::dvec3 n = -gradient / magnitude;
+    if (glm::dot(n, toEye) < 0.0)
+        n = -n;
+    const double cosine = std::max(glm::dot(n, toEye), 0.0);
+    return colour * (l.ambient + l.diffuse * cosine) + glm::dvec3(l.specular * std::pow(cosine, l.shininess));
+}
+
+}  // namespace
+
+core::Image renderReference(const core::Scene& scene, const core::Camera& camera, glm::ivec2 size,
+                            const ReferenceSettings& settings)
+{
+    const core::Volume& volume = *scene.volume;
+    const bool analytic = settings.source == ReferenceSource::Analytic;
+    if (analytic && !volume.analytic())
+        throw core::InputError(volume.name() + ": --reference-source analytic needs a synthetic volume");
+    const bool mip = scene.compositing == core::Compositing::Mip;
+    const bool iso = scene.compositing == core::Compositing::Iso;
+    const bool lit = scene.lighting.enabled && !mip;
+    if (lit && !scene.gradients)
+        throw core::InternalError("the reference of a lit scene needs its gradient volume");
+    const GridField grid(volume, lit ? scene.gradients : nullptr);
+    const core::Box box = scene.worldBox();
+    const core::Box clip = scene.worldClipBox();
+    const glm::dvec3 boxSize = box.size();
+    const auto toBox = [&](const glm::dvec3& world) { return (world - box.min) / boxSize; };
+    const auto value = [&](const glm::dvec3& world) {
+        const glm::dvec3 p = toBox(world);
+        return analytic ? volume.analytic()(glm::clamp(p, 0.0, 1.0)) : grid.value(p);
+    };
+    const glm::dvec3 spacing = volume.spacing();
+    const auto gradient = [&](const glm::dvec3& world) {
+        if (!analytic)
+            return grid.gradient(toBox(world));
+        // Central differences of the function itself, half a voxel either side.
+        glm::dvec3 g;
+        for (int a = 0; a < 3; ++a) {
+            glm::dvec3 h(0.0);
+            h[a] = 0.5 * spacing[a];
+            g[a] = (value(world + h) - value(world - h)) / spacing[a];
+        }
+        return g;
+    };
+    const core::Classifier& classifier = scene.classifier;
+    const double ds0 = classifier.referenceDistance;
+    const double ds = settings.step * ds0;
+    const double threshold = lit ? scene.lighting.gradientThreshold * scene.gradients->maxMagnitude : 0.0;
+    const glm::dmat4 inverse = glm::inverse(camera.viewProjection());
+
+    core::Image image(size.x, size.y);
+    core::parallelFor(0, size.y, [&](int row) {
+        for (int column = 0; column < size.x; ++column) {
+            // Row 0 is the top of the picture.
+            const glm::dvec2 ndc((column + 0.5) / size.x * 2.0 - 1.0, 1.0 - (row + 0.5) / size.y * 2.0);
+            glm::dvec4 near = inverse * glm::dvec4(ndc, -1.0, 1.0);
+            glm::dvec4 far = inverse * glm::dvec4(ndc, 1.0, 1.0);
+            const Ray ray{glm::dvec3(near) / near.w, glm::normalize(glm::dvec3(far) / far.w - glm::dvec3(near) / near.w)};
+            double t0, t1;
+            if (!clipRay(ray, clip, t0, t1))
+                continue;
+            const double length = t1 - t0;
+            const int steps = static_cast<int>(std::ceil(length / ds - 1e-4));
+            glm::dvec4 sum(0.0);
+            double maximum = 0.0, previous = 0.0;
+            for (int k = 0; k < steps; ++k) {
+                const double a0 = k * ds, a1 = std::min(a0 + ds, length);
+                const glm::dvec3 position = ray.origin + ray.direction * (t0 + 0.5 * (a0 + a1));
+                const double v = value(position);
+                if (mip) {
+                    maximum = std::max(maximum, classifier.window.apply(v));
+                    continue;
+                }
+                if (iso) {
+                    if (k > 0 && (previous - scene.iso) * (v - scene.iso) <= 0.0 && previous != v) {
+                        double lo = t0 + 0.5 * (a0 - ds + a0), hi = t0 + 0.5 * (a0 + a1);
+                        double vlo = previous;
+                        for (int i = 0; i < 40; ++i) {
+                            const double mid = 0.5 * (lo + hi);
+                            const double vm = value(ray.origin + ray.direction * mid);
+                            if ((vlo - scene.iso) * (vm - scene.iso) <= 0.0) {
+                                hi = mid;
+                            } else {
+                                lo = mid;
+                                vlo = vm;
+                            }
+                        }
+                        const glm::dvec3 hit = ray.origin + ray.direction * (0.5 * (lo + hi));
+                        glm::dvec3 colour(classifier.transferFunction.evaluate(classifier.window.apply(scene.iso)));
+                        if (lit)
+                            colour = shade(scene.lighting, colour, gradient(hit), -ray.direction, threshold);
+                        sum = glm::dvec4(colour, 1.0);
+                        break;
+                    }
+                    previous = v;
+                    continue;
+                }
+                const glm::dvec4 tf = classifier.transferFunction.evaluate(classifier.window.apply(v));
+                double alpha = std::clamp(tf.a, 0.0, 1.0);
+                if (classifier.opacityCorrection)
+                    alpha = core::correctOpacity(alpha, (a1 - a0) / ds0);
+                glm::dvec3 colour(tf);
+                if (lit && alpha > 0.0)
+                    colour = shade(scene.lighting, colour, gradient(position), -ray.direction, threshold);
+                sum += (1.0 - sum.a) * glm::dvec4(colour * alpha, alpha);
+            }
+            if (mip)
+                sum = glm::dvec4(maximum);
+            image.at(column, row) = glm::vec4(sum);
+        }
+    });
+    return image;
+}
+
+}  // namespace cornrow::raycaster
