@@ -12,8 +12,31 @@ out vec4 fragColor;
 
 uniform vec3 uEye;            // perspective: the eye in world space
 uniform vec3 uForward;        // ortho: the viewing direction
-uniform vec3 uPlaneNormal;    // unit normal of the slice planes
-uniform float uPlaneSpacing;  // distance between planes over the reference distance ds0
+uniform vec3 uPlaneNormal;        // unit normal of the slice planes
+uniform float uPlaneSpacing;      // distance between planes, world units
+uniform float uReferenceDistance; // ds0, world units
+uniform vec3 uClipMin;            // the clip box, world units
+uniform vec3 uClipMax;
+
+// The part of the ray this slice stands for, as a distance over ds0. Each plane owns the half
+// spacing on either side of it along the ray, clipped to the box; the first and last plane a ray
+// meets also own the stretch between them and the box's faces. So the planes partition every
+// ray's path through the box exactly, as the ray caster's steps do, and no partial slab at a face
+// is lost or counted twice.
+float distanceRatio(vec3 ray)
+{
+    float along = uPlaneSpacing / max(abs(dot(ray, uPlaneNormal)), 1e-6);
+    // Where the ray through this fragment enters and leaves the box, relative to the fragment.
+    vec3 inverse = 1.0 / ray;  // +-inf for a ray parallel to a face: the slab test still holds
+    vec3 a = (uClipMin - vWorld) * inverse;
+    vec3 b = (uClipMax - vWorld) * inverse;
+    vec3 near = min(a, b), far = max(a, b);
+    float enter = min(max(max(near.x, near.y), near.z), 0.0);
+    float leave = max(min(min(far.x, far.y), far.z), 0.0);
+    float lo = -along <= enter ? enter : max(-0.5 * along, enter);
+    float hi = along >= leave ? leave : min(0.5 * along, leave);
+    return max(hi - lo, 0.0) / uReferenceDistance;
+}
 
 #ifdef SOURCE_STACKS
 uniform sampler2DArray uScalar;
@@ -63,9 +86,7 @@ void main()
 #ifdef COMPOSITE_MIP
     fragColor = vec4(applyWindow(value));
 #else
-    // The distance along this ray between two planes: spacing / |cos(ray, normal)|.
-    float distanceRatio = uPlaneSpacing / max(abs(dot(ray, uPlaneNormal)), 1e-6);
-    vec4 c = classify(value, distanceRatio);
+    vec4 c = classify(value, distanceRatio(ray));
 #if defined(LIGHTING) || defined(SHOW_GRADIENTS)
     vec3 gradient = sampleGradient(vTexture);
 #endif

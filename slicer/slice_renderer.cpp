@@ -137,7 +137,11 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     program.set("uEye", glm::vec3(camera.eye));
     program.set("uForward", glm::vec3(camera.forward));
     program.set("uPlaneNormal", glm::vec3(plan.normal));
-    program.set("uPlaneSpacing", static_cast<float>(plan.spacing / scene.classifier.referenceDistance));
+    program.set("uPlaneSpacing", static_cast<float>(plan.spacing));
+    program.set("uReferenceDistance", static_cast<float>(scene.classifier.referenceDistance));
+    const core::Box clip = scene.worldClipBox();
+    program.set("uClipMin", glm::vec3(clip.min));
+    program.set("uClipMax", glm::vec3(clip.max));
     program.set("uTransferSize", 1024.0f);
     if (stacks)
         program.set("uLayers", static_cast<float>(volume.dims()[plan.stackAxis]));

@@ -29,6 +29,7 @@ cornrow_add_test(core/intensity_window_test.cpp LABELS unit)
 cornrow_add_test(core/transfer_function_test.cpp LABELS unit)
 cornrow_add_test(core/shader_composer_test.cpp LABELS unit)
 cornrow_add_test(core/image_io_test.cpp LABELS unit)
+cornrow_add_test(core/image_metrics_test.cpp LABELS unit)
 cornrow_add_test(datasets/raw_loader_test.cpp LABELS unit LIBS cornrow_datasets)
 cornrow_add_test(datasets/tiff_loader_test.cpp LABELS unit LIBS cornrow_datasets TIFF::TIFF)
 cornrow_add_test(datasets/nifti_loader_test.cpp LABELS unit LIBS cornrow_datasets)
@@ -51,6 +52,9 @@ if(CORNROW_BUILD_EGL)
   target_link_libraries(test_core_gl_egl_context PRIVATE cornrow_context_egl cornrow_test_support Catch2::Catch2)
   catch_discover_tests(test_core_gl_egl_context TEST_PREFIX "core/gl/egl_context: " PROPERTIES LABELS "gl")
 endif()
+
+# Image quality against the reference, and numerical stability on stiff and extreme cases.
+cornrow_add_test(quality/quality_test.cpp LABELS quality LIBS cornrow_context_osmesa cornrow_raycaster cornrow_slicer cornrow_datasets cornrow_gradients)
 
 # The command line as users and scripts meet it: exit codes, messages, output files.
 cornrow_add_test(app/cli_test.cpp LABELS app LIBS cornrow_core)

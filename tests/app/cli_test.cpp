@@ -181,6 +181,28 @@ TEST_CASE("the ray caster renders DVR, MIP and isosurfaces and reports its sampl
     }
 }
 
+TEST_CASE("compare measures a render against the reference", "[app]")
+{
+    test::TempDir dir;
+    const auto ref = (dir / "ref.tif").string(), ray = (dir / "ray.tif").string(), small = (dir / "small.png").string();
+    const std::string scene = " --size 40x40 --azimuth 30 --tf mid-band --lighting";
+    REQUIRE(runCornrow("render --mode reference" + scene + " --out-float " + ref).exitCode == 0);
+    REQUIRE(runCornrow("render --mode ray" + scene + " --out-float " + ray).exitCode == 0);
+    const Result r = runCornrow("compare " + ray + " " + ref + " --json");
+    REQUIRE(r.exitCode == 0);
+    const auto json = nlohmann::json::parse(r.out);
+    for (const char* key : {"rmse", "psnr", "max_abs", "ssim", "cornrow"})
+        CHECK(json.contains(key));
+    CHECK(json["rmse"].get<double>() > 0.0);
+    CHECK(json["psnr"].get<double>() > 30.0);
+    CHECK(json["ssim"].get<double>() > 0.9);
+    const Result self = runCornrow("compare " + ref + " " + ref);
+    CHECK(self.exitCode == 0);
+    CHECK(self.out.find("PSNR inf") != std::string::npos);
+    REQUIRE(runCornrow("render --mode slice --size 20x20 --out " + small).exitCode == 0);
+    checkBadInput("compare " + small + " " + ref, "sizes must match");
+}
+
 TEST_CASE("cornrow-egl renders the same picture through EGL", "[app][gl]")
 {
     const std::string egl = CORNROW_EGL_EXE;
@@ -231,7 +253,10 @@ TEST_CASE("every bad input is exit 2 with one line naming it", "[app]")
     checkBadInput("render --slices many", "--slices");
     checkBadInput("render --size", "--size");
     checkBadInput("render --tf " + d("none.json"), "none.json");
-    checkBadInput("render --mode reference", "--mode reference");
+    checkBadInput("render --mode reference --reference-source analytic --volume " +
+                      raw("v_4x4x4_uint8.raw", ""), "needs a synthetic volume");
+    checkBadInput("compare " + d("none.png") + " " + d("none.tif"), "none.png");
+    checkBadInput("compare " + d("junk.tif"), "two images");
     checkBadInput("render --mode ray --slices 10", "--slices");
     checkBadInput("render --mode view --compositing iso --iso 0.5", "--compositing iso");
     checkBadInput("render --mode view --lighting --gradients onthefly", "onthefly");
