@@ -24,6 +24,7 @@ add_library(cornrow_gl STATIC
   gl/program.cpp
   gl/program_cache.cpp
   gl/scene_textures.cpp
+  gl/scoped_render_state.cpp
   gl/texture_upload.cpp
   gl/volume_texture.cpp)
 target_link_libraries(cornrow_gl PUBLIC cornrow_core GLEW::GLEW)

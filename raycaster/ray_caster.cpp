@@ -1,6 +1,7 @@
 #include "raycaster/ray_caster.h"
 
 #include "core/error.h"
+#include "core/gl/scoped_render_state.h"
 
 #include <algorithm>
 #include <array>
@@ -24,49 +25,6 @@ std::vector<glm::vec3> boxTriangles(const core::Box& b)
             v.push_back(corner(f[i]));
     return v;
 }
-
-struct SavedState {
-    SavedState()
-    {
-        glGetIntegerv(GL_CURRENT_PROGRAM, &program);
-        glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vertexArray);
-        glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &arrayBuffer);
-        glGetIntegerv(GL_ACTIVE_TEXTURE, &activeTexture);
-        glGetIntegerv(GL_CULL_FACE_MODE, &cullMode);
-        cull = glIsEnabled(GL_CULL_FACE);
-        blend = glIsEnabled(GL_BLEND);
-        depth = glIsEnabled(GL_DEPTH_TEST);
-        for (int unit = 0; unit < 5; ++unit) {
-            glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
-            glGetIntegerv(GL_TEXTURE_BINDING_2D, &textures2D[unit]);
-            glGetIntegerv(GL_TEXTURE_BINDING_3D, &textures3D[unit]);
-            glGetIntegerv(GL_TEXTURE_BINDING_1D, &textures1D[unit]);
-        }
-    }
-    ~SavedState()
-    {
-        for (int unit = 0; unit < 5; ++unit) {
-            glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
-            glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(textures2D[unit]));
-            glBindTexture(GL_TEXTURE_3D, static_cast<GLuint>(textures3D[unit]));
-            glBindTexture(GL_TEXTURE_1D, static_cast<GLuint>(textures1D[unit]));
-        }
-        glActiveTexture(static_cast<GLenum>(activeTexture));
-        glBindBuffer(GL_ARRAY_BUFFER, static_cast<GLuint>(arrayBuffer));
-        glBindVertexArray(static_cast<GLuint>(vertexArray));
-        glUseProgram(static_cast<GLuint>(program));
-        glCullFace(static_cast<GLenum>(cullMode));
-        cull ? glEnable(GL_CULL_FACE) : glDisable(GL_CULL_FACE);
-        blend ? glEnable(GL_BLEND) : glDisable(GL_BLEND);
-        depth ? glEnable(GL_DEPTH_TEST) : glDisable(GL_DEPTH_TEST);
-    }
-    SavedState(const SavedState&) = delete;
-    SavedState& operator=(const SavedState&) = delete;
-
-    GLint program = 0, vertexArray = 0, arrayBuffer = 0, activeTexture = 0, cullMode = 0;
-    GLboolean cull = GL_FALSE, blend = GL_FALSE, depth = GL_FALSE;
-    GLint textures2D[5] = {}, textures3D[5] = {}, textures1D[5] = {};
-};
 
 }  // namespace
 
@@ -103,8 +61,7 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
          .chunks = {"common_window.glsl", "common_classify.glsl", "common_shade.glsl"},
          .features = features});
 
-    SavedState restore;
-    core::gl::ScopedFramebufferBinding restoreFramebuffer;
+    const core::gl::ScopedRenderState restore;
 
     // Entry and exit points of the clip box.
     if (!entry_ || entry_->size() != size) {

@@ -1,68 +1,11 @@
 #include "slicer/slice_renderer.h"
 
 #include "core/error.h"
+#include "core/gl/scoped_render_state.h"
 
 #include <glm/gtc/type_ptr.hpp>
 
 namespace cornrow::slicer {
-
-namespace {
-
-// Saves and restores every piece of GL state the draw changes.
-class ScopedDrawState {
-public:
-    ScopedDrawState()
-    {
-        blend_ = glIsEnabled(GL_BLEND);
-        depth_ = glIsEnabled(GL_DEPTH_TEST);
-        cull_ = glIsEnabled(GL_CULL_FACE);
-        glGetIntegerv(GL_BLEND_SRC_RGB, &srcRgb_);
-        glGetIntegerv(GL_BLEND_DST_RGB, &dstRgb_);
-        glGetIntegerv(GL_BLEND_SRC_ALPHA, &srcAlpha_);
-        glGetIntegerv(GL_BLEND_DST_ALPHA, &dstAlpha_);
-        glGetIntegerv(GL_BLEND_EQUATION_RGB, &equationRgb_);
-        glGetIntegerv(GL_BLEND_EQUATION_ALPHA, &equationAlpha_);
-        glGetIntegerv(GL_CURRENT_PROGRAM, &program_);
-        glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vertexArray_);
-        glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &arrayBuffer_);
-        glGetIntegerv(GL_ACTIVE_TEXTURE, &activeTexture_);
-        for (int unit = 0; unit < 3; ++unit) {
-            glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
-            glGetIntegerv(GL_TEXTURE_BINDING_3D, &textures3D_[unit]);
-            glGetIntegerv(GL_TEXTURE_BINDING_2D_ARRAY, &texturesArray_[unit]);
-            glGetIntegerv(GL_TEXTURE_BINDING_1D, &textures1D_[unit]);
-        }
-    }
-    ~ScopedDrawState()
-    {
-        for (int unit = 0; unit < 3; ++unit) {
-            glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
-            glBindTexture(GL_TEXTURE_3D, static_cast<GLuint>(textures3D_[unit]));
-            glBindTexture(GL_TEXTURE_2D_ARRAY, static_cast<GLuint>(texturesArray_[unit]));
-            glBindTexture(GL_TEXTURE_1D, static_cast<GLuint>(textures1D_[unit]));
-        }
-        glActiveTexture(static_cast<GLenum>(activeTexture_));
-        glBindBuffer(GL_ARRAY_BUFFER, static_cast<GLuint>(arrayBuffer_));
-        glBindVertexArray(static_cast<GLuint>(vertexArray_));
-        glUseProgram(static_cast<GLuint>(program_));
-        glBlendEquationSeparate(static_cast<GLenum>(equationRgb_), static_cast<GLenum>(equationAlpha_));
-        glBlendFuncSeparate(static_cast<GLenum>(srcRgb_), static_cast<GLenum>(dstRgb_),
-                            static_cast<GLenum>(srcAlpha_), static_cast<GLenum>(dstAlpha_));
-        blend_ ? glEnable(GL_BLEND) : glDisable(GL_BLEND);
-        depth_ ? glEnable(GL_DEPTH_TEST) : glDisable(GL_DEPTH_TEST);
-        cull_ ? glEnable(GL_CULL_FACE) : glDisable(GL_CULL_FACE);
-    }
-    ScopedDrawState(const ScopedDrawState&) = delete;
-    ScopedDrawState& operator=(const ScopedDrawState&) = delete;
-
-private:
-    GLboolean blend_, depth_, cull_;
-    GLint srcRgb_ = 0, dstRgb_ = 0, srcAlpha_ = 0, dstAlpha_ = 0, equationRgb_ = 0, equationAlpha_ = 0;
-    GLint program_ = 0, vertexArray_ = 0, arrayBuffer_ = 0, activeTexture_ = 0;
-    GLint textures3D_[3] = {}, texturesArray_[3] = {}, textures1D_[3] = {};
-};
-
-}  // namespace
 
 SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& camera, const SlicingSettings& settings,
                               const core::gl::Framebuffer& target)
@@ -103,8 +46,7 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
          .features = features});
 
     const std::vector<glm::vec3> vertices = triangulate(plan.polygons);
-    ScopedDrawState restore;
-    core::gl::ScopedFramebufferBinding restoreFramebuffer;
+    const core::gl::ScopedRenderState restore;
 
     // Textures: scalar on unit 0, transfer function on 1, gradients on 2. Only what the
     // features use is bound (and so uploaded).

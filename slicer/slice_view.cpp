@@ -1,6 +1,7 @@
 #include "slicer/slice_view.h"
 
 #include "core/error.h"
+#include "core/gl/scoped_render_state.h"
 
 #include <algorithm>
 
@@ -40,13 +41,8 @@ void SliceView::draw(const core::gl::VolumeTexture& volume, glm::dvec3 extent,
     const glm::vec2 window(static_cast<float>(volume.toTexture(settings.window.centre)),
                            static_cast<float>(settings.window.width / scale));
 
-    core::gl::ScopedFramebufferBinding restoreFramebuffer;
-    GLint previousProgram = 0, previousTexture = 0, previousUnit = 0, previousVertexArray = 0;
-    glGetIntegerv(GL_CURRENT_PROGRAM, &previousProgram);
-    glGetIntegerv(GL_ACTIVE_TEXTURE, &previousUnit);
-    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &previousVertexArray);
+    const core::gl::ScopedRenderState restore;
     glActiveTexture(GL_TEXTURE0);
-    glGetIntegerv(GL_TEXTURE_BINDING_3D, &previousTexture);
 
     target.bind();
     glClearColor(0, 0, 0, 0);
@@ -59,11 +55,6 @@ void SliceView::draw(const core::gl::VolumeTexture& volume, glm::dvec3 extent,
     glBindTexture(GL_TEXTURE_3D, volume.name());
     glBindVertexArray(emptyVertexArray_.name());
     glDrawArrays(GL_TRIANGLES, 0, 3);
-
-    glBindVertexArray(static_cast<GLuint>(previousVertexArray));
-    glBindTexture(GL_TEXTURE_3D, static_cast<GLuint>(previousTexture));
-    glActiveTexture(static_cast<GLenum>(previousUnit));
-    glUseProgram(static_cast<GLuint>(previousProgram));
 }
 
 }  // namespace cornrow::slicer
