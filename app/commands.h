@@ -10,5 +10,6 @@ namespace cornrow::app {
 int runInfo(const std::vector<std::string>& args);
 int runRender(const std::vector<std::string>& args);
 int runCompare(const std::vector<std::string>& args);
+int runBench(const std::vector<std::string>& args);
 
 }  // namespace cornrow::app

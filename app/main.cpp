@@ -16,6 +16,12 @@ commands:
   info [SPEC] [--json]       dims, type, spacing, value range, histogram, GPU memory of a volume
   render [FLAGS]             render headless to PNG / float TIFF / stats JSON (see render flags)
   compare A B [--json]       RMSE, PSNR, max abs error, SSIM and cornrow measure of A against B
+  bench --out DIR [FLAGS]    frame time and error against the reference for every mode:
+                             --volume SPEC (repeatable) --modes axis2d,axis3d,view,ray
+                             --slices LIST | --steps LIST (default 2,1,0.5) --azimuths LIST
+                             (default 0,22.5,45) --frames N --size WxH (default 256x256)
+                             --tf PRESET --lighting on|off --elevation DEG --projection P
+                             --reference-step S (default 1/16)
   help                       this text
 
 volume SPEC: a .raw (with NAME.raw.json sidecar, or named name_WxHxD_TYPE.raw), .tif/.tiff,
@@ -61,7 +67,9 @@ int main(int argc, char** argv)
             return cornrow::app::runRender(args);
         if (command == "compare")
             return cornrow::app::runCompare(args);
-        throw cornrow::core::InputError("'" + command + "': unknown command (info, render, compare, help)");
+        if (command == "bench")
+            return cornrow::app::runBench(args);
+        throw cornrow::core::InputError("'" + command + "': unknown command (info, render, compare, bench, help)");
     } catch (const cornrow::core::InputError& e) {
         std::cerr << "cornrow " << command << ": " << e.what() << "\n";
         return 2;

@@ -23,6 +23,7 @@ add_library(cornrow_gl STATIC
   gl/gl_info.cpp
   gl/program.cpp
   gl/program_cache.cpp
+  gl/sampling_roofline.cpp
   gl/scene_textures.cpp
   gl/scoped_render_state.cpp
   gl/texture_upload.cpp

@@ -153,6 +153,17 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
 
 }
 
+double RayCaster::totalSamples() const
+{
+    if (!samples_)
+        return 0.0;
+    double total = 0.0;
+    const core::Image counts = samples_->read();
+    for (const auto& p : counts.pixels())
+        total += p.r;
+    return total;
+}
+
 double RayCaster::meanSamplesPerRay() const
 {
     if (!samples_)

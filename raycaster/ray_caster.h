@@ -42,6 +42,8 @@ public:
     // Samples per ray of the last draw, averaged over the pixels whose ray meets the box (so the
     // saving of early termination is visible). Reads back from the GPU: call outside timing.
     double meanSamplesPerRay() const;
+    // All samples of the last draw (the sum over pixels). Reads back from the GPU.
+    double totalSamples() const;
 
 private:
     // Entry points, exit points and the per-pixel sample count, kept between frames of one size.

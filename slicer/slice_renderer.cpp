@@ -120,7 +120,19 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
                  GL_STREAM_DRAW);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+    GLuint query = 0;
+    if (countSamples_) {
+        glGenQueries(1, &query);
+        glBeginQuery(GL_SAMPLES_PASSED, query);
+    }
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size()));
+    if (query) {
+        glEndQuery(GL_SAMPLES_PASSED);
+        GLuint64 count = 0;
+        glGetQueryObjectui64v(query, GL_QUERY_RESULT, &count);
+        glDeleteQueries(1, &query);
+        samples_ = count;
+    }
     return plan;
 }
 

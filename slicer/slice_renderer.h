@@ -30,7 +30,14 @@ public:
     SlicePlan draw(const core::Scene& scene, const core::Camera& camera, const SlicingSettings& settings,
                    const core::gl::Framebuffer& target);
 
+    // Counts the fragments (samples) of the following draws with an occlusion query. The count
+    // is read back at the end of each draw, which stalls: use it outside timed frames.
+    void setCountSamples(bool count) { countSamples_ = count; }
+    std::uint64_t lastSampleCount() const { return samples_; }
+
 private:
+    bool countSamples_ = false;
+    std::uint64_t samples_ = 0;
     core::gl::ProgramCache& programs_;
     core::gl::SceneTextures& textures_;
     core::gl::VertexArrayName vertexArray_ = core::gl::makeVertexArray();

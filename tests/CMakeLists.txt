@@ -63,6 +63,9 @@ target_compile_definitions(test_app_cli PRIVATE
   CORNROW_EXE="$<TARGET_FILE:cornrow>"
   CORNROW_EGL_EXE="$<IF:$<BOOL:${CORNROW_BUILD_EGL}>,$<TARGET_FILE_DIR:cornrow>/cornrow-egl,>")
 add_dependencies(test_app_cli cornrow)
+cornrow_add_test(app/bench_test.cpp LABELS app LIBS cornrow_core)
+target_compile_definitions(test_app_bench PRIVATE CORNROW_EXE="$<TARGET_FILE:cornrow>")
+add_dependencies(test_app_bench cornrow)
 if(CORNROW_BUILD_EGL)
   add_dependencies(test_app_cli cornrow-egl)
 endif()

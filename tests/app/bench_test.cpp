@@ -1,0 +1,88 @@
+// A tiny bench run: structure and sanity of what it writes (rows, columns, errors that fall with
+// refinement, no NaN), never speed.
+#include "support/temp_dir.h"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace test = cornrow::test;
+
+namespace {
+
+std::string slurp(const std::filesystem::path& path)
+{
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+int run(const std::string& args, const test::TempDir& dir)
+{
+    const std::string command = std::string("'") + CORNROW_EXE + "' " + args + " >" + (dir / "stdout").string() +
+                                " 2>" + (dir / "stderr").string();
+    const int status = std::system(command.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
+TEST_CASE("a tiny bench writes rows, report and plot, and its errors fall with refinement", "[app][bench]")
+{
+    test::TempDir dir;
+    const auto out = (dir / "bench").string();
+    const std::string args = "bench --volume synthetic:marschner-lobb:n=16 --volume synthetic:sphere:n=16 --size 32x32 "
+                             "--steps 2,1,0.5,0.25 --azimuths 0,45 --frames 1 --out " + out;
+    REQUIRE(run(args, dir) == 0);
+    const auto json = nlohmann::json::parse(slurp(dir / "bench" / "results.json"));
+    const auto& rows = json["rows"];
+    CHECK(rows.size() == 2 * 4 * 4 * 2);  // volumes x modes x steps x azimuths
+    std::map<std::string, std::map<double, double>> rmse;  // volume|mode|azimuth -> step -> rmse
+    for (const auto& r : rows) {
+        for (const char* key : {"volume", "mode", "compositing", "slices", "step", "azimuth", "frame_ms_median",
+                                "frame_ms_min", "gpu_ms_median", "rmse", "psnr", "ssim", "cornrow",
+                                "samples_per_pixel", "texture_bytes"})
+            CHECK(r.contains(key));
+        CHECK(std::isfinite(r["rmse"].get<double>()));
+        CHECK(std::isfinite(r["ssim"].get<double>()));
+        CHECK(r["samples_per_pixel"].get<double>() > 0.0);
+        CHECK(r["frame_ms_median"].get<double>() > 0.0);
+        rmse[r["volume"].get<std::string>() + "|" + r["mode"].get<std::string>() + "|" +
+             std::to_string(r["azimuth"].get<double>())][r["step"].get<double>()] = r["rmse"].get<double>();
+    }
+    for (const auto& [config, byStep] : rmse) {
+        INFO(config);
+        // The finest step is closer to the reference than the coarsest, for every mode and view.
+        CHECK(byStep.begin()->second < byStep.rbegin()->second);
+    }
+    const std::string csv = slurp(dir / "bench" / "results.csv");
+    CHECK(csv.rfind("volume,mode,compositing,slices,step,azimuth,frame_ms_median", 0) == 0);
+    CHECK(csv.find("nan") == std::string::npos);
+    const std::string report = slurp(dir / "bench" / "REPORT.md");
+    CHECK(report.find("Pareto front") != std::string::npos);
+    CHECK(report.find("roofline") != std::string::npos);
+    CHECK(report.find("llvmpipe") != std::string::npos);
+    CHECK(std::filesystem::file_size(dir / "bench" / "error_vs_time.png") > 1000);
+    CHECK(slurp(dir / "stderr").find("bench: [") != std::string::npos);  // progress
+    CHECK(slurp(dir / "stdout").find("Pareto front for synthetic:marschner-lobb:n=16") != std::string::npos);
+    // A second run takes its references from the cache.
+    REQUIRE(run(args, dir) == 0);
+    CHECK(slurp(dir / "stderr").find("reference from the cache") != std::string::npos);
+}
+
+TEST_CASE("bench refuses bad flags with exit 2", "[app][bench]")
+{
+    test::TempDir dir;
+    CHECK(run("bench --modes splat --out x", dir) == 2);
+    CHECK(run("bench --steps 0 --out x", dir) == 2);
+    CHECK(run("bench --volume synthetic:sphere", dir) == 2);  // no --out
+    CHECK(slurp(dir / "stderr").find("--out") != std::string::npos);
+}
