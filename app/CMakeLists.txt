@@ -11,3 +11,19 @@ if(CORNROW_BUILD_EGL)
   add_executable(cornrow-egl main.cpp)
   target_link_libraries(cornrow-egl PRIVATE cornrow_context_egl cornrow_app)
 endif()
+
+# The desktop viewer: GLFW + GLX, its own executable (see DESIGN.md on GL providers). Dear ImGui is
+# Debian's libimgui-dev; its GLFW and OpenGL 3 backends ship as example sources and are compiled here.
+pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
+set(imgui_backends /usr/share/doc/libimgui-dev/examples/backends)
+if(IMGUI_FOUND AND EXISTS ${imgui_backends}/imgui_impl_glfw.cpp)
+  add_library(cornrow_imgui_backends STATIC ${imgui_backends}/imgui_impl_glfw.cpp ${imgui_backends}/imgui_impl_opengl3.cpp)
+  target_include_directories(cornrow_imgui_backends PUBLIC /usr/include/imgui /usr/include/imgui/backends)
+  # Debian's example sources are not ours to fix: no -Werror for them.
+  target_compile_options(cornrow_imgui_backends PRIVATE -w)
+  target_link_libraries(cornrow_imgui_backends PUBLIC PkgConfig::IMGUI glfw OpenGL::GL ${CMAKE_DL_LIBS})
+  add_executable(cornrow-view viewer/viewer_main.cpp)
+  target_link_libraries(cornrow-view PRIVATE cornrow_app cornrow_imgui_backends)
+else()
+  message(STATUS "libimgui-dev not found: cornrow-view is not built")
+endif()

@@ -69,3 +69,11 @@ add_dependencies(test_app_bench cornrow)
 if(CORNROW_BUILD_EGL)
   add_dependencies(test_app_cli cornrow-egl)
 endif()
+
+# The desktop viewer under Xvfb (installed by the test command), when it is built.
+if(TARGET cornrow-view)
+  add_test(NAME "app/viewer: modes, screenshots and Esc under Xvfb"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/viewer_test.sh $<TARGET_FILE:cornrow-view>)
+  set_tests_properties("app/viewer: modes, screenshots and Esc under Xvfb" PROPERTIES LABELS "app;viewer"
+                       SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()
