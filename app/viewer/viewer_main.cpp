@@ -4,10 +4,11 @@
 // vertical: centre), middle-drag pans. Keys: 1-4 axis2d, axis3d, view, ray; M cycles DVR, MIP,
 // isosurface; L lighting; G gradient colour; + and - the step; J jitter; O opacity correction;
 // R resets the view; S writes a numbered screenshot (never overwriting); H help; Esc quits.
-// A Dear ImGui panel shows and sets the same state and the frame time (median of the last 30).
+// D splits the window: the current mode, a second mode, and their difference as a heat map.
+// A Dear ImGui panel shows and sets the same state, the frame time (median of the last 30), a
+// small editor of the transfer function's points over the histogram, and on request the current
+// view's PSNR against the CPU reference, computed in the background without freezing the window.
 // While the mouse drags, frames render at half resolution; when nothing changes, nothing renders.
-// In progress (issue 7): the split view with a difference heat map (D), the transfer-function
-// editor over the histogram, and the PSNR against the reference on request.
 
 #include "core/camera.h"
 #include "core/error.h"
@@ -31,7 +32,11 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "core/image_metrics.h"
+#include "raycaster/reference_renderer.h"
+
 #include <chrono>
+#include <future>
 #include <cstdio>
 #include <deque>
 #include <filesystem>
@@ -57,6 +62,10 @@ struct ViewerState {
     glm::dvec2 pan{0.0};  // in normalised device coordinates
     core::IntensityWindow window;
     int transferPreset = 1;  // index into TransferFunction::presetNames()
+    std::vector<core::TransferPoint> transferPoints = core::TransferFunction::preset("mid-band").points();
+    core::Lighting light;  // ambient, diffuse, specular, shininess (enabled is `lighting`)
+    bool split = false;
+    ViewMode second = ViewMode::Ray;  // the split view's other mode
     bool dirty = true;
     bool dragging = false;
 };
@@ -76,6 +85,9 @@ struct Viewer {
     std::filesystem::path screenshotDir = ".";
     std::deque<double> frameMs;
     std::unique_ptr<core::Image> lastImage;
+    std::vector<float> histogram;  // log counts, for the transfer-function editor
+    std::future<double> psnr;      // the PSNR against the reference, when asked for
+    std::optional<double> lastPsnr;
 };
 
 Viewer* viewerOf(GLFWwindow* window) { return static_cast<Viewer*>(glfwGetWindowUserPointer(window)); }
@@ -110,6 +122,7 @@ void onKey(GLFWwindow* window, int key, int, int action, int mods)
     case GLFW_KEY_J: s.jitter = !s.jitter; break;
     case GLFW_KEY_O: s.opacityCorrection = !s.opacityCorrection; break;
     case GLFW_KEY_H: s.help = !s.help; break;
+    case GLFW_KEY_D: s.split = !s.split; break;
     case GLFW_KEY_R: {
         const bool help = s.help;
         s = v.initial;
@@ -188,6 +201,7 @@ bool panel(Viewer& v, double medianMs)
     ViewerState& s = v.state;
     bool changed = false;
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowBgAlpha(0.55f);  // the volume stays visible behind the panel
     ImGui::Begin("cornrow");
     int mode = static_cast<int>(s.mode);
     changed |= ImGui::Combo("mode", &mode, kModeNames, 4);
@@ -215,15 +229,81 @@ bool panel(Viewer& v, double medianMs)
         for (int i = 0; i < static_cast<int>(presets.size()); ++i)
             if (ImGui::Selectable(presets[static_cast<std::size_t>(i)].c_str(), i == s.transferPreset)) {
                 s.transferPreset = i;
+                s.transferPoints = core::TransferFunction::preset(presets[static_cast<std::size_t>(i)]).points();
                 changed = true;
             }
         ImGui::EndCombo();
     }
+    if (ImGui::TreeNode("transfer function points")) {
+        // The histogram of the data (log counts) behind the points, over the window.
+        ImGui::PlotHistogram("##histogram", v.histogram.data(), static_cast<int>(v.histogram.size()), 0, "histogram (log)",
+                             0.0f, FLT_MAX, ImVec2(0, 60));
+        for (std::size_t i = 0; i < s.transferPoints.size(); ++i) {
+            ImGui::PushID(static_cast<int>(i));
+            auto& p = s.transferPoints[i];
+            float t = static_cast<float>(p.t);
+            const float lo = i > 0 ? static_cast<float>(s.transferPoints[i - 1].t) : 0.0f;
+            const float hi = i + 1 < s.transferPoints.size() ? static_cast<float>(s.transferPoints[i + 1].t) : 1.0f;
+            ImGui::SetNextItemWidth(80);
+            if (ImGui::SliderFloat("t", &t, lo, hi)) {
+                p.t = t;
+                changed = true;
+            }
+            ImGui::SameLine();
+            float rgba[4] = {static_cast<float>(p.rgba.r), static_cast<float>(p.rgba.g), static_cast<float>(p.rgba.b),
+                             static_cast<float>(p.rgba.a)};
+            if (ImGui::ColorEdit4("rgba", rgba, ImGuiColorEditFlags_NoInputs | ImGuiColorEditFlags_AlphaBar)) {
+                p.rgba = glm::dvec4(rgba[0], rgba[1], rgba[2], rgba[3]);
+                changed = true;
+            }
+            ImGui::SameLine();
+            if (s.transferPoints.size() > 1 && ImGui::SmallButton("-")) {
+                s.transferPoints.erase(s.transferPoints.begin() + static_cast<std::ptrdiff_t>(i));
+                changed = true;
+                ImGui::PopID();
+                break;
+            }
+            ImGui::PopID();
+        }
+        if (ImGui::SmallButton("add point")) {
+            const auto& last = s.transferPoints.back();
+            s.transferPoints.push_back({std::min(last.t + 0.1, 1.0), last.rgba});
+            changed = true;
+        }
+        ImGui::TreePop();
+    }
     changed |= ImGui::Checkbox("lighting (L)", &s.lighting);
+    if (s.lighting && ImGui::TreeNode("lighting parameters")) {
+        float terms[4] = {static_cast<float>(s.light.ambient), static_cast<float>(s.light.diffuse),
+                          static_cast<float>(s.light.specular), static_cast<float>(s.light.shininess)};
+        changed |= ImGui::SliderFloat("ambient", &terms[0], 0.0f, 1.0f);
+        changed |= ImGui::SliderFloat("diffuse", &terms[1], 0.0f, 1.0f);
+        changed |= ImGui::SliderFloat("specular", &terms[2], 0.0f, 1.0f);
+        changed |= ImGui::SliderFloat("shininess", &terms[3], 1.0f, 128.0f, "%.0f", ImGuiSliderFlags_Logarithmic);
+        s.light.ambient = terms[0];
+        s.light.diffuse = terms[1];
+        s.light.specular = terms[2];
+        s.light.shininess = terms[3];
+        ImGui::TreePop();
+    }
     changed |= ImGui::Checkbox("gradient colour (G)", &s.showGradients);
     changed |= ImGui::Checkbox("opacity correction (O)", &s.opacityCorrection);
     changed |= ImGui::Checkbox("jitter (J)", &s.jitter);
+    changed |= ImGui::Checkbox("split view with difference (D)", &s.split);
+    if (s.split) {
+        int second = static_cast<int>(s.second);
+        changed |= ImGui::Combo("second mode", &second, kModeNames, 4);
+        s.second = static_cast<ViewMode>(second);
+    }
     ImGui::Text("frame %.1f ms (median of %zu)", medianMs, v.frameMs.size());
+    if (v.psnr.valid()) {
+        ImGui::TextUnformatted("PSNR against the reference: computing...");
+    } else {
+        if (ImGui::Button("PSNR against the reference"))
+            v.lastPsnr = -1.0;  // a request; run() starts it with the current scene
+        if (v.lastPsnr && *v.lastPsnr >= 0.0)
+            ImGui::Text("PSNR %.2f dB (for the view when asked)", *v.lastPsnr);
+    }
     if (s.help)
         ImGui::TextUnformatted("1-4 mode  M compositing  L light  G gradients\n+/- step  J jitter  O opacity corr.\n"
                                "R reset  S screenshot  H help  Esc quit\nleft: orbit  wheel: zoom  right: window  middle: pan");
@@ -254,7 +334,7 @@ int run(int argc, char** argv)
         }
     }
     const core::Volume volume = datasets::loadVolume(spec);
-    const auto stats = core::computeStatistics(volume, 1);
+    const auto stats = core::computeStatistics(volume, 64);
     if (!glfwInit())
         throw core::InputError("cornrow-view: no display (GLFW could not initialise; is DISPLAY set?)");
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
@@ -275,6 +355,8 @@ int run(int argc, char** argv)
     v.dataRange = core::IntensityWindow::fromRange(stats.min, stats.max);
     v.state.window = v.dataRange;
     v.initial = v.state;
+    for (std::size_t count : stats.histogram)
+        v.histogram.push_back(std::log1p(static_cast<float>(count)));
     glfwSetWindowUserPointer(v.window, &v);
 
     // Ours first: ImGui 1.86 installs its own and chains to these.
@@ -293,12 +375,43 @@ int run(int argc, char** argv)
     slicer::SliceRenderer slicer(programs, textures);
     raycaster::RayCaster caster(programs, textures);
     std::optional<core::GradientVolume> gradients;
-    std::unique_ptr<core::gl::Framebuffer> target;
+    // The views shown: one, or with D the current mode, the second mode and their difference.
+    std::unique_ptr<core::gl::Framebuffer> target, second, difference;
     double medianMs = 0.0;
+    core::Scene scene;
+    core::Camera camera;
+
+    const auto renderMode = [&](ViewMode mode, const core::gl::Framebuffer& into) {
+        if (mode == ViewMode::Ray) {
+            caster.draw(scene, camera, {v.state.step, v.state.jitter, 0.99, false}, into);
+        } else {
+            const auto method = mode == ViewMode::Axis2D   ? slicer::SlicingMethod::Axis2D
+                                : mode == ViewMode::Axis3D ? slicer::SlicingMethod::Axis3D
+                                                           : slicer::SlicingMethod::ViewAligned;
+            slicer.draw(scene, camera, {method, std::nullopt, v.state.step}, into);
+        }
+    };
+    // |luminance difference| x 10 as a black-red-yellow-white heat map.
+    const auto heatMap = [](const core::Image& a, const core::Image& b) {
+        core::Image out(a.width(), a.height());
+        for (std::size_t i = 0; i < out.pixels().size(); ++i) {
+            const glm::vec4 d = glm::abs(a.pixels()[i] - b.pixels()[i]);
+            const float e = std::clamp(10.0f * (0.2126f * d.r + 0.7152f * d.g + 0.0722f * d.b), 0.0f, 1.0f);
+            out.pixels()[i] = glm::vec4(std::min(3.0f * e, 1.0f), std::clamp(3.0f * e - 1.0f, 0.0f, 1.0f),
+                                        std::clamp(3.0f * e - 2.0f, 0.0f, 1.0f), 1.0f);
+        }
+        return out;
+    };
+    const auto blit = [](const core::gl::Framebuffer& from, int x0, int x1, int height) {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, from.name());
+        glBlitFramebuffer(0, 0, from.size().x, from.size().y, x0, 0, x1, height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    };
+
     while (!glfwWindowShouldClose(v.window)) {
-        // Sleep until something happens; a pending frame keeps the loop running.
-        if (v.state.dirty)
-            glfwPollEvents();
+        // Sleep until something happens; a pending frame or a running PSNR keeps the loop going.
+        if (v.state.dirty || v.psnr.valid())
+            glfwWaitEventsTimeout(v.state.dirty ? 0.0 : 0.1);
         else
             glfwWaitEventsTimeout(0.25);
         ImGui_ImplOpenGL3_NewFrame();
@@ -311,45 +424,54 @@ int run(int argc, char** argv)
         int fbWidth = 1, fbHeight = 1;
         glfwGetFramebufferSize(v.window, &fbWidth, &fbHeight);
         ViewerState& s = v.state;
+        const int panels = s.split ? 3 : 1;
         if (s.dirty) {
             // Half resolution while dragging keeps llvmpipe interactive.
-            const glm::ivec2 renderSize = s.dragging ? glm::max(glm::ivec2(fbWidth, fbHeight) / 2, glm::ivec2(1))
-                                                     : glm::ivec2(fbWidth, fbHeight);
-            if (!target || target->size() != renderSize)
+            glm::ivec2 renderSize(std::max(fbWidth / panels, 1), std::max(fbHeight, 1));
+            if (s.dragging)
+                renderSize = glm::max(renderSize / 2, glm::ivec2(1));
+            if (!target || target->size() != renderSize) {
                 target = std::make_unique<core::gl::Framebuffer>(renderSize, core::gl::ColorFormat::RGBA32F);
-            core::Scene scene;
+                second = std::make_unique<core::gl::Framebuffer>(renderSize, core::gl::ColorFormat::RGBA32F);
+                difference = std::make_unique<core::gl::Framebuffer>(renderSize, core::gl::ColorFormat::RGBA32F);
+            }
+            scene = core::Scene{};
             scene.volume = &volume;
             scene.classifier.window = s.window;
-            scene.classifier.transferFunction =
-                core::TransferFunction::preset(core::TransferFunction::presetNames()[static_cast<std::size_t>(s.transferPreset)]);
+            std::vector<core::TransferPoint> points = s.transferPoints;
+            std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) { return a.t < b.t; });
+            scene.classifier.transferFunction = core::TransferFunction(points, "viewer");
             scene.classifier.opacityCorrection = s.opacityCorrection;
             const glm::dvec3 spacing = volume.spacing();
             scene.classifier.referenceDistance = std::min({spacing.x, spacing.y, spacing.z});
             scene.compositing = s.compositing;
             scene.iso = s.window.centre;
+            scene.lighting = s.light;
             scene.lighting.enabled = s.lighting;
-            scene.showGradients = s.showGradients && s.mode != ViewMode::Ray;
-            if (scene.needsGradients() || (s.lighting && s.compositing == core::Compositing::Iso)) {
+            if (s.compositing == core::Compositing::Iso && s.mode != ViewMode::Ray)
+                s.mode = ViewMode::Ray;  // isosurfaces are the ray caster's
+            const bool slicersOnly = s.mode != ViewMode::Ray && (!s.split || s.second != ViewMode::Ray);
+            scene.showGradients = s.showGradients && slicersOnly;
+            if (scene.needsGradients()) {
                 if (!gradients)
                     gradients = gradients::computeGradients(volume);  // once, on first use
                 scene.gradients = &*gradients;
             }
-            if (s.compositing == core::Compositing::Iso && s.mode != ViewMode::Ray)
-                s.mode = ViewMode::Ray;  // isosurfaces are the ray caster's
-            core::Camera camera = core::makeCamera({core::Projection::Perspective, s.azimuth, s.elevation, s.zoom},
-                                                   volume.extent(), renderSize);
+            camera = core::makeCamera({core::Projection::Perspective, s.azimuth, s.elevation, s.zoom}, volume.extent(),
+                                      renderSize);
             camera.projectionMatrix = glm::translate(glm::dmat4(1.0), glm::dvec3(s.pan, 0.0)) * camera.projectionMatrix;
             const auto start = std::chrono::steady_clock::now();
-            if (s.mode == ViewMode::Ray) {
-                caster.draw(scene, camera, {s.step, s.jitter, 0.99, false}, *target);
-            } else {
-                const auto method = s.mode == ViewMode::Axis2D   ? slicer::SlicingMethod::Axis2D
-                                    : s.mode == ViewMode::Axis3D ? slicer::SlicingMethod::Axis3D
-                                                                 : slicer::SlicingMethod::ViewAligned;
-                slicer.draw(scene, camera, {method, std::nullopt, s.step}, *target);
-            }
+            renderMode(s.mode, *target);
             glFinish();
             const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+            if (s.split) {
+                const ViewMode other = s.compositing == core::Compositing::Iso ? ViewMode::Ray : s.second;
+                renderMode(other, *second);
+                const core::Image map = heatMap(target->read(), second->read());
+                glBindTexture(GL_TEXTURE_2D, difference->colorTexture());
+                glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, renderSize.x, renderSize.y, GL_RGBA, GL_FLOAT, map.pixels().data());
+                glBindTexture(GL_TEXTURE_2D, 0);
+            }
             v.frameMs.push_back(ms);
             if (v.frameMs.size() > 30)
                 v.frameMs.pop_front();
@@ -357,25 +479,41 @@ int run(int argc, char** argv)
             if (!s.dragging)
                 v.lastImage = std::make_unique<core::Image>(target->read());
             char title[512];
-            std::snprintf(title, sizeof title, "cornrow-view - %s - %s %s - %.1f ms", volume.name().c_str(),
-                          kModeNames[static_cast<int>(s.mode)], kCompositingNames[static_cast<int>(s.compositing)], ms);
+            std::snprintf(title, sizeof title, "cornrow-view - %s - %s %s%s - %.1f ms", volume.name().c_str(),
+                          kModeNames[static_cast<int>(s.mode)], kCompositingNames[static_cast<int>(s.compositing)],
+                          s.split ? " (split)" : "", ms);
             glfwSetWindowTitle(v.window, title);
             s.dirty = false;
         }
-        // Show the last frame, scaled to the window, then the panel on top.
+        // The PSNR request: the reference of this scene and view, on another thread.
+        if (v.lastPsnr && *v.lastPsnr < 0.0 && !v.psnr.valid() && v.lastImage) {
+            const core::Image shown = *v.lastImage;
+            v.psnr = std::async(std::launch::async, [scene, camera, shown] {
+                const core::Image reference = raycaster::renderReference(scene, camera, {shown.width(), shown.height()}, {});
+                return core::psnr(core::rmse(shown, reference));
+            });
+        }
+        if (v.psnr.valid() && v.psnr.wait_for(std::chrono::seconds(0)) == std::future_status::ready)
+            v.lastPsnr = v.psnr.get();
+
+        // Show the frames, scaled to the window, then the panel on top.
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
         glViewport(0, 0, fbWidth, fbHeight);
         glClearColor(0, 0, 0, 1);
         glClear(GL_COLOR_BUFFER_BIT);
         if (target) {
-            glBindFramebuffer(GL_READ_FRAMEBUFFER, target->name());
-            glBlitFramebuffer(0, 0, target->size().x, target->size().y, 0, 0, fbWidth, fbHeight, GL_COLOR_BUFFER_BIT,
-                              GL_LINEAR);
-            glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+            const int w = fbWidth / panels;
+            blit(*target, 0, w, fbHeight);
+            if (s.split) {
+                blit(*second, w, 2 * w, fbHeight);
+                blit(*difference, 2 * w, 3 * w, fbHeight);
+            }
         }
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         glfwSwapBuffers(v.window);
     }
+    if (v.psnr.valid())
+        v.psnr.wait();
     target.reset();
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();

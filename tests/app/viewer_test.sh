@@ -43,6 +43,7 @@ press 2 "axis3d"; shoot
 press 3 " view "; shoot
 press 4 " ray "; shoot
 press m "MIP"; shoot
+press d "(split)"  # the split view with the difference heat map renders without failing
 [ "$(ls "$work"/cornrow-view-*.png | wc -l)" -eq 5 ] || { echo "viewer test: expected 5 screenshots"; exit 1; }
 xdotool key --window "$window" Escape
 for _ in $(seq 100); do kill -0 $app 2>/dev/null || break; sleep 0.1; done
