@@ -44,9 +44,7 @@ void printText(const core::Volume& v, const core::VolumeStatistics& s)
     const auto sp = v.spacing();
     const auto e = v.extent();
     const auto gpu = core::estimateGpuMemory(v);
-    const auto format = v.type() == core::VoxelType::UInt8   ? core::TextureFormat::R8
-                        : v.type() == core::VoxelType::Float32 ? core::TextureFormat::R32F
-                                                               : core::TextureFormat::R16;
+    const auto format = core::textureFormatFor(v.type());
     std::cout << "volume       " << v.name() << "\n"
               << "dims         " << d.x << " x " << d.y << " x " << d.z << "  (" << v.voxelCount()
               << " voxels)\n"

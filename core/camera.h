@@ -29,11 +29,6 @@ struct Camera {
     double nearPlane = 0.0, farPlane = 0.0;
 
     glm::dmat4 viewProjection() const { return projectionMatrix * view; }
-    // The unit direction of the viewing ray through a world point.
-    glm::dvec3 rayDirection(const glm::dvec3& worldPoint) const
-    {
-        return projection == Projection::Ortho ? forward : glm::normalize(worldPoint - eye);
-    }
 };
 
 // Vertical field of view of the perspective camera.

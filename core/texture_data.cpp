@@ -25,11 +25,11 @@ std::vector<std::byte> convert(std::span<const In> in, F&& f)
 NormalisedVoxels normaliseForTexture(const Volume& volume)
 {
     NormalisedVoxels result;
+    result.format = textureFormatFor(volume.type());
     const Rescale r = volume.rescale();
     const auto data = [&r](double stored) { return r.slope * stored + r.intercept; };
     switch (volume.type()) {
     case VoxelType::UInt8: {
-        result.format = TextureFormat::R8;
         const auto bytes = volume.bytes();
         result.texels.assign(bytes.begin(), bytes.end());
         result.dataAtZero = data(0.0);
@@ -37,7 +37,6 @@ NormalisedVoxels normaliseForTexture(const Volume& volume)
         return result;
     }
     case VoxelType::UInt16: {
-        result.format = TextureFormat::R16;
         const auto bytes = volume.bytes();
         result.texels.assign(bytes.begin(), bytes.end());
         result.dataAtZero = data(0.0);
@@ -46,7 +45,6 @@ NormalisedVoxels normaliseForTexture(const Volume& volume)
     }
     case VoxelType::Int16:
         // Shift into unsigned range: every stored value stays exactly representable.
-        result.format = TextureFormat::R16;
         result.texels = convert<std::uint16_t>(volume.voxels<std::int16_t>(), [](std::int16_t v) {
             return static_cast<std::uint16_t>(static_cast<int>(v) + 32768);
         });
@@ -64,7 +62,6 @@ NormalisedVoxels normaliseForTexture(const Volume& volume)
     const double span = std::max(storedLo, storedHi) - lo;
     // A constant volume still needs an invertible mapping: give it a unit span.
     const double scale = span > 0.0 ? 1.0 / span : 1.0;
-    result.format = TextureFormat::R32F;
     result.texels = convert<float>(volume.voxels<float>(), [lo, scale](float v) {
         if (std::isnan(v))
             return 0.0f;
@@ -80,9 +77,7 @@ NormalisedVoxels normaliseForTexture(const Volume& volume)
 GpuMemoryEstimate estimateGpuMemory(const Volume& volume)
 {
     const std::size_t n = volume.voxelCount();
-    const std::size_t texel = volume.type() == VoxelType::UInt8   ? 1
-                              : volume.type() == VoxelType::Float32 ? 4
-                                                                    : 2;
+    const std::size_t texel = bytesPerTexel(textureFormatFor(volume.type()));
     return {.scalar3D = n * texel,
             .stacks2D = 3 * n * texel,
             .gradientRgb8 = 3 * n,

@@ -22,6 +22,12 @@ constexpr std::size_t bytesPerTexel(TextureFormat format)
     return format == TextureFormat::R8 ? 1 : format == TextureFormat::R16 ? 2 : 4;
 }
 
+// The texture format a voxel type is uploaded as (see the rules above).
+constexpr TextureFormat textureFormatFor(VoxelType type)
+{
+    return type == VoxelType::UInt8 ? TextureFormat::R8 : type == VoxelType::Float32 ? TextureFormat::R32F : TextureFormat::R16;
+}
+
 struct NormalisedVoxels {
     TextureFormat format = TextureFormat::R8;
     std::vector<std::byte> texels;  // x fastest, as the volume

@@ -84,7 +84,7 @@ struct Viewer {
     Input input;
     std::filesystem::path screenshotDir = ".";
     std::deque<double> frameMs;
-    std::unique_ptr<core::Image> lastImage;
+    bool screenshotRequested = false;  // S: the frame shown, written once it has rendered
     std::vector<float> histogram;  // log counts, for the transfer-function editor
     std::future<double> psnr;      // the PSNR against the reference, when asked for
     std::optional<double> lastPsnr;
@@ -102,7 +102,7 @@ std::filesystem::path nextScreenshot(const std::filesystem::path& dir)
     }
 }
 
-void onKey(GLFWwindow* window, int key, int, int action, int mods)
+void onKey(GLFWwindow* window, int key, int, int action, int)
 {
     if (action != GLFW_PRESS && action != GLFW_REPEAT)
         return;
@@ -133,16 +133,9 @@ void onKey(GLFWwindow* window, int key, int, int action, int mods)
     case GLFW_KEY_KP_ADD: s.step = std::max(s.step / 2.0, 1.0 / 16); break;  // + : finer
     case GLFW_KEY_MINUS:
     case GLFW_KEY_KP_SUBTRACT: s.step = std::min(s.step * 2.0, 4.0); break;
-    case GLFW_KEY_S:
-        if (v.lastImage) {
-            const auto path = nextScreenshot(v.screenshotDir);
-            core::writePng(path, *v.lastImage);
-            std::cout << "cornrow-view: wrote " << path.string() << "\n" << std::flush;
-        }
-        return;
+    case GLFW_KEY_S: v.screenshotRequested = true; return;
     default: return;
     }
-    (void)mods;
     s.dirty = true;
 }
 
@@ -349,7 +342,7 @@ int run(int argc, char** argv)
     }
     glfwMakeContextCurrent(v.window);
     glfwSwapInterval(1);
-    const core::gl::GlInfo gl = core::gl::loadGlFunctions("glx");
+    core::gl::loadGlFunctions("glx");
     v.volume = &volume;
     v.screenshotDir = screenshotDir;
     v.dataRange = core::IntensityWindow::fromRange(stats.min, stats.max);
@@ -476,8 +469,6 @@ int run(int argc, char** argv)
             if (v.frameMs.size() > 30)
                 v.frameMs.pop_front();
             medianMs = core::gl::percentile({v.frameMs.begin(), v.frameMs.end()}, 0.5);
-            if (!s.dragging)
-                v.lastImage = std::make_unique<core::Image>(target->read());
             char title[512];
             std::snprintf(title, sizeof title, "cornrow-view - %s - %s %s%s - %.1f ms", volume.name().c_str(),
                           kModeNames[static_cast<int>(s.mode)], kCompositingNames[static_cast<int>(s.compositing)],
@@ -486,8 +477,15 @@ int run(int argc, char** argv)
             s.dirty = false;
         }
         // The PSNR request: the reference of this scene and view, on another thread.
-        if (v.lastPsnr && *v.lastPsnr < 0.0 && !v.psnr.valid() && v.lastImage) {
-            const core::Image shown = *v.lastImage;
+        // Both read the frame back from the GPU only when asked for, never every frame.
+        if (v.screenshotRequested && target && !s.dirty) {
+            const auto path = nextScreenshot(v.screenshotDir);
+            core::writePng(path, target->read());
+            std::cout << "cornrow-view: wrote " << path.string() << "\n" << std::flush;
+            v.screenshotRequested = false;
+        }
+        if (v.lastPsnr && *v.lastPsnr < 0.0 && !v.psnr.valid() && target) {
+            const core::Image shown = target->read();
             v.psnr = std::async(std::launch::async, [scene, camera, shown] {
                 const core::Image reference = raycaster::renderReference(scene, camera, {shown.width(), shown.height()}, {});
                 return core::psnr(core::rmse(shown, reference));
@@ -520,7 +518,6 @@ int run(int argc, char** argv)
     ImGui::DestroyContext();
     glfwDestroyWindow(v.window);
     glfwTerminate();
-    (void)gl;
     return 0;
 }
 

@@ -56,7 +56,6 @@ GlInfo loadGlFunctions(const char* backend)
     info.vendor = glString(GL_VENDOR);
     glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &info.max3DTextureSize);
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &info.maxTextureSize);
-    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &info.maxRenderbufferSize);
     const bool software = info.renderer.find("llvmpipe") != std::string::npos ||
                           info.renderer.find("softpipe") != std::string::npos ||
                           info.renderer.find("SWR") != std::string::npos;

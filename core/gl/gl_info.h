@@ -11,7 +11,6 @@ struct GlInfo {
     std::string vendor;    // GL_VENDOR
     int max3DTextureSize = 0;
     int maxTextureSize = 0;
-    int maxRenderbufferSize = 0;
     // GL_TIME_ELAPSED is reported only where the driver's values can be believed: llvmpipe's are
     // garbage (seen: about 690 s for one query, 0.56 ms for 12 ms of wall time).
     bool timerQueriesTrusted = false;

@@ -64,5 +64,4 @@ TEST_CASE("perspective at zoom 1 fits the box; zoom moves the camera in", "[core
     const Camera inside = makeCamera({Projection::Perspective, 0, 0, 100}, extent, {64, 64});
     CHECK(glm::length(inside.eye) < 90.0);
     CHECK(inside.nearPlane > 0.0);
-    CHECK(inside.rayDirection({0, 0, -10}).z == Approx(-1.0));
 }
