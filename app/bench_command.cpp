@@ -9,9 +9,11 @@
 #include "core/error.h"
 #include "core/gl/frame_timer.h"
 #include "core/gl/headless_context.h"
+#include "core/gl/reduced_resolution.h"
 #include "core/gl/sampling_roofline.h"
 #include "core/image_io.h"
 #include "core/image_metrics.h"
+#include "core/render_scale.h"
 #include "core/volume_statistics.h"
 #include "datasets/volume_spec.h"
 #include "gradients/gradient_filter.h"
@@ -65,6 +67,9 @@ struct BenchOptions {
     double elevation = 20.0;
     core::Projection projection = core::Projection::Perspective;
     double referenceStep = 1.0 / 16;
+    std::optional<core::IntensityWindow> window;  // data units; default: the data's range
+    double earlyExit = core::kDefaultEarlyExit;
+    std::vector<core::RenderScale> renderScales{core::RenderScale{}};
 };
 
 std::vector<std::string> splitList(const std::string& flag, const std::string& text)
@@ -169,6 +174,23 @@ BenchOptions parseBench(const std::vector<std::string>& args)
             if (v != "perspective" && v != "ortho")
                 throw InputError("--projection: expected perspective or ortho, got '" + v + "'");
             o.projection = v == "ortho" ? core::Projection::Ortho : core::Projection::Perspective;
+        } else if (flag == "--window") {
+            const std::string v = value();
+            const auto comma = v.find(',');
+            if (comma == std::string::npos)
+                throw InputError("--window: expected C,W (centre and width in data units), got '" + v + "'");
+            const double width = parseNumber(flag, v.substr(comma + 1));
+            if (width < 0.0)
+                throw InputError("--window: expected a width of 0 or more, got '" + v + "'");
+            o.window = core::IntensityWindow{parseNumber(flag, v.substr(0, comma)), width};
+        } else if (flag == "--early-exit") {
+            o.earlyExit = parseNumber(flag, value());
+            if (!(o.earlyExit > 0.0 && o.earlyExit <= 1.0))
+                throw InputError("--early-exit: expected an opacity in (0, 1]");
+        } else if (flag == "--render-scales") {
+            o.renderScales.clear();
+            for (const auto& item : splitList(flag, value()))
+                o.renderScales.push_back(core::RenderScale::parse(flag, item));
         } else if (flag == "--reference-step") {
             o.referenceStep = parseNumber(flag, value());
             if (!(o.referenceStep >= 1.0 / 256 && o.referenceStep <= 1.0))
@@ -192,15 +214,17 @@ struct Row {
     std::string sampling;  // as asked: "step 0.5" or "64 slices" (the plane count varies by view)
     std::optional<int> slices;
     double step = 0;  // voxels: plane spacing or ray step
+    double renderScale = 1;  // the fraction of the image's resolution drawn (auto: resolved per view)
     double azimuth = 0;
     core::gl::FrameTimes times;
     core::ImageComparison error;
     double cornrow = 0;
     double samplesPerPixel = 0;
     double samplesPerSecond = 0;
-    double rooflineFraction = 0;
+    double rooflineFraction = 0;  // of the roofline of the mode's kind (ray loop, or blended slices)
     std::size_t textureBytes = 0;
 };
+
 
 std::string hexHash(const std::string& key)
 {
@@ -376,7 +400,7 @@ int runBench(const std::vector<std::string>& args)
     const auto context = core::gl::HeadlessContext::create();
     const core::gl::GlInfo& gl = context->info();
     std::vector<Row> rows;
-    std::map<std::string, core::gl::Roofline> rooflines;
+    std::map<std::string, core::gl::Roofline> rooflines, slicingRooflines;
     std::vector<std::string> names;
 
     // Everything is loaded first so that progress can count the work.
@@ -386,7 +410,7 @@ int runBench(const std::vector<std::string>& args)
     for (const auto& v : volumes) {
         names.push_back(v.name());
         for (BenchMode m : o.modes)
-            progress.total += static_cast<int>(o.azimuths.size() *
+            progress.total += static_cast<int>(o.azimuths.size() * o.renderScales.size() *
                                                (m != BenchMode::Ray && !o.slices.empty() ? o.slices.size() : o.steps.size()));
         progress.total += static_cast<int>(o.azimuths.size());  // references
     }
@@ -395,7 +419,7 @@ int runBench(const std::vector<std::string>& args)
         core::Scene scene;
         scene.volume = &volume;
         const auto stats = core::computeStatistics(volume, 1);
-        scene.classifier.window = core::IntensityWindow::fromRange(stats.min, stats.max);
+        scene.classifier.window = o.window.value_or(core::IntensityWindow::fromRange(stats.min, stats.max));
         scene.classifier.transferFunction = core::TransferFunction::fromSpec(o.transferFunction);
         const glm::dvec3 spacing = volume.spacing();
         scene.classifier.referenceDistance = std::min({spacing.x, spacing.y, spacing.z});
@@ -409,15 +433,18 @@ int runBench(const std::vector<std::string>& args)
         core::gl::SceneTextures textures(volume);
         rooflines[volume.name()] = core::gl::measureSamplingRoofline(programs, textures.scalar3D(), o.size, 128,
                                                                      o.frames, gl.timerQueriesTrusted);
+        slicingRooflines[volume.name()] = core::gl::measureSlicingRoofline(programs, textures.scalar3D(), o.size, 128,
+                                                                           o.frames, gl.timerQueriesTrusted);
         slicer::SliceRenderer slicer(programs, textures);
         raycaster::RayCaster caster(programs, textures);
         const core::gl::Framebuffer target(o.size, core::gl::ColorFormat::RGBA32F);
+        core::gl::ReducedResolution reduced;
         for (double azimuth : o.azimuths) {
             const core::Camera camera =
                 core::makeCamera({o.projection, azimuth, o.elevation, 1.0}, volume.extent(), o.size);
             // The reference of this view, from the cache when the same scene was rendered before.
             std::ostringstream key;
-            key << "v1|" << volume.name() << "|" << volume.dims().x << "x" << volume.dims().y << "x" << volume.dims().z
+            key << "v2|" << volume.name() << "|" << scene.classifier.window.centre << "," << scene.classifier.window.width << "|" << volume.dims().x << "x" << volume.dims().y << "x" << volume.dims().z
                 << "|" << o.transferFunction << "|" << o.lighting << "|" << azimuth << "|" << o.elevation << "|"
                 << static_cast<int>(o.projection) << "|" << o.size.x << "x" << o.size.y << "|" << o.referenceStep;
             for (const auto& p : scene.classifier.transferFunction.points())
@@ -440,17 +467,23 @@ int runBench(const std::vector<std::string>& args)
                 else
                     for (double s : o.steps)
                         samplings.emplace_back(std::nullopt, s);
-                for (const auto& [slices, step] : samplings) {
+                for (const auto& [slices, step] : samplings)
+                for (const core::RenderScale& renderScale : o.renderScales) {
                     Row row;
                     row.volume = volume.name();
                     row.mode = toString(mode);
                     row.azimuth = azimuth;
-                    row.sampling = slices ? std::to_string(*slices) + " slices" : "step " + fixed(step, 3);
+                    row.sampling = (slices ? std::to_string(*slices) + " slices" : "step " + fixed(step, 3)) +
+                                   (renderScale.automatic || renderScale.fixed != 1.0 ? ", scale " + renderScale.label() : "");
+                    row.renderScale = renderScale.resolve(camera, scene.worldClipBox(), scene.classifier.referenceDistance, o.size);
+                    const auto scaled = [&](const std::function<void(const core::gl::Framebuffer&)>& draw) {
+                        return [&, draw] { reduced.render(target, row.renderScale, draw); };
+                    };
                     double samples = 0;
                     if (mode == BenchMode::Ray) {
-                        const raycaster::RayCastSettings settings{step, false, 0.99, false};
+                        const raycaster::RayCastSettings settings{step, false, o.earlyExit, false};
                         row.times = core::gl::timeFrames(o.frames, gl.timerQueriesTrusted,
-                                                         [&] { caster.draw(scene, camera, settings, target); });
+                                                         scaled([&](const auto& into) { caster.draw(scene, camera, settings, into); }));
                         samples = caster.totalSamples();
                         row.step = step;
                     } else {
@@ -460,10 +493,11 @@ int runBench(const std::vector<std::string>& args)
                                                         : slicer::SlicingMethod::ViewAligned,
                             slices, slices ? std::nullopt : std::optional<double>(step)};
                         slicer::SlicePlan plan;
-                        row.times = core::gl::timeFrames(o.frames, gl.timerQueriesTrusted,
-                                                         [&] { plan = slicer.draw(scene, camera, settings, target); });
+                        row.times = core::gl::timeFrames(o.frames, gl.timerQueriesTrusted, scaled([&](const auto& into) {
+                                                             plan = slicer.draw(scene, camera, settings, into);
+                                                         }));
                         slicer.setCountSamples(true);
-                        slicer.draw(scene, camera, settings, target);
+                        scaled([&](const auto& into) { slicer.draw(scene, camera, settings, into); })();
                         slicer.setCountSamples(false);
                         samples = static_cast<double>(slicer.lastSampleCount());
                         row.slices = plan.count();
@@ -474,10 +508,11 @@ int runBench(const std::vector<std::string>& args)
                     row.cornrow = core::cornrowMeasure(image, reference);
                     row.samplesPerPixel = samples / (static_cast<double>(o.size.x) * o.size.y);
                     row.samplesPerSecond = samples / (row.times.medianMs * 1e-3);
-                    row.rooflineFraction = row.samplesPerSecond / rooflines[volume.name()].samplesPerSecond;
+                    row.rooflineFraction = row.samplesPerSecond / (mode == BenchMode::Ray ? rooflines : slicingRooflines)[volume.name()].samplesPerSecond;
                     row.textureBytes = textures.bytesUploaded();
                     progress.report(volume.name() + " " + row.mode + " " +
                                     (mode == BenchMode::Ray ? "step " + fixed(step, 3) : std::to_string(*row.slices) + " slices") +
+                                    (row.renderScale != 1.0 ? " scale " + fixed(row.renderScale, 3) : "") +
                                     " azimuth " + fixed(azimuth, 1) + ": " + fixed(row.times.medianMs, 1) + " ms, PSNR " +
                                     psnrText(row.error.psnr) + " dB");
                     rows.push_back(row);

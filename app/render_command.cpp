@@ -10,6 +10,7 @@
 #include "core/gl/framebuffer.h"
 #include "core/gl/headless_context.h"
 #include "core/gl/program_cache.h"
+#include "core/gl/reduced_resolution.h"
 #include "core/gl/volume_texture.h"
 #include "core/image_io.h"
 #include "core/volume_statistics.h"
@@ -38,6 +39,8 @@ struct RenderSummary {
     std::optional<int> slices;
     std::optional<double> step, sampleDistance;
     std::optional<double> samplesPerRay;
+    std::optional<double> renderScale;  // the scale the GPU modes drew at
+    std::optional<glm::ivec2> renderSize;
     std::size_t textureBytes = 0;
 };
 
@@ -64,6 +67,8 @@ nlohmann::json statsJson(const RenderOptions& o, const core::Volume& volume, con
     j["gl_version"] = gl.version;
     j["gl_backend"] = backend;
     j["samples_per_ray"] = optional(r.samplesPerRay);
+    j["render_scale"] = optional(r.renderScale);
+    j["render_size"] = r.renderSize ? nlohmann::json{r.renderSize->x, r.renderSize->y} : nlohmann::json(nullptr);
     j["texture_bytes"] = r.textureBytes;
     j["window"] = {{"centre", window.centre}, {"width", window.width}};
     j["volume"] = {{"name", volume.name()},
@@ -162,6 +167,13 @@ int runRender(const std::vector<std::string>& args)
         }
         const core::Camera camera = core::makeCamera({o.projection, o.azimuth, o.elevation, o.zoom},
                                                      volume.extent(), o.size);
+        // The GPU modes draw at the render scale and are upsampled into the target.
+        core::gl::ReducedResolution reduced;
+        const double scale = o.renderScale.resolve(camera, scene.worldClipBox(), scene.classifier.referenceDistance, o.size);
+        if (o.mode != Mode::Reference) {
+            summary.renderScale = scale;
+            summary.renderSize = core::gl::reducedSize(o.size, scale);
+        }
         if (o.mode == Mode::Reference) {
             if (o.slices)
                 throw core::InputError("--slices: the reference takes --step S (in voxels, default 1/16)");
@@ -190,7 +202,7 @@ int runRender(const std::vector<std::string>& args)
             if (o.slices)
                 throw core::InputError("--slices: the ray caster takes --step S (in voxels)");
             summary.times = core::gl::timeFrames(o.frames, context->info().timerQueriesTrusted, [&] {
-                caster.draw(scene, camera, settings, target);
+                reduced.render(target, scale, [&](const auto& into) { caster.draw(scene, camera, settings, into); });
             });
             summary.step = settings.step;
             summary.sampleDistance = settings.step;
@@ -205,7 +217,7 @@ int runRender(const std::vector<std::string>& args)
         slicer::SliceRenderer renderer(programs, textures);
         slicer::SlicePlan plan;
         summary.times = core::gl::timeFrames(o.frames, context->info().timerQueriesTrusted, [&] {
-            plan = renderer.draw(scene, camera, settings, target);
+            reduced.render(target, scale, [&](const auto& into) { plan = renderer.draw(scene, camera, settings, into); });
         });
         summary.slices = plan.count();
         summary.step = plan.step();

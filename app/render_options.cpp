@@ -138,6 +138,7 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args)
              if (*o.step < 1.0 / 1024 || *o.step > 64)
                  bad(f, "a step between 1/1024 and 64 voxels", v);
          }},
+        {"--render-scale", [&](auto& f, auto& v) { o.renderScale = core::RenderScale::parse(f, v); }},
         {"--window", [&](auto& f, auto& v) {
              const auto comma = v.find(',');
              if (comma == std::string::npos)
@@ -267,6 +268,8 @@ std::vector<std::string> flagsWithoutEffect(const RenderOptions& o)
         used.insert({"--compositing", "--iso", "--slices", "--step", "--tf", "--lighting",
                      "--gradients", "--gradient-filter", "--show-gradients", "--opacity-correction",
                      "--projection", "--azimuth", "--elevation", "--zoom", "--clip", "--target"});
+        if (o.mode != Mode::Reference)
+            used.insert("--render-scale");
         if (o.mode == Mode::Ray)
             used.insert({"--jitter", "--early-exit"});
         if (o.mode == Mode::Reference)

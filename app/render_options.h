@@ -5,6 +5,7 @@
 #include "core/box.h"
 #include "core/camera.h"
 #include "core/intensity_window.h"
+#include "core/render_scale.h"
 #include "core/scene.h"
 
 #include <glm/glm.hpp>
@@ -43,7 +44,8 @@ struct RenderOptions {
     core::Box clip{glm::dvec3(0.0), glm::dvec3(1.0)};  // normalised box coordinates
     bool opacityCorrection = true;
     bool jitter = false;
-    double earlyExit = 0.99;
+    double earlyExit = core::kDefaultEarlyExit;
+    core::RenderScale renderScale;         // --render-scale S|auto
     Projection projection = Projection::Perspective;
     double azimuth = 0.0, elevation = 0.0, zoom = 1.0;
     glm::ivec2 size{512, 512};

@@ -5,6 +5,7 @@ add_library(cornrow_core STATIC
   gradient_volume.cpp
   image_io.cpp
   image_metrics.cpp
+  render_scale.cpp
   shader_composer.cpp
   texture_data.cpp
   tiff_errors.cpp
@@ -23,6 +24,7 @@ add_library(cornrow_gl STATIC
   gl/gl_info.cpp
   gl/program.cpp
   gl/program_cache.cpp
+  gl/reduced_resolution.cpp
   gl/sampling_roofline.cpp
   gl/scene_textures.cpp
   gl/scoped_render_state.cpp

@@ -43,4 +43,13 @@ Camera makeCamera(const CameraSettings& s, glm::dvec3 extent, glm::ivec2 imageSi
     return c;
 }
 
+double pixelsPerWorldUnit(const Camera& camera, double depth, glm::ivec2 imageSize)
+{
+    // The projection maps a world unit at this depth to P[0][0] / w (x) and P[1][1] / w (y) of
+    // the half-image, w = depth in perspective and 1 in ortho.
+    const double w = camera.projection == Projection::Perspective ? depth : 1.0;
+    const glm::dmat4& p = camera.projectionMatrix;
+    return std::max(0.5 * imageSize.x * std::abs(p[0][0]), 0.5 * imageSize.y * std::abs(p[1][1])) / w;
+}
+
 }  // namespace cornrow::core

@@ -36,4 +36,8 @@ inline constexpr double kFieldOfViewDegrees = 30.0;
 
 Camera makeCamera(const CameraSettings& settings, glm::dvec3 boxExtent, glm::ivec2 imageSize);
 
+// Image pixels per world unit across the view at `depth` (world units in front of the eye), the
+// larger of the two image axes; ortho: the same at every depth.
+double pixelsPerWorldUnit(const Camera& camera, double depth, glm::ivec2 imageSize);
+
 }  // namespace cornrow::core

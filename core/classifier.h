@@ -5,7 +5,9 @@
 #include "core/intensity_window.h"
 #include "core/transfer_function.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace cornrow::core {
 
@@ -28,5 +30,21 @@ struct Classifier {
     // smallest spacing, in world units (mm).
     double referenceDistance = 1.0;
 };
+
+// The transfer function classified for one fixed sample distance: `size` entries at
+// t = i / (size - 1), premultiplied colour and opacity corrected for `distanceRatio` (when
+// `correct`). A renderer whose samples all stand for the same distance looks this up instead of
+// classifying each sample (one fetch, no pow); the table is smooth wherever the function is, so
+// interpolating it differs from classifying the interpolated t by O(1/size^2).
+inline std::vector<glm::vec4> classifiedLookupTable(const TransferFunction& tf, int size, double distanceRatio,
+                                                    bool correct)
+{
+    std::vector<glm::vec4> table = tf.lookupTable(size);
+    for (glm::vec4& entry : table) {
+        const double a = correct ? correctOpacity(entry.a, distanceRatio) : std::clamp<double>(entry.a, 0.0, 1.0);
+        entry = glm::vec4(glm::dvec3(entry) * a, a);
+    }
+    return table;
+}
 
 }  // namespace cornrow::core

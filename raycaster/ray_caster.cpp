@@ -55,6 +55,13 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     }
     if (s.jitter)
         features.enable("JITTER");
+    const double zero = textures_.dataAtZero(), scale = textures_.dataAtOne() - textures_.dataAtZero();
+    const core::IntensityWindow window = scene.classifier.window;
+    const glm::vec2 textureWindow(static_cast<float>((window.centre - zero) / scale), static_cast<float>(window.width / scale));
+    // A zero-width window is a step, which no interpolated table reproduces: classified per sample.
+    const bool preclassified = !mip && !iso && textureWindow.y > 0.0f;
+    if (preclassified)
+        features.enable("PRECLASSIFIED");
     const core::gl::Program& caster = programs_.get(
         {.vertexStage = "common_fullscreen.vert",
          .fragmentStage = "raycast.frag",
@@ -123,7 +130,7 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     caster.set("uScalar", 2);
     caster.set("uTransferFunction", 3);
     caster.set("uGradient", 4);
-    caster.set("uTransferSize", 1024.0f);
+    caster.set("uTransferSize", static_cast<float>(core::gl::SceneTextures::kTransferTableSize));
     const core::Box worldBox = scene.worldBox();
     caster.set("uInverseViewProjection", glm::mat4(glm::inverse(camera.viewProjection())));
     caster.set("uEye", glm::vec3(camera.eye));
@@ -133,13 +140,18 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     caster.set("uStep", static_cast<float>(s.step * ds0));
     caster.set("uReferenceDistance", static_cast<float>(ds0));
     caster.set("uEarlyExit", static_cast<float>(s.earlyExit));
-    const double zero = textures_.dataAtZero(), scale = textures_.dataAtOne() - textures_.dataAtZero();
     caster.set("uIso", static_cast<float>((scene.iso - zero) / scale));
     caster.set("uVoxel", glm::vec3(1.0f) / glm::vec3(volume.dims()));
     caster.set("uSpacing", glm::vec3(volume.spacing()));
     caster.set("uDataScale", static_cast<float>(scale));
-    const auto& window = scene.classifier.window;
-    caster.set("uWindow", glm::vec2(static_cast<float>((window.centre - zero) / scale), static_cast<float>(window.width / scale)));
+    caster.set("uWindow", textureWindow);
+    if (preclassified) {
+        glActiveTexture(GL_TEXTURE5);
+        glBindTexture(GL_TEXTURE_1D, textures_.classifiedTransferFunction(scene.classifier.transferFunction, s.step,
+                                                                          scene.classifier.opacityCorrection));
+        caster.set("uClassified", 5);
+        caster.set("uClassifiedMap", core::gl::SceneTextures::classifiedTableMap(textureWindow));
+    }
     if (lit) {
         const float gradientScale = s.onTheFlyGradients ? 1.0f : textures_.gradientScale(*scene.gradients, scene.gradientPacking);
         const float maxMagnitude = scene.gradients ? scene.gradients->maxMagnitude : static_cast<float>(scale);

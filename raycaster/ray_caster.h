@@ -22,7 +22,7 @@ namespace cornrow::raycaster {
 struct RayCastSettings {
     double step = 1.0;        // voxels of the smallest spacing
     bool jitter = false;
-    double earlyExit = 0.99;  // 1 disables early termination
+    double earlyExit = core::kDefaultEarlyExit;  // 1 disables early termination
     bool onTheFlyGradients = false;
 };
 

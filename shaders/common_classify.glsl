@@ -1,6 +1,6 @@
 // Classification shared by every GPU renderer (CLI.md): value -> window (common_window.glsl) ->
 // t -> transfer function -> opacity correction. The C++ twin is core/classifier.h.
-// Features: OPACITY_CORRECTION.
+// Features: OPACITY_CORRECTION, PRECLASSIFIED.
 uniform sampler1D uTransferFunction;
 uniform float uTransferSize;  // entries of the lookup table, sampled at t = i / (size - 1)
 
@@ -26,3 +26,17 @@ vec4 premultiply(vec4 c)
 {
     return vec4(c.rgb * c.a, c.a);
 }
+
+#ifdef PRECLASSIFIED
+// For renderers whose samples all stand for the same distance: the transfer function classified
+// on the CPU for that distance (core::classifiedLookupTable: premultiplied, opacity corrected),
+// indexed by the texture value itself. uClassifiedMap folds the window and the table's texel
+// centres into one multiply-add, and clamp-to-edge does the window's clamp; one fetch, no pow.
+uniform sampler1D uClassified;
+uniform vec2 uClassifiedMap;
+
+vec4 classifyPremultiplied(float value)
+{
+    return texture(uClassified, value * uClassifiedMap.x + uClassifiedMap.y);
+}
+#endif

@@ -15,19 +15,32 @@ vec3 decodeGradient(vec3 texel)
 #endif
 }
 
-// colour: straight (not premultiplied); toEye: unit vector from the sample towards the eye.
-vec3 shade(vec3 colour, vec3 gradient, vec3 toEye)
+// The headlight's diffuse factor and specular term at a sample: colour * x + y lights a straight
+// colour. Below the magnitude threshold (1, 0): unlit. toEye: unit vector towards the eye.
+vec2 blinnPhong(vec3 gradient, vec3 toEye)
 {
     float magnitude = length(gradient);
     if (!(magnitude > uGradientThreshold))
-        return colour;
+        return vec2(1.0, 0.0);
     vec3 n = -gradient / magnitude;  // outward for a dense object: values fall along n
     if (dot(n, toEye) < 0.0)
         n = -n;
     float cosine = max(dot(n, toEye), 0.0);
-    float diffuse = uLightTerms.x + uLightTerms.y * cosine;
-    float specular = uLightTerms.z * pow(cosine, uLightTerms.w);
-    return colour * diffuse + vec3(specular);
+    return vec2(uLightTerms.x + uLightTerms.y * cosine, uLightTerms.z * pow(cosine, uLightTerms.w));
+}
+
+// colour: straight (not premultiplied).
+vec3 shade(vec3 colour, vec3 gradient, vec3 toEye)
+{
+    vec2 light = blinnPhong(gradient, toEye);
+    return colour * light.x + vec3(light.y);
+}
+
+// The same for a premultiplied colour: (c a) d + s a.
+vec4 shadePremultiplied(vec4 c, vec3 gradient, vec3 toEye)
+{
+    vec2 light = blinnPhong(gradient, toEye);
+    return vec4(c.rgb * light.x + vec3(light.y * c.a), c.a);
 }
 
 // The gradient direction as a colour (mgrView's gradient display).

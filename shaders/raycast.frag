@@ -2,6 +2,7 @@
 // equal steps with the classification every renderer shares (window, transfer function, opacity
 // correction, shading). Where the camera is inside the box the entry is the near plane.
 // Features:
+//   PRECLASSIFIED (DVR): full steps classified from the premultiplied table (common_classify.glsl)
 //   COMPOSITE_DVR | COMPOSITE_MIP | COMPOSITE_ISO  front to back with early termination, the
 //                                                   maximum, or the first crossing of uIso refined by bisection
 //   LIGHTING, GRADIENT_RGB8 | GRADIENT_RGB16F | GRADIENT_ONTHEFLY, OPACITY_CORRECTION, JITTER, ORTHO
@@ -27,14 +28,19 @@ uniform vec3 uVoxel;               // one voxel in texture coordinates
 uniform vec3 uSpacing;             // world units per voxel
 uniform float uDataScale;          // data units per texture unit
 
-float sampleScalar(vec3 world)
+// Samples take texture coordinates: [0,1]^3 over the volume's box.
+vec3 toTexture(vec3 world)
 {
-    return texture(uScalar, (world - uBoxMin) / uBoxSize).r;
+    return (world - uBoxMin) / uBoxSize;
 }
 
-vec3 sampleGradient(vec3 world)
+float sampleScalar(vec3 p)
 {
-    vec3 p = (world - uBoxMin) / uBoxSize;
+    return texture(uScalar, p).r;
+}
+
+vec3 sampleGradient(vec3 p)
+{
 #ifdef GRADIENT_ONTHEFLY
     // Central differences in the shader, in world units, to compare with the precomputed textures.
     vec3 g;
@@ -80,25 +86,64 @@ void main()
         return;
     }
     vec3 direction = ray / rayLength;
-    int steps = int(ceil(rayLength / uStep - 1e-4));
+    int steps = max(int(ceil(rayLength / uStep - 1e-4)), 1);
     float offset = jitter();
+    vec3 first = toTexture(start + direction * (offset * uStep));
+    vec3 delta = direction * uStep / uBoxSize;  // one full step in texture coordinates
+#if defined(COMPOSITE_DVR)
+    // Every step but the last is a full uStep, so it is classified for that one distance (from the
+    // premultiplied table with PRECLASSIFIED); the last, shorter step is classified for its own.
     vec4 accumulated = vec4(0.0);
+    int k = 0;
+    for (; k < steps - 1 && accumulated.a < uEarlyExit; ++k) {
+        vec3 p = first + float(k) * delta;
+        float value = sampleScalar(p);
+#ifdef PRECLASSIFIED
+        vec4 c = classifyPremultiplied(value);
+#else
+        vec4 c = premultiply(classify(value, uStep / uReferenceDistance));
+#endif
+#ifdef LIGHTING
+        if (c.a > 0.0)
+            c = shadePremultiplied(c, sampleGradient(p), -direction);
+#endif
+        accumulated += (1.0 - accumulated.a) * c;
+    }
+    if (accumulated.a < uEarlyExit) {
+        float t0 = float(steps - 1) * uStep;
+        float last = rayLength - t0;
+        vec3 p = toTexture(start + direction * (t0 + offset * last));
+        vec4 c = classify(sampleScalar(p), last / uReferenceDistance);
+#ifdef LIGHTING
+        if (c.a > 0.0)
+            c.rgb = shade(c.rgb, sampleGradient(p), -direction);
+#endif
+        accumulated += (1.0 - accumulated.a) * premultiply(c);
+        ++k;
+    }
+    fragColor = accumulated;
+    fragSamples = float(k);
+#elif defined(COMPOSITE_MIP)
     float maximum = 0.0;
-    float previous = 0.0;
-    float taken = 0.0;
     for (int k = 0; k < steps; ++k) {
         float t0 = float(k) * uStep;
         float t1 = min(t0 + uStep, rayLength);
-        vec3 position = start + direction * (t0 + offset * (t1 - t0));
-        float value = sampleScalar(position);
-        taken += 1.0;
-#if defined(COMPOSITE_MIP)
-        maximum = max(maximum, applyWindow(value));
-#elif defined(COMPOSITE_ISO)
+        maximum = max(maximum, applyWindow(sampleScalar(toTexture(start + direction * (t0 + offset * (t1 - t0))))));
+    }
+    fragColor = vec4(maximum);
+    fragSamples = float(steps);
+#else
+    // The first crossing of uIso, refined by bisection between the two samples around it.
+    float previous = 0.0;
+    fragColor = vec4(0.0);
+    int k = 0;
+    for (; k < steps; ++k) {
+        float t0 = float(k) * uStep;
+        float t1 = min(t0 + uStep, rayLength);
+        vec3 b = toTexture(start + direction * (t0 + offset * (t1 - t0)));
+        float value = sampleScalar(b);
         if (k > 0 && (previous - uIso) * (value - uIso) <= 0.0 && previous != value) {
-            // Bisection between the last two samples.
-            vec3 a = start + direction * (t0 - uStep + offset * uStep);
-            vec3 b = position;
+            vec3 a = toTexture(start + direction * (t0 - uStep + offset * uStep));
             float va = previous;
             for (int i = 0; i < 10; ++i) {
                 vec3 m = 0.5 * (a + b);
@@ -115,24 +160,12 @@ void main()
 #ifdef LIGHTING
             c.rgb = shade(c.rgb, sampleGradient(hit), -direction);
 #endif
-            accumulated = c;
+            fragColor = c;
+            ++k;
             break;
         }
         previous = value;
-#else
-        vec4 c = classify(value, (t1 - t0) / uReferenceDistance);
-#ifdef LIGHTING
-        if (c.a > 0.0)
-            c.rgb = shade(c.rgb, sampleGradient(position), -direction);
-#endif
-        accumulated += (1.0 - accumulated.a) * premultiply(c);
-        if (accumulated.a >= uEarlyExit)
-            break;
-#endif
     }
-#ifdef COMPOSITE_MIP
-    accumulated = vec4(maximum);
+    fragSamples = float(k);
 #endif
-    fragColor = accumulated;
-    fragSamples = taken;
 }

@@ -84,7 +84,7 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     const core::Box clip = scene.worldClipBox();
     program.set("uClipMin", glm::vec3(clip.min));
     program.set("uClipMax", glm::vec3(clip.max));
-    program.set("uTransferSize", 1024.0f);
+    program.set("uTransferSize", static_cast<float>(core::gl::SceneTextures::kTransferTableSize));
     if (stacks)
         program.set("uLayers", static_cast<float>(volume.dims()[plan.stackAxis]));
     // The window in texture units.

@@ -376,7 +376,7 @@ int run(int argc, char** argv)
 
     const auto renderMode = [&](ViewMode mode, const core::gl::Framebuffer& into) {
         if (mode == ViewMode::Ray) {
-            caster.draw(scene, camera, {v.state.step, v.state.jitter, 0.99, false}, into);
+            caster.draw(scene, camera, {v.state.step, v.state.jitter, core::kDefaultEarlyExit, false}, into);
         } else {
             const auto method = mode == ViewMode::Axis2D   ? slicer::SlicingMethod::Axis2D
                                 : mode == ViewMode::Axis3D ? slicer::SlicingMethod::Axis3D

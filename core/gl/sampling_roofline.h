@@ -1,7 +1,9 @@
 #pragma once
-// Times a trivial shader that does nothing but `fetches` trilinear 3D-texture samples per pixel
-// (shaders/bench_roofline.frag), the ceiling against which the bench states each mode's samples
-// per second.
+// The ceilings against which the bench states each mode's samples per second: a trivial shader
+// that does nothing but `fetches` trilinear 3D-texture samples per pixel in a loop
+// (shaders/bench_roofline.frag), for the ray caster; and `fetches` full-screen slices in one draw
+// call, one trilinear fetch a fragment blended into the target's format as the slicers blend
+// (bench_roofline_slices.*), for the slicers, whose samples also pay rasterisation and blending.
 
 #include "core/gl/frame_timer.h"
 #include "core/gl/program_cache.h"
@@ -17,5 +19,7 @@ struct Roofline {
 
 Roofline measureSamplingRoofline(ProgramCache& programs, const VolumeTexture& texture, glm::ivec2 size, int fetches,
                                  int frames, bool gpuTimer);
+Roofline measureSlicingRoofline(ProgramCache& programs, const VolumeTexture& texture, glm::ivec2 size, int slices,
+                                int frames, bool gpuTimer);
 
 }  // namespace cornrow::core::gl

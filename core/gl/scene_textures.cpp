@@ -1,5 +1,6 @@
 #include "core/gl/scene_textures.h"
 
+#include "core/classifier.h"
 #include "core/gl/texture_upload.h"
 #include "core/texture_data.h"
 
@@ -7,7 +8,6 @@ namespace cornrow::core::gl {
 
 namespace {
 
-constexpr int kTransferTableSize = 1024;
 
 TexelLayout gradientLayout(GradientPacking packing)
 {
@@ -82,21 +82,40 @@ GLuint SceneTextures::gradientStack(const GradientVolume& gradients, GradientPac
     return texture.name();
 }
 
+namespace {
+
+bool samePoints(const std::vector<TransferPoint>& a, const std::vector<TransferPoint>& b)
+{
+    if (a.size() != b.size())
+        return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (a[i].t != b[i].t || a[i].rgba != b[i].rgba)
+            return false;
+    return true;
+}
+
+}  // namespace
+
 GLuint SceneTextures::transferFunction(const TransferFunction& tf)
 {
-    const auto same = [&] {
-        if (tf.points().size() != transferPoints_.size())
-            return false;
-        for (std::size_t i = 0; i < transferPoints_.size(); ++i)
-            if (tf.points()[i].t != transferPoints_[i].t || tf.points()[i].rgba != transferPoints_[i].rgba)
-                return false;
-        return true;
-    };
-    if (!transferFunction_.name() || !same()) {
+    if (!transferFunction_.name() || !samePoints(tf.points(), transferPoints_)) {
         transferFunction_ = uploadLookupTable(tf.lookupTable(kTransferTableSize));
         transferPoints_ = tf.points();
     }
     return transferFunction_.name();
+}
+
+GLuint SceneTextures::classifiedTransferFunction(const TransferFunction& tf, double distanceRatio, bool correct)
+{
+    for (const ClassifiedTable& c : classified_)
+        if (c.distanceRatio == distanceRatio && c.correct == correct && samePoints(c.points, tf.points()))
+            return c.texture.name();
+    constexpr std::size_t kKept = 8;
+    if (classified_.size() == kKept)
+        classified_.erase(classified_.begin());
+    classified_.push_back({tf.points(), distanceRatio, correct,
+                           uploadLookupTable(classifiedLookupTable(tf, kTransferTableSize, distanceRatio, correct))});
+    return classified_.back().texture.name();
 }
 
 }  // namespace cornrow::core::gl

@@ -29,6 +29,18 @@ public:
     GLuint gradientStack(const GradientVolume& gradients, GradientPacking packing, int axis);
     // Re-uploaded only when the function changes.
     GLuint transferFunction(const TransferFunction& tf);
+    // The function premultiplied and opacity corrected for one sample distance
+    // (core::classifiedLookupTable); the last few are kept, so modes and steps can alternate.
+    GLuint classifiedTransferFunction(const TransferFunction& tf, double distanceRatio, bool correct);
+    static constexpr int kTransferTableSize = 1024;
+    // For a window (centre, width > 0) in texture units: (x, y) such that a texture value v reads
+    // its classified entry at v * x + y (the window's t, mapped onto the table's texel centres).
+    static glm::vec2 classifiedTableMap(glm::vec2 textureWindow)
+    {
+        const double n = kTransferTableSize, low = textureWindow.x - 0.5 * textureWindow.y;
+        const double perValue = (n - 1.0) / (textureWindow.y * n);
+        return {static_cast<float>(perValue), static_cast<float>(0.5 / n - low * perValue)};
+    }
 
     // The mapping of the scalar textures back to data units (computed without uploading).
     double dataAtZero();
@@ -51,6 +63,13 @@ private:
     std::map<std::pair<GradientPacking, int>, TextureName> gradientStacks_;
     TextureName transferFunction_;
     std::vector<TransferPoint> transferPoints_;
+    struct ClassifiedTable {
+        std::vector<TransferPoint> points;
+        double distanceRatio;
+        bool correct;
+        TextureName texture;
+    };
+    std::vector<ClassifiedTable> classified_;  // most recent last
     std::size_t bytesUploaded_ = 0;
 };
 

@@ -22,7 +22,7 @@ TEST_CASE("defaults: the built-in scene, 512x512, one frame, opacity correction 
     CHECK(o.size == glm::ivec2(512, 512));
     CHECK(o.frames == 1);
     CHECK(o.opacityCorrection);
-    CHECK(o.earlyExit == 0.99);
+    CHECK(o.earlyExit == cornrow::core::kDefaultEarlyExit);
     CHECK_FALSE(o.window);
 }
 
