@@ -323,6 +323,37 @@ std::string paretoTable(const std::vector<Row>& rows, const std::string& volume)
     return s.str();
 }
 
+// For each mode, its fastest configuration at each error level (issue 8 asks for every mode's).
+std::string perModeTable(const std::vector<Row>& rows, const std::string& volume)
+{
+    const auto list = configurations(rows, volume);
+    std::vector<std::string> modes;
+    for (const auto& c : list)
+        if (std::find(modes.begin(), modes.end(), c.mode) == modes.end())
+            modes.push_back(c.mode);
+    const double levels[] = {35.0, 40.0, 45.0, 50.0};
+    std::ostringstream s;
+    s << "| mode |";
+    for (double level : levels)
+        s << " PSNR >= " << level << " dB |";
+    s << "\n| --- |";
+    for (std::size_t i = 0; i < std::size(levels); ++i)
+        s << " --- |";
+    s << "\n";
+    for (const auto& mode : modes) {
+        s << "| " << mode << " |";
+        for (double level : levels) {
+            const Configuration* fastest = nullptr;
+            for (const auto& c : list)
+                if (c.mode == mode && c.worstPsnr >= level && (!fastest || c.ms < fastest->ms))
+                    fastest = &c;
+            s << " " << (fastest ? fastest->sampling + ": " + fixed(fastest->ms, 1) + " ms" : std::string("none")) << " |";
+        }
+        s << "\n";
+    }
+    return s.str();
+}
+
 void writeText(const fs::path& path, const std::string& text)
 {
     core::writeAtomically(path, [&](const fs::path& temp) {
@@ -524,7 +555,7 @@ int runBench(const std::vector<std::string>& args)
     // results.csv and results.json
     std::ostringstream csv;
     csv << "volume,mode,compositing,slices,step,azimuth,frame_ms_median,frame_ms_p90,frame_ms_min,gpu_ms_median,"
-           "rmse,psnr,ssim,cornrow,samples_per_pixel,samples_per_second,roofline_fraction,texture_bytes\n";
+           "rmse,psnr,ssim,cornrow,samples_per_pixel,samples_per_second,roofline_fraction,texture_bytes,render_scale\n";
     nlohmann::json jsonRows = nlohmann::json::array();
     for (const Row& r : rows) {
         const std::string gpu = r.times.gpuMedianMs ? std::to_string(*r.times.gpuMedianMs) : "";
@@ -532,7 +563,7 @@ int runBench(const std::vector<std::string>& args)
             << r.step << "," << r.azimuth << "," << r.times.medianMs << "," << r.times.p90Ms << "," << r.times.minMs << ","
             << gpu << "," << r.error.rmse << "," << (std::isinf(r.error.psnr) ? "inf" : std::to_string(r.error.psnr)) << ","
             << r.error.ssim << "," << r.cornrow << "," << r.samplesPerPixel << "," << r.samplesPerSecond << ","
-            << r.rooflineFraction << "," << r.textureBytes << "\n";
+            << r.rooflineFraction << "," << r.textureBytes << "," << r.renderScale << "\n";
         jsonRows.push_back({{"volume", r.volume},
                             {"mode", r.mode},
                             {"compositing", "dvr"},
@@ -550,7 +581,8 @@ int runBench(const std::vector<std::string>& args)
                             {"samples_per_pixel", r.samplesPerPixel},
                             {"samples_per_second", r.samplesPerSecond},
                             {"roofline_fraction", r.rooflineFraction},
-                            {"texture_bytes", r.textureBytes}});
+                            {"texture_bytes", r.textureBytes},
+                            {"render_scale", r.renderScale}});
     }
     writeText(dir / "results.csv", csv.str());
     nlohmann::json meta{{"machine", machine()},
@@ -561,8 +593,11 @@ int runBench(const std::vector<std::string>& args)
                         {"transfer_function", o.transferFunction},
                         {"lighting", o.lighting},
                         {"reference_step", o.referenceStep}};
+    meta["early_exit"] = o.earlyExit;
     for (const auto& [name, r] : rooflines)
         meta["roofline_samples_per_second"][name] = r.samplesPerSecond;
+    for (const auto& [name, r] : slicingRooflines)
+        meta["slicing_roofline_samples_per_second"][name] = r.samplesPerSecond;
     writeText(dir / "results.json", nlohmann::json{{"meta", meta}, {"rows", jsonRows}}.dump(2) + "\n");
 
     std::string plotNote;
@@ -576,6 +611,8 @@ int runBench(const std::vector<std::string>& args)
            << " timed frames after one warm-up (wall time around glFinish; GPU timer "
            << (gl.timerQueriesTrusted ? "recorded" : "not trustworthy on this driver: null") << "). Transfer function "
            << o.transferFunction << ", lighting " << (o.lighting ? "on" : "off") << ", elevation " << o.elevation
+           << ", window " << (o.window ? fixed(o.window->centre, 2) + "," + fixed(o.window->width, 2) : std::string("the data range"))
+           << ", ray early exit at opacity " << fixed(o.earlyExit, 4)
            << ". Error against the CPU reference at step " << fixed(o.referenceStep, 4) << " voxel.\n\n";
     if (plotted)
         report << "![PSNR against frame time](error_vs_time.png)\n\n";
@@ -583,15 +620,20 @@ int runBench(const std::vector<std::string>& args)
         report << "(" << plotNote << ")\n\n";
     for (const auto& name : names) {
         const auto& roof = rooflines[name];
-        report << "## " << name << "\n\nSampling roofline: " << roof.fetchesPerPixel << " trilinear fetches per pixel in "
+        const auto& slicing = slicingRooflines[name];
+        report << "## " << name << "\n\nRooflines: ray loop, " << roof.fetchesPerPixel << " trilinear fetches per pixel in "
                << fixed(roof.times.medianMs, 2) << " ms = " << fixed(roof.samplesPerSecond / 1e6, 1)
-               << " M samples/s.\n\n### Pareto front\n\n" << paretoTable(rows, name)
-               << "\n### All rows\n\n| mode | slices | step | azimuth | median ms | p90 ms | PSNR dB | SSIM | cornrow | "
-                  "samples/px | M samples/s | of roofline |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+               << " M samples/s; blended slices, " << slicing.fetchesPerPixel << " full-screen slices of one trilinear fetch in "
+               << fixed(slicing.times.medianMs, 2) << " ms = " << fixed(slicing.samplesPerSecond / 1e6, 1)
+               << " M samples/s. \"Of roofline\" is against the ray loop's for ray and the blended slices' for the slicers.\n\n"
+               << "### Pareto front\n\n" << paretoTable(rows, name)
+               << "\n### Fastest configuration of each mode\n\n" << perModeTable(rows, name)
+               << "\n### All rows\n\n| mode | slices | step | scale | azimuth | median ms | p90 ms | PSNR dB | SSIM | cornrow | "
+                  "samples/px | M samples/s | of roofline |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
         for (const Row& r : rows)
             if (r.volume == name)
                 report << "| " << r.mode << " | " << (r.slices ? std::to_string(*r.slices) : "-") << " | " << fixed(r.step, 3)
-                       << " | " << r.azimuth << " | " << fixed(r.times.medianMs, 1) << " | " << fixed(r.times.p90Ms, 1)
+                       << " | " << fixed(r.renderScale, 3) << " | " << r.azimuth << " | " << fixed(r.times.medianMs, 1) << " | " << fixed(r.times.p90Ms, 1)
                        << " | " << psnrText(r.error.psnr) << " | " << fixed(r.error.ssim, 4) << " | " << fixed(r.cornrow, 5)
                        << " | " << fixed(r.samplesPerPixel, 1) << " | " << fixed(r.samplesPerSecond / 1e6, 1) << " | "
                        << fixed(100.0 * r.rooflineFraction, 0) << "% |\n";

@@ -21,7 +21,8 @@ commands:
                              --slices LIST | --steps LIST (default 2,1,0.5) --azimuths LIST
                              (default 0,22.5,45) --frames N --size WxH (default 256x256)
                              --tf PRESET --lighting on|off --elevation DEG --projection P
-                             --reference-step S (default 1/16)
+                             --reference-step S (default 1/16) --window C,W
+                             --early-exit A --render-scales LIST (default 1; e.g. 1,auto)
   help                       this text
 
 volume SPEC: a .raw (with NAME.raw.json sidecar, or named name_WxHxD_TYPE.raw), .tif/.tiff,
@@ -33,10 +34,12 @@ volume SPEC: a .raw (with NAME.raw.json sidecar, or named name_WxHxD_TYPE.raw), 
 render flags:
   --volume SPEC --mode axis2d|axis3d|view|ray|reference|slice (default view)
   --compositing dvr|mip|iso --iso VALUE --slices N --step S --window C,W
-  --tf PRESET|FILE.json (ramp mid-band ct-bone ct-skin mri-brain) --lighting
+  --tf PRESET|FILE.json (ramp mid-band ct-bone ct-skin mri-brain brain-surface)
+  --lighting
   --gradients rgb8|rgb16f|onthefly --gradient-filter central|sobel --show-gradients
   --target rgba32f|rgba16f|rgba8 --clip x0,y0,z0,x1,y1,z1 (normalised box)
-  --opacity-correction on|off --jitter --early-exit A
+  --opacity-correction on|off --jitter --early-exit A (default 0.998)
+  --render-scale S|auto      draw at S of the resolution and upsample (auto: a pixel a voxel)
   --projection perspective|ortho --azimuth DEG --elevation DEG --zoom Z
   --size WxH --frames N --out FILE.png --out-float FILE.tif --stats FILE.json
   --reference-source grid|analytic           (--mode reference; step default 1/16)

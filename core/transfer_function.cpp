@@ -44,6 +44,12 @@ std::vector<TransferPoint> presetPoints(std::string_view name)
                 {0.45, {0.75, 0.5, 0.45, 0.03}},
                 {0.7, {0.95, 0.85, 0.75, 0.12}},
                 {1.0, {1.0, 1.0, 1.0, 0.3}}};
+    if (name == "brain-surface")  // a brain-extracted T1 (ch2bet): cortex opaque, sulcal CSF clear
+        return {{0.0, {0, 0, 0, 0}},
+                {0.35, {0.8, 0.55, 0.45, 0.0}},
+                {0.5, {0.95, 0.78, 0.68, 0.35}},
+                {0.7, {1.0, 0.92, 0.85, 0.5}},
+                {1.0, {1.0, 1.0, 1.0, 0.6}}};
     return {};
 }
 
@@ -86,7 +92,7 @@ TransferFunction TransferFunction::preset(std::string_view name)
 
 std::vector<std::string> TransferFunction::presetNames()
 {
-    return {"ramp", "mid-band", "ct-bone", "ct-skin", "mri-brain"};
+    return {"ramp", "mid-band", "ct-bone", "ct-skin", "mri-brain", "brain-surface"};
 }
 
 TransferFunction TransferFunction::fromJsonFile(const std::filesystem::path& path)
