@@ -198,7 +198,7 @@ int runRender(const std::vector<std::string>& args)
             reference = std::move(image);
         } else if (ray) {
             raycaster::RayCaster caster(programs, textures);
-            const raycaster::RayCastSettings settings{o.step.value_or(1.0), o.jitter, o.earlyExit, onTheFly};
+            const raycaster::RayCastSettings settings{o.step.value_or(1.0), o.jitter, o.earlyExit, onTheFly, o.skipEmptySpace};
             if (o.slices)
                 throw core::InputError("--slices: the ray caster takes --step S (in voxels)");
             summary.times = core::gl::timeFrames(o.frames, context->info().timerQueriesTrusted, [&] {

@@ -139,6 +139,11 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args)
                  bad(f, "a step between 1/1024 and 64 voxels", v);
          }},
         {"--render-scale", [&](auto& f, auto& v) { o.renderScale = core::RenderScale::parse(f, v); }},
+        {"--empty-space", [&](auto& f, auto& v) {
+             if (v != "skip" && v != "sample")
+                 bad(f, "skip or sample", v);
+             o.skipEmptySpace = v == "skip";
+         }},
         {"--window", [&](auto& f, auto& v) {
              const auto comma = v.find(',');
              if (comma == std::string::npos)
@@ -271,7 +276,7 @@ std::vector<std::string> flagsWithoutEffect(const RenderOptions& o)
         if (o.mode != Mode::Reference)
             used.insert("--render-scale");
         if (o.mode == Mode::Ray)
-            used.insert({"--jitter", "--early-exit"});
+            used.insert({"--jitter", "--early-exit", "--empty-space"});
         if (o.mode == Mode::Reference)
             used.insert("--reference-source");
     }

@@ -46,6 +46,7 @@ struct RenderOptions {
     bool jitter = false;
     double earlyExit = core::kDefaultEarlyExit;
     core::RenderScale renderScale;         // --render-scale S|auto
+    bool skipEmptySpace = true;           // --empty-space skip|sample (ray, DVR)
     Projection projection = Projection::Perspective;
     double azimuth = 0.0, elevation = 0.0, zoom = 1.0;
     glm::ivec2 size{512, 512};

@@ -145,6 +145,15 @@ glm::dvec4 TransferFunction::evaluate(double t) const
     return a.rgba + (b.rgba - a.rgba) * f;
 }
 
+double TransferFunction::maxOpacity(double t0, double t1) const
+{
+    double a = std::max(evaluate(t0).a, evaluate(t1).a);
+    for (const TransferPoint& p : points_)
+        if (p.t > t0 && p.t < t1)
+            a = std::max(a, p.rgba.a);
+    return a;
+}
+
 std::vector<glm::vec4> TransferFunction::lookupTable(int size) const
 {
     std::vector<glm::vec4> table(static_cast<std::size_t>(size));

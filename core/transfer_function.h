@@ -31,6 +31,8 @@ public:
     static std::vector<std::string> presetNames();
 
     glm::dvec4 evaluate(double t) const;
+    // The largest opacity over [t0, t1] (piecewise linear: at the ends or at a point between).
+    double maxOpacity(double t0, double t1) const;
     // `size` samples at t = i / (size - 1): both ends exact; a texture samples it at
     // (t (size - 1) + 0.5) / size.
     std::vector<glm::vec4> lookupTable(int size) const;

@@ -2,9 +2,11 @@
 
 #include "core/error.h"
 #include "core/gl/scoped_render_state.h"
+#include "raycaster/brick_proxy.h"
 
 #include <algorithm>
 #include <array>
+#include <tuple>
 #include <vector>
 
 namespace cornrow::raycaster {
@@ -55,6 +57,17 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     }
     if (s.jitter)
         features.enable("JITTER");
+    const core::Box clip = scene.worldClipBox();
+    // Empty space is skipped where the camera is in front of the whole clip box (else a proxy face
+    // cut by the near plane could hide a stretch of a ray).
+    bool inFront = true;
+    for (int i = 0; i < 8; ++i) {
+        const glm::dvec3 corner(i & 1 ? clip.max.x : clip.min.x, i & 2 ? clip.max.y : clip.min.y, i & 4 ? clip.max.z : clip.min.z);
+        inFront = inFront && -(camera.view * glm::dvec4(corner, 1.0)).z > camera.nearPlane * 1.001;
+    }
+    const bool skip = s.skipEmptySpace && !mip && !iso && inFront;
+    if (skip)
+        features.enable("SKIP_EMPTY");
     const double zero = textures_.dataAtZero(), scale = textures_.dataAtOne() - textures_.dataAtZero();
     const core::IntensityWindow window = scene.classifier.window;
     const glm::vec2 textureWindow(static_cast<float>((window.centre - zero) / scale), static_cast<float>(window.width / scale));
@@ -72,30 +85,53 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
 
     // Entry and exit points of the clip box.
     if (!entry_ || entry_->size() != size) {
-        entry_ = std::make_unique<core::gl::Framebuffer>(size, core::gl::ColorFormat::RGBA32F);
-        exit_ = std::make_unique<core::gl::Framebuffer>(size, core::gl::ColorFormat::RGBA32F);
+        entry_ = std::make_unique<core::gl::Framebuffer>(size, core::gl::ColorFormat::RGBA32F, core::gl::DepthBuffer::Depth24);
+        exit_ = std::make_unique<core::gl::Framebuffer>(size, core::gl::ColorFormat::RGBA32F, core::gl::DepthBuffer::Depth24);
         samples_ = std::make_unique<core::gl::Framebuffer>(size, core::gl::ColorFormat::RGBA32F);
     }
     const core::gl::Framebuffer& entry = *entry_;
     const core::gl::Framebuffer& exit = *exit_;
-    const std::vector<glm::vec3> box = boxTriangles(scene.worldClipBox());
+    // Entry points: the nearest front face; exit points: the farthest back face (of the box, or
+    // of the visible bricks).
+    const std::vector<glm::vec3>* proxyFaces = nullptr;
+    std::vector<glm::vec3> box;
+    if (skip) {
+        std::vector<bool> visible = core::visibleBricks(textures_.brickRanges(), scene.classifier);
+        if (proxy_.empty() || visible != proxyVisible_ || clip.min != proxyClip_.min || clip.max != proxyClip_.max) {
+            proxy_ = visibleBrickFaces(textures_.brickRanges(), visible, scene.worldBox(), scene.volume->spacing(), clip);
+            proxyVisible_ = std::move(visible);
+            proxyClip_ = clip;
+        }
+        proxyFaces = &proxy_;
+    } else {
+        box = boxTriangles(clip);
+        proxyFaces = &box;
+    }
     glBindVertexArray(boxArray_.name());
     glBindBuffer(GL_ARRAY_BUFFER, boxVertices_.name());
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(box.size() * sizeof(glm::vec3)), box.data(), GL_STREAM_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(proxyFaces->size() * sizeof(glm::vec3)), proxyFaces->data(),
+                 GL_STREAM_DRAW);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
     glDisable(GL_BLEND);
-    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_DEPTH_TEST);
+    glDepthMask(GL_TRUE);
     glEnable(GL_CULL_FACE);
     proxy.use();
     proxy.set("uViewProjection", glm::mat4(camera.viewProjection()));
-    for (const auto& [framebuffer, culled] : {std::pair{&entry, GL_BACK}, std::pair{&exit, GL_FRONT}}) {
+    for (const auto& [framebuffer, culled, depthTest, clearDepth] :
+         {std::tuple{&entry, GL_BACK, GL_LESS, 1.0}, std::tuple{&exit, GL_FRONT, GL_GREATER, 0.0}}) {
         framebuffer->bind();
         glClearColor(0, 0, 0, 0);
-        glClear(GL_COLOR_BUFFER_BIT);
+        glClearDepth(clearDepth);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glCullFace(culled);
-        glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(box.size()));
+        glDepthFunc(depthTest);
+        glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(proxyFaces->size()));
     }
+    glDepthFunc(GL_LESS);
+    glClearDepth(1.0);
+    glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
 
     // The colour target and the sample counter, drawn together.
@@ -136,6 +172,8 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     caster.set("uEye", glm::vec3(camera.eye));
     caster.set("uBoxMin", glm::vec3(worldBox.min));
     caster.set("uBoxSize", glm::vec3(worldBox.size()));
+    caster.set("uClipMin", glm::vec3(clip.min));
+    caster.set("uClipMax", glm::vec3(clip.max));
     const double ds0 = scene.classifier.referenceDistance;
     caster.set("uStep", static_cast<float>(s.step * ds0));
     caster.set("uReferenceDistance", static_cast<float>(ds0));

@@ -6,8 +6,8 @@
 // division. Classification and shading are the slicer's GLSL chunks, unchanged.
 // Supports: DVR front to back with early ray termination, MIP, isosurfaces (first crossing
 // refined by bisection, shaded), steps from 1/16 to 4 voxels (any positive step works), jitter,
-// precomputed (RGB8, RGB16F) or on-the-fly gradients. Leaves out: empty-space skipping,
-// pre-integration.
+// precomputed (RGB8, RGB16F) or on-the-fly gradients, empty-space skipping by proxy geometry
+// (the faces of the visible bricks). Leaves out: pre-integration.
 
 #include "core/camera.h"
 #include "core/gl/framebuffer.h"
@@ -24,6 +24,9 @@ struct RayCastSettings {
     bool jitter = false;
     double earlyExit = core::kDefaultEarlyExit;  // 1 disables early termination
     bool onTheFlyGradients = false;
+    // DVR: rays start at the first brick the classifier can make visible and end after the last
+    // (raycaster/brick_proxy.h); off, or with the camera at or inside the clip box, the box's faces.
+    bool skipEmptySpace = true;
 };
 
 
@@ -48,6 +51,10 @@ public:
 private:
     // Entry points, exit points and the per-pixel sample count, kept between frames of one size.
     std::unique_ptr<core::gl::Framebuffer> entry_, exit_, samples_;
+    // The proxy of the last draw that skipped empty space, rebuilt when visibility or clip change.
+    std::vector<bool> proxyVisible_;
+    core::Box proxyClip_;
+    std::vector<glm::vec3> proxy_;
     core::gl::ProgramCache& programs_;
     core::gl::SceneTextures& textures_;
     core::gl::VertexArrayName boxArray_ = core::gl::makeVertexArray();

@@ -5,6 +5,7 @@
 //   PRECLASSIFIED (DVR): full steps classified from the premultiplied table (common_classify.glsl)
 //   COMPOSITE_DVR | COMPOSITE_MIP | COMPOSITE_ISO  front to back with early termination, the
 //                                                   maximum, or the first crossing of uIso refined by bisection
+//   SKIP_EMPTY (DVR): the ray starts and ends at visible bricks' faces, its steps still laid from the clip box
 //   LIGHTING, GRADIENT_RGB8 | GRADIENT_RGB16F | GRADIENT_ONTHEFLY, OPACITY_CORRECTION, JITTER, ORTHO
 // Each step is an interval of the ray sampled at its middle (jittered within it with JITTER), so
 // a step ds evaluates the same midpoint sum as view-aligned slices ds apart.
@@ -20,6 +21,8 @@ uniform mat4 uInverseViewProjection;
 uniform vec3 uEye;
 uniform vec3 uBoxMin;
 uniform vec3 uBoxSize;
+uniform vec3 uClipMin;             // SKIP_EMPTY: the clip box, world units
+uniform vec3 uClipMax;
 uniform float uStep;               // world units
 uniform float uReferenceDistance;  // ds0, world units
 uniform float uEarlyExit;          // DVR stops once alpha reaches this
@@ -86,16 +89,30 @@ void main()
         return;
     }
     vec3 direction = ray / rayLength;
-    int steps = max(int(ceil(rayLength / uStep - 1e-4)), 1);
     float offset = jitter();
-    vec3 first = toTexture(start + direction * (offset * uStep));
-    vec3 delta = direction * uStep / uBoxSize;  // one full step in texture coordinates
 #if defined(COMPOSITE_DVR)
-    // Every step but the last is a full uStep, so it is classified for that one distance (from the
-    // premultiplied table with PRECLASSIFIED); the last, shorter step is classified for its own.
+    // The ray's steps are laid from where it enters the clip box, whatever proxy started it: with
+    // SKIP_EMPTY the ray starts at a visible brick's face (rayLength ends at the last one's), and
+    // only the steps between are taken, each the very step the whole box's ray would take.
+    float anchor = 0.0;  // the box entry, relative to start
+    float boxLength = rayLength;
+#ifdef SKIP_EMPTY
+    vec3 inverse = 1.0 / direction;
+    vec3 a = (uClipMin - start) * inverse, b = (uClipMax - start) * inverse;
+    vec3 near = min(a, b), far = max(a, b);
+    anchor = min(max(max(near.x, near.y), near.z), 0.0);
+    boxLength = max(min(min(far.x, far.y), far.z), rayLength) - anchor;
+#endif
+    int steps = max(int(ceil(boxLength / uStep - 1e-4)), 1);
+    int k = max(int(floor(-anchor / uStep)), 0);
+    int end = min(int(ceil((rayLength - anchor) / uStep - 1e-4)), steps);
+    vec3 first = toTexture(start + direction * (anchor + offset * uStep));
+    vec3 delta = direction * uStep / uBoxSize;  // one full step in texture coordinates
+    // Every step but the box's last is a full uStep, so it is classified for that one distance
+    // (from the premultiplied table with PRECLASSIFIED); the last, shorter step for its own.
     vec4 accumulated = vec4(0.0);
-    int k = 0;
-    for (; k < steps - 1 && accumulated.a < uEarlyExit; ++k) {
+    int taken = 0;
+    for (; k < min(end, steps - 1) && accumulated.a < uEarlyExit; ++k) {
         vec3 p = first + float(k) * delta;
         float value = sampleScalar(p);
 #ifdef PRECLASSIFIED
@@ -108,22 +125,24 @@ void main()
             c = shadePremultiplied(c, sampleGradient(p), -direction);
 #endif
         accumulated += (1.0 - accumulated.a) * c;
+        ++taken;
     }
-    if (accumulated.a < uEarlyExit) {
+    if (end == steps && accumulated.a < uEarlyExit) {
         float t0 = float(steps - 1) * uStep;
-        float last = rayLength - t0;
-        vec3 p = toTexture(start + direction * (t0 + offset * last));
+        float last = boxLength - t0;
+        vec3 p = toTexture(start + direction * (anchor + t0 + offset * last));
         vec4 c = classify(sampleScalar(p), last / uReferenceDistance);
 #ifdef LIGHTING
         if (c.a > 0.0)
             c.rgb = shade(c.rgb, sampleGradient(p), -direction);
 #endif
         accumulated += (1.0 - accumulated.a) * premultiply(c);
-        ++k;
+        ++taken;
     }
     fragColor = accumulated;
-    fragSamples = float(k);
+    fragSamples = float(taken);
 #elif defined(COMPOSITE_MIP)
+    int steps = max(int(ceil(rayLength / uStep - 1e-4)), 1);
     float maximum = 0.0;
     for (int k = 0; k < steps; ++k) {
         float t0 = float(k) * uStep;
@@ -134,6 +153,7 @@ void main()
     fragSamples = float(steps);
 #else
     // The first crossing of uIso, refined by bisection between the two samples around it.
+    int steps = max(int(ceil(rayLength / uStep - 1e-4)), 1);
     float previous = 0.0;
     fragColor = vec4(0.0);
     int k = 0;

@@ -7,7 +7,7 @@
 
 namespace cornrow::core::gl {
 
-Framebuffer::Framebuffer(glm::ivec2 size, ColorFormat format)
+Framebuffer::Framebuffer(glm::ivec2 size, ColorFormat format, DepthBuffer depth)
     : size_(size), format_(format), color_(makeTexture()), framebuffer_(makeFramebuffer())
 {
     GLint maxTexture = 0, maxRenderbuffer = 0;
@@ -32,6 +32,13 @@ Framebuffer::Framebuffer(glm::ivec2 size, ColorFormat format)
     ScopedFramebufferBinding restore;
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.name());
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_.name(), 0);
+    if (depth == DepthBuffer::Depth24) {
+        depth_ = makeRenderbuffer();
+        glBindRenderbuffer(GL_RENDERBUFFER, depth_.name());
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, size.x, size.y);
+        glBindRenderbuffer(GL_RENDERBUFFER, 0);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.name());
+    }
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE)
         throw InternalError("float framebuffer incomplete (status 0x" +

@@ -11,11 +11,12 @@
 namespace cornrow::core::gl {
 
 enum class ColorFormat { RGBA8, RGBA16F, RGBA32F };
+enum class DepthBuffer { None, Depth24 };  // a depth attachment for passes that keep the nearest or farthest surface
 
 class Framebuffer {
 public:
     // Throws InputError if `size` exceeds GL_MAX_TEXTURE_SIZE or GL_MAX_RENDERBUFFER_SIZE.
-    Framebuffer(glm::ivec2 size, ColorFormat format);
+    Framebuffer(glm::ivec2 size, ColorFormat format, DepthBuffer depth = DepthBuffer::None);
 
     glm::ivec2 size() const { return size_; }
     ColorFormat format() const { return format_; }
@@ -32,6 +33,7 @@ private:
     glm::ivec2 size_;
     ColorFormat format_;
     TextureName color_;
+    RenderbufferName depth_;
     FramebufferName framebuffer_;
 };
 

@@ -42,6 +42,7 @@ inline void deleteVertexArray(GLuint name) { glDeleteVertexArrays(1, &name); }
 inline void deleteBuffer(GLuint name) { glDeleteBuffers(1, &name); }
 inline void deleteProgram(GLuint name) { glDeleteProgram(name); }
 inline void deleteShader(GLuint name) { glDeleteShader(name); }
+inline void deleteRenderbuffer(GLuint name) { glDeleteRenderbuffers(1, &name); }
 
 using TextureName = Object<deleteTexture>;
 using FramebufferName = Object<deleteFramebuffer>;
@@ -49,6 +50,7 @@ using VertexArrayName = Object<deleteVertexArray>;
 using BufferName = Object<deleteBuffer>;
 using ProgramName = Object<deleteProgram>;
 using ShaderName = Object<deleteShader>;
+using RenderbufferName = Object<deleteRenderbuffer>;
 
 inline TextureName makeTexture()
 {
@@ -73,6 +75,12 @@ inline BufferName makeBuffer()
     GLuint name = 0;
     glGenBuffers(1, &name);
     return BufferName(name);
+}
+inline RenderbufferName makeRenderbuffer()
+{
+    GLuint name = 0;
+    glGenRenderbuffers(1, &name);
+    return RenderbufferName(name);
 }
 
 // Restores a binding or capability on scope exit, so no GL state leaks out of a draw call.

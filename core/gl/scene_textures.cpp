@@ -24,6 +24,13 @@ const NormalisedVoxels& SceneTextures::normalised()
     return *normalised_;
 }
 
+const BrickRanges& SceneTextures::brickRanges()
+{
+    if (!brickRanges_)
+        brickRanges_ = computeBrickRanges(normalised(), volume_.dims());
+    return *brickRanges_;
+}
+
 double SceneTextures::dataAtZero() { return normalised().dataAtZero; }
 double SceneTextures::dataAtOne() { return normalised().dataAtOne; }
 

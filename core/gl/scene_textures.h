@@ -4,6 +4,7 @@
 // three stacks of 2D slices (only the stack a view needs), the gradient textures in the packing
 // asked for, and the transfer function's lookup table. Nothing a scene does not use is uploaded.
 
+#include "core/brick_ranges.h"
 #include "core/gl/objects.h"
 #include "core/gl/volume_texture.h"
 #include "core/gradient_volume.h"
@@ -50,12 +51,17 @@ public:
 
     std::size_t bytesUploaded() const { return bytesUploaded_; }
 
+    // CPU-side, for empty-space skipping: the value range of each brick of the normalised
+    // voxels, computed on first use.
+    const BrickRanges& brickRanges();
+
 private:
     const NormalisedVoxels& normalised();
     const PackedGradients& packed(const GradientVolume& gradients, GradientPacking packing);
 
     const Volume& volume_;
     std::optional<NormalisedVoxels> normalised_;
+    std::optional<BrickRanges> brickRanges_;
     std::unique_ptr<VolumeTexture> scalar3D_;
     std::array<TextureName, 3> scalarStacks_;
     std::map<GradientPacking, PackedGradients> packed_;

@@ -1,0 +1,84 @@
+#include "core/brick_ranges.h"
+
+#include "core/parallel.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+
+namespace cornrow::core {
+
+namespace {
+
+constexpr double kTableMargin = 1.0 / 512;
+
+float texelAt(const NormalisedVoxels& v, std::size_t i)
+{
+    switch (v.format) {
+    case TextureFormat::R8:
+        return static_cast<float>(std::to_integer<std::uint8_t>(v.texels[i])) / 255.0f;
+    case TextureFormat::R16: {
+        std::uint16_t u = 0;
+        std::memcpy(&u, &v.texels[2 * i], 2);
+        return static_cast<float>(u) / 65535.0f;
+    }
+    case TextureFormat::R32F: {
+        float f = 0.0f;
+        std::memcpy(&f, &v.texels[4 * i], 4);
+        return f;
+    }
+    }
+    return 0.0f;
+}
+
+}  // namespace
+
+BrickRanges computeBrickRanges(const NormalisedVoxels& voxels, glm::ivec3 dims, int brickSize)
+{
+    BrickRanges r;
+    r.brickSize = brickSize;
+    r.dims = dims;
+    r.bricks = (dims + brickSize - 1) / brickSize;
+    r.dataAtZero = voxels.dataAtZero;
+    r.dataAtOne = voxels.dataAtOne;
+    r.range.assign(static_cast<std::size_t>(r.bricks.x) * r.bricks.y * r.bricks.z,
+                   glm::vec2(std::numeric_limits<float>::max(), std::numeric_limits<float>::lowest()));
+    // One brick row of z at a time per thread: each writes only its own bricks.
+    parallelFor(0, r.bricks.z, [&](int bz) {
+        const int z0 = std::max(bz * brickSize - 1, 0), z1 = std::min((bz + 1) * brickSize, dims.z - 1);
+        for (int z = z0; z <= z1; ++z)
+            for (int by = 0; by < r.bricks.y; ++by) {
+                const int y0 = std::max(by * brickSize - 1, 0), y1 = std::min((by + 1) * brickSize, dims.y - 1);
+                for (int y = y0; y <= y1; ++y)
+                    for (int bx = 0; bx < r.bricks.x; ++bx) {
+                        const int x0 = std::max(bx * brickSize - 1, 0), x1 = std::min((bx + 1) * brickSize, dims.x - 1);
+                        glm::vec2& range = r.range[r.index({bx, by, bz})];
+                        const std::size_t row = (static_cast<std::size_t>(z) * dims.y + y) * dims.x;
+                        for (int x = x0; x <= x1; ++x) {
+                            const float t = texelAt(voxels, row + static_cast<std::size_t>(x));
+                            range.x = std::min(range.x, t);
+                            range.y = std::max(range.y, t);
+                        }
+                    }
+            }
+    });
+    return r;
+}
+
+std::vector<bool> visibleBricks(const BrickRanges& ranges, const Classifier& classifier)
+{
+    std::vector<bool> visible(ranges.range.size());
+    const double scale = ranges.dataAtOne - ranges.dataAtZero;
+    for (std::size_t i = 0; i < visible.size(); ++i) {
+        // The window is monotonic, so the brick's t range is the window of its ends; widened by
+        // the GPU table's spacing, over which it interpolates an opacity that starts at a point.
+        const glm::vec2 r = ranges.range[i];
+        const double t0 = classifier.window.apply(ranges.dataAtZero + r.x * scale) - kTableMargin;
+        const double t1 = classifier.window.apply(ranges.dataAtZero + r.y * scale) + kTableMargin;
+        visible[i] = classifier.transferFunction.maxOpacity(t0, t1) > 0.0;
+    }
+    return visible;
+}
+
+}  // namespace cornrow::core
