@@ -78,11 +78,33 @@ TEST_CASE("a tiny bench writes rows, report and plot, and its errors fall with r
     CHECK(slurp(dir / "stderr").find("reference from the cache") != std::string::npos);
 }
 
+TEST_CASE("bench renders each configuration at every render scale asked", "[app][bench][render-scale]")
+{
+    test::TempDir dir;
+    const auto out = (dir / "bench").string();
+    // 16 voxels across 64 pixels in ortho: auto draws at a quarter of the resolution.
+    REQUIRE(run("bench --volume synthetic:sphere:n=16 --modes view,ray --size 64x64 --steps 1 --azimuths 0 --elevation 0 "
+                "--projection ortho --lighting off --render-scales 1,auto --frames 1 --out " + out, dir) == 0);
+    const auto json = nlohmann::json::parse(slurp(dir / "bench" / "results.json"));
+    std::map<std::string, std::vector<double>> scales;
+    for (const auto& r : json["rows"])
+        scales[r["mode"].get<std::string>()].push_back(r["render_scale"].get<double>());
+    CHECK(scales["view"] == std::vector<double>{1.0, 0.25});
+    CHECK(scales["ray"] == std::vector<double>{1.0, 0.25});
+    const std::string report = slurp(dir / "bench" / "REPORT.md");
+    CHECK(report.find("Fastest configuration of each mode") != std::string::npos);
+    CHECK(report.find("step 1.000, scale auto") != std::string::npos);
+}
+
 TEST_CASE("bench refuses bad flags with exit 2", "[app][bench]")
 {
     test::TempDir dir;
     CHECK(run("bench --modes splat --out x", dir) == 2);
     CHECK(run("bench --steps 0 --out x", dir) == 2);
+    CHECK(run("bench --render-scales 1,2 --out x", dir) == 2);
+    CHECK(slurp(dir / "stderr").find("--render-scales") != std::string::npos);
+    CHECK(run("bench --window 10 --out x", dir) == 2);
+    CHECK(run("bench --early-exit 0 --out x", dir) == 2);
     CHECK(run("bench --volume synthetic:sphere", dir) == 2);  // no --out
     CHECK(slurp(dir / "stderr").find("--out") != std::string::npos);
 }

@@ -1,5 +1,6 @@
 #include "core/transfer_function.h"
 
+#include "core/classifier.h"
 #include "core/error.h"
 #include "support/temp_dir.h"
 
@@ -9,6 +10,7 @@
 
 using cornrow::core::InputError;
 using cornrow::core::TransferFunction;
+namespace core = cornrow::core;
 
 TEST_CASE("the ramp preset is grey t with opacity t", "[core]")
 {
@@ -58,4 +60,34 @@ TEST_CASE("transfer function files are read and checked", "[core]")
     const auto wrongShape = write("shape.json", R"({"points": [[0, 0, 0]]})");
     CHECK_THROWS_WITH(TransferFunction::fromSpec(wrongShape), Catch::Contains("[t, r, g, b, a]"));
     CHECK_THROWS_AS(TransferFunction::fromSpec((dir / "missing.json").string()), InputError);
+}
+
+TEST_CASE("the largest opacity over an interval: at its ends or at a point inside", "[unit][transfer-function]")
+{
+    const core::TransferFunction tf({{0.0, {0, 0, 0, 0}}, {0.4, {1, 1, 1, 0}}, {0.5, {1, 1, 1, 0.8}}, {0.6, {1, 1, 1, 0}}},
+                                    "band");
+    CHECK(tf.maxOpacity(0.0, 0.4) == 0.0);
+    CHECK(tf.maxOpacity(0.0, 0.45) == Approx(0.4));
+    CHECK(tf.maxOpacity(0.3, 0.9) == Approx(0.8));  // the peak between the ends
+    CHECK(tf.maxOpacity(0.6, 1.0) == 0.0);
+}
+
+TEST_CASE("the classified table is premultiplied and opacity-corrected for its one distance", "[unit][transfer-function]")
+{
+    const core::TransferFunction tf({{0.0, {0.2, 0.4, 0.6, 0.0}}, {1.0, {1.0, 0.5, 0.25, 1.0}}}, "ramp-ish");
+    const int n = 1024;
+    for (double ratio : {0.25, 1.0, 2.0}) {
+        const auto table = core::classifiedLookupTable(tf, n, ratio, true);
+        const auto straight = tf.lookupTable(n);
+        REQUIRE(table.size() == static_cast<std::size_t>(n));
+        for (int i : {0, 1, 300, 512, 1022, 1023}) {
+            const double a = core::correctOpacity(straight[i].a, ratio);
+            CHECK(table[i].a == Approx(a).margin(1e-7));
+            CHECK(table[i].r == Approx(straight[i].r * a).margin(1e-7));
+            CHECK(table[i].b == Approx(straight[i].b * a).margin(1e-7));
+        }
+        CHECK(table.back().a == 1.0f);  // opaque stays opaque at every distance
+    }
+    const auto uncorrected = core::classifiedLookupTable(tf, n, 4.0, false);
+    CHECK(uncorrected[512].a == Approx(tf.lookupTable(n)[512].a));
 }

@@ -1,6 +1,7 @@
 #include "raycaster/ray_caster.h"
 
 #include "core/gl/headless_context.h"
+#include "core/gl/reduced_resolution.h"
 #include "datasets/volume_spec.h"
 #include "gradients/gradient_filter.h"
 #include "slicer/slice_renderer.h"
@@ -253,4 +254,93 @@ TEST_CASE("the ray caster honours the clip box and leaves no GL state behind", "
     glGetIntegerv(GL_CURRENT_PROGRAM, &program);
     CHECK(program == 0);
     CHECK_FALSE(glIsEnabled(GL_CULL_FACE));
+}
+
+TEST_CASE("empty-space skipping takes fewer samples and leaves the image as sampling everything does", "[gl][raycaster][empty-space]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    // A small soft sphere in a large empty volume: most bricks are empty.
+    const auto sphere = datasets::loadVolume("synthetic:sphere:n=64,value=1,radius=0.2,edge=0.05");
+    auto scene = sceneOf(sphere, core::TransferFunction({{0.0, {1, 0.8, 0.6, 0.0}}, {0.2, {1, 0.8, 0.6, 0.0}},
+                                                         {1.0, {1, 0.8, 0.6, 0.3}}}, "shell"));
+    scene.lighting.enabled = true;
+    const auto gradients = gradients::computeGradients(sphere);
+    scene.gradients = &gradients;
+    for (const auto projection : {core::Projection::Ortho, core::Projection::Perspective})
+        for (const bool jitter : {false, true})
+            for (const double step : {0.37, 1.0}) {
+                View v;
+                v.projection = projection;
+                v.azimuth = 33.0;
+                v.elevation = 21.0;
+                v.size = {64, 64};
+                core::gl::ProgramCache programs;
+                core::gl::SceneTextures textures(sphere);
+                raycaster::RayCaster caster(programs, textures);
+                const core::gl::Framebuffer target(v.size, core::gl::ColorFormat::RGBA32F);
+                raycaster::RayCastSettings s{.step = step, .jitter = jitter};
+                s.skipEmptySpace = false;
+                caster.draw(scene, cameraFor(scene, v), s, target);
+                const auto all = target.read();
+                const double allSamples = caster.totalSamples();
+                s.skipEmptySpace = true;
+                caster.draw(scene, cameraFor(scene, v), s, target);
+                const auto skipped = target.read();
+                const double skippedSamples = caster.totalSamples();
+                float worst = 0.0f;
+                for (std::size_t i = 0; i < all.pixels().size(); ++i)
+                    worst = std::max(worst, glm::length(all.pixels()[i] - skipped.pixels()[i]));
+                INFO("step " << step << " jitter " << jitter << ": largest change " << worst << ", samples "
+                             << allSamples << " -> " << skippedSamples);
+                CHECK(worst < 1e-4f);
+                CHECK(skippedSamples < 0.5 * allSamples);
+                CHECK(test::mean(skipped, 3) > 0.02);  // the sphere is there
+            }
+}
+
+TEST_CASE("empty-space skipping: nothing visible renders nothing; a camera inside samples the whole box", "[gl][raycaster][empty-space]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto sphere = datasets::loadVolume("synthetic:sphere:n=32,value=0.5,radius=0.3");
+    auto scene = sceneOf(sphere, core::TransferFunction({{0.0, {1, 1, 1, 0}}, {0.9, {1, 1, 1, 0}}, {1.0, {1, 1, 1, 1}}}, "above"));
+    View v;
+    v.size = {32, 32};
+    const auto nothing = cast(scene, v, {});
+    CHECK(test::mean(nothing, 3) == 0.0);
+    scene.classifier.transferFunction = faintRamp(0.2);
+    v.projection = core::Projection::Perspective;
+    v.zoom = 8.0;  // inside the box
+    const auto inside = cast(scene, v, {});
+    raycaster::RayCastSettings all;
+    all.skipEmptySpace = false;
+    CHECK(test::rmse(inside, cast(scene, v, all)) == 0.0);
+    CHECK(test::mean(inside, 3) > 0.01);
+}
+
+TEST_CASE("render scale: a constant volume upsampled from half resolution is the same image", "[gl][raycaster][render-scale]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto constant = datasets::loadVolume("synthetic:constant:dims=32x32x16,value=1");
+    const auto scene = sceneOf(constant, core::TransferFunction({{0.0, {0.5, 0.7, 0.9, 0.05}}}, "constant"));
+    View v;
+    v.size = {64, 64};
+    core::gl::ProgramCache programs;
+    core::gl::SceneTextures textures(constant);
+    raycaster::RayCaster caster(programs, textures);
+    const core::gl::Framebuffer target(v.size, core::gl::ColorFormat::RGBA32F);
+    core::gl::ReducedResolution reduced;
+    const core::Camera camera = cameraFor(scene, v);
+    reduced.render(target, 1.0, [&](const auto& into) { caster.draw(scene, camera, {}, into); });
+    const auto full = target.read();
+    reduced.render(target, 0.5, [&](const auto& into) {
+        CHECK(into.size() == glm::ivec2(32, 32));
+        caster.draw(scene, camera, {}, into);
+    });
+    const auto half = target.read();
+    // 16 voxels deep at opacity 0.05 each: the closed form, everywhere in both.
+    const double alpha = 1.0 - std::pow(0.95, 16.0);
+    CHECK(half.at(0, 0).a == Approx(alpha).epsilon(1e-4));
+    CHECK(half.at(63, 63).a == Approx(alpha).epsilon(1e-4));
+    CHECK(test::rmse(full, half) < 1e-5);
+    CHECK_THROWS(reduced.render(target, 0.0, [](const auto&) {}));
 }

@@ -1,0 +1,58 @@
+#include "core/brick_ranges.h"
+
+#include "datasets/volume_spec.h"
+
+#include <catch2/catch.hpp>
+
+using namespace cornrow;
+
+namespace {
+
+core::Classifier classifierWith(core::TransferFunction tf, core::IntensityWindow window)
+{
+    core::Classifier c;
+    c.transferFunction = std::move(tf);
+    c.window = window;
+    return c;
+}
+
+}  // namespace
+
+TEST_CASE("brick ranges cover each brick and the one-voxel apron trilinear interpolation reads", "[unit][empty-space]")
+{
+    // A step along x at voxel 8: with 8-voxel bricks, brick 0 (voxels 0..7) reads voxel 8 through
+    // its apron, so it holds both values; brick 2 (voxels 16..23) only the upper one.
+    const auto volume = datasets::loadVolume("synthetic:step:dims=24x8x8,type=uint8,axis=x,at=0.3333");
+    const auto voxels = core::normaliseForTexture(volume);
+    const auto ranges = core::computeBrickRanges(voxels, volume.dims(), 8);
+    REQUIRE(ranges.bricks == glm::ivec3(3, 1, 1));
+    const glm::vec2 b0 = ranges.range[ranges.index({0, 0, 0})];
+    const glm::vec2 b2 = ranges.range[ranges.index({2, 0, 0})];
+    INFO("brick 0 " << b0.x << ".." << b0.y << ", brick 2 " << b2.x << ".." << b2.y);
+    CHECK(b0.x < b0.y);
+    CHECK(b2.x == b2.y);
+    CHECK(b2.x == Approx(b0.y));
+}
+
+TEST_CASE("a brick is visible exactly when the transfer function gives some value of its range opacity", "[unit][empty-space]")
+{
+    const auto volume = datasets::loadVolume("synthetic:step:dims=24x8x8,type=uint8,axis=x,at=0.3333");
+    const auto ranges = core::computeBrickRanges(core::normaliseForTexture(volume), volume.dims(), 8);
+    const core::IntensityWindow window = core::IntensityWindow::fromRange(0.0, 1.0);
+    // Opacity only above t = 0.5: the low side of the step is empty.
+    const core::TransferFunction high({{0.0, {1, 1, 1, 0}}, {0.5, {1, 1, 1, 0}}, {1.0, {1, 1, 1, 1}}}, "high");
+    const core::TransferFunction low({{0.0, {1, 1, 1, 1}}, {0.5, {1, 1, 1, 0}}, {1.0, {1, 1, 1, 0}}}, "low");
+    const core::TransferFunction none({{0.0, {1, 1, 1, 0}}, {1.0, {1, 1, 1, 0}}}, "none");
+    const auto lowValue = ranges.range[ranges.index({0, 0, 0})].x;
+    const auto highValue = ranges.range[ranges.index({2, 0, 0})].x;
+    REQUIRE(lowValue < 0.5f);
+    REQUIRE(highValue > 0.5f);
+    const auto visibleHigh = core::visibleBricks(ranges, classifierWith(high, window));
+    CHECK(visibleHigh == std::vector<bool>{true, true, true});
+    const auto visibleLow = core::visibleBricks(ranges, classifierWith(low, window));
+    CHECK(visibleLow == std::vector<bool>{true, true, false});
+    CHECK(core::visibleBricks(ranges, classifierWith(none, window)) == std::vector<bool>{false, false, false});
+    // A zero-width window is a step at its centre: everything above it has t = 1.
+    const auto stepWindow = core::visibleBricks(ranges, classifierWith(low, {0.5 * (lowValue + highValue), 0.0}));
+    CHECK(stepWindow == std::vector<bool>{true, true, false});
+}
