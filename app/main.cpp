@@ -40,7 +40,8 @@ render flags:
   --target rgba32f|rgba16f|rgba8 --clip x0,y0,z0,x1,y1,z1 (normalised box)
   --opacity-correction on|off --jitter --early-exit A (default 0.998)
   --render-scale S|auto      draw at S of the resolution and upsample (auto: a pixel a voxel)
-  --empty-space skip|sample  ray DVR: start rays at the first visible brick (default skip)
+  --empty-space skip|sample  DVR: rays start at the first visible brick, slices are cut to the
+                             visible bricks' bounds (default skip)
   --projection perspective|ortho --azimuth DEG --elevation DEG --zoom Z
   --size WxH --frames N --out FILE.png --out-float FILE.tif --stats FILE.json
   --reference-source grid|analytic           (--mode reference; step default 1/16)

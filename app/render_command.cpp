@@ -214,6 +214,7 @@ int runRender(const std::vector<std::string>& args)
                                                    : slicer::SlicingMethod::ViewAligned;
         settings.slices = o.slices;
         settings.step = o.step;
+        settings.skipEmptySpace = o.skipEmptySpace;
         slicer::SliceRenderer renderer(programs, textures);
         slicer::SlicePlan plan;
         summary.times = core::gl::timeFrames(o.frames, context->info().timerQueriesTrusted, [&] {

@@ -276,7 +276,9 @@ std::vector<std::string> flagsWithoutEffect(const RenderOptions& o)
         if (o.mode != Mode::Reference)
             used.insert("--render-scale");
         if (o.mode == Mode::Ray)
-            used.insert({"--jitter", "--early-exit", "--empty-space"});
+            used.insert({"--jitter", "--early-exit"});
+        if (o.mode != Mode::Reference)
+            used.insert("--empty-space");
         if (o.mode == Mode::Reference)
             used.insert("--reference-source");
     }

@@ -81,4 +81,26 @@ std::vector<bool> visibleBricks(const BrickRanges& ranges, const Classifier& cla
     return visible;
 }
 
+Box brickBox(const BrickRanges& ranges, glm::ivec3 b, const Box& box, glm::dvec3 spacing)
+{
+    return {box.min + glm::dvec3(b * ranges.brickSize) * spacing,
+            box.min + glm::dvec3(glm::min((b + 1) * ranges.brickSize, ranges.dims)) * spacing};
+}
+
+Box visibleBounds(const BrickRanges& ranges, const std::vector<bool>& visible, const Box& box, glm::dvec3 spacing,
+                  const Box& clip)
+{
+    Box bounds{glm::dvec3(std::numeric_limits<double>::max()), glm::dvec3(std::numeric_limits<double>::lowest())};
+    for (int z = 0; z < ranges.bricks.z; ++z)
+        for (int y = 0; y < ranges.bricks.y; ++y)
+            for (int x = 0; x < ranges.bricks.x; ++x)
+                if (visible[ranges.index({x, y, z})]) {
+                    const Box b = brickBox(ranges, {x, y, z}, box, spacing);
+                    bounds.min = glm::min(bounds.min, b.min);
+                    bounds.max = glm::max(bounds.max, b.max);
+                }
+    bounds = {glm::max(bounds.min, clip.min), glm::min(bounds.max, clip.max)};
+    return bounds.empty() ? Box{} : bounds;
+}
+
 }  // namespace cornrow::core

@@ -5,6 +5,7 @@
 // whole range the classifier maps to opacity 0 contributes nothing to any DVR ray, whatever the
 // step, so the ray caster need not sample it.
 
+#include "core/box.h"
 #include "core/classifier.h"
 #include "core/texture_data.h"
 
@@ -31,5 +32,14 @@ BrickRanges computeBrickRanges(const NormalisedVoxels& voxels, glm::ivec3 dims, 
 
 // Per brick: can the classifier give any value of its range an opacity above 0?
 std::vector<bool> visibleBricks(const BrickRanges& ranges, const Classifier& classifier);
+
+// The world box of brick `b` (`box` the volume's world box, `spacing` its voxel size); the last
+// brick along an axis ends at the volume's last voxel.
+Box brickBox(const BrickRanges& ranges, glm::ivec3 b, const Box& box, glm::dvec3 spacing);
+
+// The bounding box of the visible bricks, cut to `clip`; empty when none is visible. Outside it
+// every sample is transparent, so the slicers cut their planes to it.
+Box visibleBounds(const BrickRanges& ranges, const std::vector<bool>& visible, const Box& box, glm::dvec3 spacing,
+                  const Box& clip);
 
 }  // namespace cornrow::core

@@ -9,9 +9,8 @@ std::vector<glm::vec3> visibleBrickFaces(const core::BrickRanges& ranges, const 
 {
     const glm::ivec3 n = ranges.bricks;
     const auto brickBox = [&](glm::ivec3 b) {
-        const glm::dvec3 lo = box.min + glm::dvec3(b * ranges.brickSize) * spacing;
-        const glm::dvec3 hi = box.min + glm::dvec3(glm::min((b + 1) * ranges.brickSize, ranges.dims)) * spacing;
-        return core::Box{glm::max(lo, clip.min), glm::min(hi, clip.max)};
+        const core::Box whole = core::brickBox(ranges, b, box, spacing);
+        return core::Box{glm::max(whole.min, clip.min), glm::min(whole.max, clip.max)};
     };
     // A brick counts when it is visible and something of it is left inside the clip box.
     const auto shown = [&](glm::ivec3 b) {

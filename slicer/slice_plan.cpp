@@ -7,7 +7,8 @@
 
 namespace cornrow::slicer {
 
-SlicePlan planSlices(const core::Scene& scene, const core::Camera& camera, const SlicingSettings& s)
+SlicePlan planSlices(const core::Scene& scene, const core::Camera& camera, const SlicingSettings& s,
+                     const std::optional<core::Box>& visible)
 {
     const core::Volume& volume = *scene.volume;
     const core::Box clip = scene.worldClipBox();
@@ -40,9 +41,13 @@ SlicePlan planSlices(const core::Scene& scene, const core::Camera& camera, const
     if (count > kMaxSlices)
         throw core::InputError("--slices/--step: " + std::to_string(count) + " planes, more than " +
                                std::to_string(kMaxSlices));
+    plan.planned = count;
     const double centre = glm::dot(clip.centre(), plan.normal);
+    const core::Box cut = visible ? core::Box{glm::max(clip.min, visible->min), glm::min(clip.max, visible->max)} : clip;
     for (double offset : centredOffsets(centre, plan.spacing, count)) {
-        Polygon polygon = intersectPlaneWithBox(clip, plan.normal, offset);
+        if (cut.empty())
+            break;
+        Polygon polygon = intersectPlaneWithBox(cut, plan.normal, offset);
         if (!polygon.empty())
             plan.polygons.push_back(std::move(polygon));
     }

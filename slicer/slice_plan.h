@@ -22,6 +22,8 @@ struct SlicingSettings {
     SlicingMethod method = SlicingMethod::ViewAligned;
     std::optional<int> slices;
     std::optional<double> step;  // voxels
+    // DVR: cut the planes to the bounds of what the classifier can make visible (the renderer).
+    bool skipEmptySpace = true;
 };
 
 struct SlicePlan {
@@ -31,9 +33,10 @@ struct SlicePlan {
     double spacing = 0.0;      // world units between planes
     double referenceDistance = 1.0;  // ds0: the smallest voxel spacing
     bool intermediate = false; // axis2d planes that fall between voxel layers
-    std::vector<Polygon> polygons;  // front to back
+    int planned = 0;           // the planes the settings ask for
+    std::vector<Polygon> polygons;  // front to back: those that meet the visible part of the box
 
-    int count() const { return static_cast<int>(polygons.size()); }
+    int count() const { return planned; }
     double step() const { return spacing / referenceDistance; }  // voxels
     // The distance between samples along the central ray, in voxels: step / |cos(theta)|.
     double sampleDistance(const glm::dvec3& forward) const
@@ -42,8 +45,11 @@ struct SlicePlan {
     }
 };
 
-// Throws InputError when the settings ask for more planes than kMaxSlices.
-SlicePlan planSlices(const core::Scene& scene, const core::Camera& camera, const SlicingSettings& settings);
+// Throws InputError when the settings ask for more planes than kMaxSlices. With `visible` (a box
+// outside which every sample is transparent: core::visibleBounds) the polygons are cut to it; the
+// planes stay where the clip box puts them, so the image is the same, with fewer fragments.
+SlicePlan planSlices(const core::Scene& scene, const core::Camera& camera, const SlicingSettings& settings,
+                     const std::optional<core::Box>& visible = std::nullopt);
 
 inline constexpr int kMaxSlices = 1 << 16;
 

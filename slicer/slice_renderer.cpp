@@ -14,7 +14,14 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
         throw core::InputError("--compositing iso: the slicers composite DVR and MIP; isosurfaces need --mode ray");
     if (scene.needsGradients() && !scene.gradients)
         throw core::InternalError("the scene needs gradients but has none");
-    const SlicePlan plan = planSlices(scene, camera, settings);
+    // DVR skips empty space: planes are cut to the bounds of the bricks the classifier can show.
+    std::optional<core::Box> visible;
+    if (scene.compositing == core::Compositing::Dvr && settings.skipEmptySpace) {
+        const core::BrickRanges& ranges = textures_.brickRanges();
+        visible = core::visibleBounds(ranges, core::visibleBricks(ranges, scene.classifier), scene.worldBox(),
+                                      scene.volume->spacing(), scene.worldClipBox());
+    }
+    const SlicePlan plan = planSlices(scene, camera, settings, visible);
     const bool stacks = settings.method == SlicingMethod::Axis2D;
     const bool mip = scene.compositing == core::Compositing::Mip;
     const bool gradients = !mip && scene.needsGradients();

@@ -6,8 +6,9 @@
 // Supports: DVR (the under operator: dst += (1 - dst.a) src, premultiplied) with per-fragment
 // opacity correction for the real distance between planes along each ray, MIP (max blending of
 // the windowed value), Blinn-Phong lighting and gradient display from precomputed gradient
-// textures (RGB8 or RGB16F), any clip box. Leaves out: isosurfaces (the ray caster's), on-the-fly
-// gradients, pre-integration.
+// textures (RGB8 or RGB16F), any clip box, empty-space skipping for DVR (the planes are cut to the
+// bounds of the bricks the classifier can show). Leaves out: isosurfaces (the ray caster's),
+// on-the-fly gradients, pre-integration.
 
 #include "core/camera.h"
 #include "core/gl/framebuffer.h"

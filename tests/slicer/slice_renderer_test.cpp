@@ -335,3 +335,34 @@ TEST_CASE("8-bit against 16-bit-float gradient textures: the lighting error of e
     CHECK(packingError < 0.02);     // ...by little next to the image's range
     CHECK(filterError > packingError);  // the filter matters more than the packing
 }
+
+TEST_CASE("empty-space skipping cuts the planes to the visible bricks and leaves the image", "[gl][slicer][empty-space]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto sphere = datasets::loadVolume("synthetic:sphere:n=64,value=1,radius=0.2,edge=0.05");
+    auto scene = sceneOf(sphere, "");
+    scene.classifier.transferFunction =
+        core::TransferFunction({{0.0, {1, 1, 1, 0.0}}, {0.2, {1, 1, 1, 0.0}}, {1.0, {1, 1, 1, 0.3}}}, "shell");
+    for (const auto method : {SlicingMethod::Axis2D, SlicingMethod::Axis3D, SlicingMethod::ViewAligned})
+        for (const auto projection : {core::Projection::Ortho, core::Projection::Perspective}) {
+            core::gl::ProgramCache programs;
+            core::gl::SceneTextures textures(sphere);
+            slicer::SliceRenderer renderer(programs, textures);
+            const core::gl::Framebuffer target({64, 64}, core::gl::ColorFormat::RGBA32F);
+            const auto camera = core::makeCamera({projection, 33.0, 21.0, 1.0}, sphere.extent(), {64, 64});
+            renderer.setCountSamples(true);
+            slicer::SlicingSettings settings{method, std::nullopt, 0.7};
+            settings.skipEmptySpace = false;
+            const auto planAll = renderer.draw(scene, camera, settings, target);
+            const auto all = target.read();
+            const auto fragmentsAll = renderer.lastSampleCount();
+            settings.skipEmptySpace = true;
+            const auto planSkip = renderer.draw(scene, camera, settings, target);
+            const auto skipped = target.read();
+            INFO("fragments " << fragmentsAll << " -> " << renderer.lastSampleCount());
+            CHECK(planSkip.count() == planAll.count());  // the same planes, cut shorter
+            CHECK(renderer.lastSampleCount() < fragmentsAll / 2);
+            CHECK(test::rmse(all, skipped) < 1e-5);
+            CHECK(test::mean(skipped, 3) > 0.02);
+        }
+}
