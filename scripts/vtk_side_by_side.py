@@ -40,7 +40,9 @@ REPO = Path(__file__).resolve().parent.parent
 N, SIZE = 256, 512
 VOLUME = f"synthetic:marschner-lobb:n={N},type=uint8"
 TF = {"points": [[0, 0, 0, 0, 0], [1, 1, 1, 1, 0.1]]}
-STEPS = (2.0, 1.0, 0.5)
+# Both sides explore the same levers: sample distance and image sample distance (render scale).
+STEPS = (8.0, 4.0, 2.0, 1.0, 0.5)
+IMAGE_SAMPLE_DISTANCES = (1, 2, 4)
 LEVEL = 45.0  # dB: the quality level at which the issue compares speed
 # Issue 8's numbers for the same mappers (2-core llvmpipe): sample distance -> (ms, PSNR dB).
 ISSUE_8 = {"vtkFixedPointVolumeRayCastMapper": {2.0: (155, 47.4), 1.0: (270, 50.8), 0.5: (628, 49.3)},
@@ -158,8 +160,11 @@ def vtk_side(vtk, numpy_support, args, out, ref):
         volume.SetMapper(mapper)
         volume.SetProperty(volume_property(vtk))
         window = render_window(vtk, volume)
-        for step in STEPS:
+        # Image sample distance k is VTK's own way of drawing at 1/k of the resolution (cornrow's
+        # --render-scale), so the comparison holds with that lever on both sides.
+        for step, isd in [(step, isd) for isd in IMAGE_SAMPLE_DISTANCES for step in STEPS]:
             mapper.SetSampleDistance(step)
+            mapper.SetImageSampleDistance(isd)
             times = []
             for frame in range(args.frames + 1):  # the first is the warm-up
                 start = time.perf_counter()
@@ -170,14 +175,14 @@ def vtk_side(vtk, numpy_support, args, out, ref):
             window.GetRGBAPixelData(0, 0, SIZE - 1, SIZE - 1, 0, pixels)
             # VTK's first row is the bottom. Its shader composites premultiplied colour, as cornrow does.
             rgba = numpy_support.vtk_to_numpy(pixels).reshape(SIZE, SIZE, 4)[::-1]
-            path = out / "vtk" / f"{name}_step{step:g}.tif"
+            path = out / "vtk" / f"{name}_step{step:g}_isd{isd}.tif"
             write_float_tiff(path, rgba)
-            row = {"mapper": name, "sample_distance": step, "frame_ms_median": statistics.median(times[1:]),
+            row = {"mapper": name, "sample_distance": step, "image_sample_distance": isd, "frame_ms_median": statistics.median(times[1:]),
                    "frame_ms_min": min(times[1:]), "psnr": compare(args.cornrow, path, ref),
                    "image": str(path.relative_to(out))}
-            print(f"{name} step {step:g}: {row['frame_ms_median']:.1f} ms, PSNR {row['psnr']:.2f} dB", file=sys.stderr)
+            print(f"{name} step {step:g} image sample distance {isd}: {row['frame_ms_median']:.1f} ms, PSNR {row['psnr']:.2f} dB", file=sys.stderr)
             rows.append(row)
-            if name == "vtkGPUVolumeRayCastMapper" and step == STEPS[-1]:
+            if name == "vtkGPUVolumeRayCastMapper" and step == STEPS[-1] and isd == 1:
                 write_preview(vtk, numpy_support, rgba, ref.with_suffix(".png"), out / "vtk" / "preview.png")
         window.Finalize()
     return rows
@@ -247,7 +252,7 @@ def cornrow_side(args, out):
              "--size", f"{SIZE}x{SIZE}", "--frames", str(args.frames), "--out", str(out), "--window", "127.5,255"]
     # By default every step of VTK's, a coarser one, and the image at full and at the volume's
     # projected resolution (P1 has four pixels a voxel face).
-    defaults = ["--steps", "4,2,1,0.5", "--render-scales", "1,auto"]
+    defaults = ["--steps", "8,4,2,1,0.5", "--render-scales", "1,auto,1/4"]
     subprocess.run([args.cornrow, "bench", *flags, *(args.bench_flags or defaults)], check=True)
     return bench_rows(out)
 
@@ -283,11 +288,13 @@ def summary(vtk_rows, cornrow_rows, ceiling):
     else:
         lines += [f"VTK reads back the 8-bit framebuffer: the reference rounded to 8 bits scores {ceiling:.2f} dB, "
                   "the cap for VTK's numbers.", ""]
-        lines += ["| VTK mapper | sample distance | median ms | min ms | PSNR dB | issue 8: ms, dB |",
-                  "| --- | --- | --- | --- | --- | --- |"]
-        lines += [f"| {r['mapper']} | {r['sample_distance']:g} | {r['frame_ms_median']:.1f} | {r['frame_ms_min']:.1f} | "
-                  f"{r['psnr']:.2f} | "
-                  "{}, {} |".format(*ISSUE_8[r["mapper"]][r["sample_distance"]]) for r in vtk_rows]
+        lines += ["| VTK mapper | sample distance | image sample distance | median ms | min ms | PSNR dB | issue 8: ms, dB |",
+                  "| --- | --- | --- | --- | --- | --- | --- |"]
+        lines += [f"| {r['mapper']} | {r['sample_distance']:g} | {r['image_sample_distance']} | {r['frame_ms_median']:.1f} | "
+                  f"{r['frame_ms_min']:.1f} | {r['psnr']:.2f} | " +
+                  ("{}, {} |".format(*ISSUE_8[r["mapper"]][r["sample_distance"]])
+                   if r["image_sample_distance"] == 1 and r["sample_distance"] in ISSUE_8[r["mapper"]] else "- |")
+                  for r in vtk_rows]
         lines.append("")
     best = None
     if cornrow_rows:
@@ -300,13 +307,22 @@ def summary(vtk_rows, cornrow_rows, ceiling):
         best = fastest(cornrow_rows, "frame_ms_median")
         lines.append("")
     if vtk_rows is not None and best:
+        # Overall, and with both sides at full resolution (cornrow render scale 1, VTK image
+        # sample distance 1).
+        full = fastest([r for r in cornrow_rows if r.get("render_scale", 1.0) == 1.0], "frame_ms_median")
         lines += [f"| VTK mapper | fastest >= {LEVEL:g} dB (ms) | / cornrow's fastest >= {LEVEL:g} dB "
-                  f"({best['mode']}, {sampling(best)}: {best['frame_ms_median']:.1f} ms) |", "| --- | --- | --- |"]
+                  f"({best['mode']}, {sampling(best)}: {best['frame_ms_median']:.1f} ms) | at full resolution: VTK ms "
+                  f"/ cornrow's ({full['mode']}, {sampling(full)}: {full['frame_ms_median']:.1f} ms) |"
+                  if full else "| - |", "| --- | --- | --- | --- |"]
         for name in dict.fromkeys(r["mapper"] for r in vtk_rows):
             f = fastest([r for r in vtk_rows if r["mapper"] == name], "frame_ms_median")
-            lines.append(f"| {name} | " + (f"{f['frame_ms_median']:.1f} (step {f['sample_distance']:g}) | "
+            ff = fastest([r for r in vtk_rows if r["mapper"] == name and r["image_sample_distance"] == 1], "frame_ms_median")
+            lines.append(f"| {name} | " + (f"{f['frame_ms_median']:.1f} (step {f['sample_distance']:g}, image sample "
+                                          f"distance {f['image_sample_distance']}) | "
                                           f"{f['frame_ms_median'] / best['frame_ms_median']:.2f}x |"
-                                          if f else "none reaches it | - |"))
+                                          if f else "none reaches it | - |") +
+                         (f" {ff['frame_ms_median']:.1f} / {full['frame_ms_median']:.1f} = "
+                          f"{ff['frame_ms_median'] / full['frame_ms_median']:.2f}x |" if ff and full else " - |"))
         lines.append("")
     return "\n".join(lines), best
 
