@@ -13,19 +13,20 @@ namespace cornrow::raycaster {
 
 namespace {
 
-// The 12 triangles of a box, counter-clockwise seen from outside.
-std::vector<glm::vec3> boxTriangles(const core::Box& b)
+// Whether every brick that meets `bounds` is visible: then the bounds are as tight as the
+// bricks' faces, and rays need no rasterised entry and exit points.
+bool fillsBounds(const core::BrickRanges& ranges, const std::vector<bool>& visible, const core::Box& box,
+                 glm::dvec3 spacing, const core::Box& bounds)
 {
-    const auto corner = [&](int i) {
-        return glm::vec3(i & 1 ? b.max.x : b.min.x, i & 2 ? b.max.y : b.min.y, i & 4 ? b.max.z : b.min.z);
-    };
-    // Faces as corner indices, counter-clockwise from outside.
-    const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-    std::vector<glm::vec3> v;
-    for (const auto& f : faces)
-        for (int i : {0, 1, 2, 0, 2, 3})
-            v.push_back(corner(f[i]));
-    return v;
+    for (int z = 0; z < ranges.bricks.z; ++z)
+        for (int y = 0; y < ranges.bricks.y; ++y)
+            for (int x = 0; x < ranges.bricks.x; ++x) {
+                const core::Box b = core::brickBox(ranges, {x, y, z}, box, spacing);
+                const core::Box inside{glm::max(b.min, bounds.min), glm::min(b.max, bounds.max)};
+                if (!inside.empty() && !visible[ranges.index({x, y, z})])
+                    return false;
+            }
+    return true;
 }
 
 }  // namespace
@@ -41,10 +42,6 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     if (lit && !s.onTheFlyGradients && !scene.gradients)
         throw core::InternalError("the scene is lit but has no gradients");
     const glm::ivec2 size = target.size();
-    const core::gl::Program& proxy = programs_.get({.vertexStage = "raycast_proxy.vert",
-                                                    .fragmentStage = "raycast_proxy.frag",
-                                                    .chunks = {},
-                                                    .features = {}});
     core::ShaderFeatures features;
     features.enable(iso ? "COMPOSITE_ISO" : mip ? "COMPOSITE_MIP" : "COMPOSITE_DVR");
     if (!mip && !iso && scene.classifier.opacityCorrection)
@@ -57,17 +54,32 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     }
     if (s.jitter)
         features.enable("JITTER");
+    // Where rays sample: the clip box; skipping empty space (DVR), the visible bricks' bounds, or
+    // their outer faces where those hug the visible part more tightly than the bounds do and the
+    // camera is in front of the whole clip box (else a face cut by the near plane could hide a
+    // stretch of a ray).
     const core::Box clip = scene.worldClipBox();
-    // Empty space is skipped where the camera is in front of the whole clip box (else a proxy face
-    // cut by the near plane could hide a stretch of a ray).
-    bool inFront = true;
-    for (int i = 0; i < 8; ++i) {
-        const glm::dvec3 corner(i & 1 ? clip.max.x : clip.min.x, i & 2 ? clip.max.y : clip.min.y, i & 4 ? clip.max.z : clip.min.z);
-        inFront = inFront && -(camera.view * glm::dvec4(corner, 1.0)).z > camera.nearPlane * 1.001;
+    core::Box rayBox = clip;
+    bool useProxy = false;
+    const bool skip = s.skipEmptySpace && !mip && !iso;
+    if (skip) {
+        const core::BrickRanges& ranges = textures_.brickRanges();
+        std::vector<bool> visible = core::visibleBricks(ranges, scene.classifier);
+        rayBox = core::visibleBounds(ranges, visible, scene.worldBox(), scene.volume->spacing(), clip);
+        bool inFront = true;
+        for (int i = 0; i < 8; ++i) {
+            const glm::dvec3 corner(i & 1 ? clip.max.x : clip.min.x, i & 2 ? clip.max.y : clip.min.y, i & 4 ? clip.max.z : clip.min.z);
+            inFront = inFront && -(camera.view * glm::dvec4(corner, 1.0)).z > camera.nearPlane * 1.001;
+        }
+        useProxy = inFront && !rayBox.empty() && !fillsBounds(ranges, visible, scene.worldBox(), scene.volume->spacing(), rayBox);
+        if (useProxy && (proxy_.empty() || visible != proxyVisible_ || clip.min != proxyClip_.min || clip.max != proxyClip_.max)) {
+            proxy_ = visibleBrickFaces(ranges, visible, scene.worldBox(), scene.volume->spacing(), clip);
+            proxyVisible_ = std::move(visible);
+            proxyClip_ = clip;
+        }
     }
-    const bool skip = s.skipEmptySpace && !mip && !iso && inFront;
-    if (skip)
-        features.enable("SKIP_EMPTY");
+    if (useProxy)
+        features.enable("ENTRY_FROM_PROXY");
     const double zero = textures_.dataAtZero(), scale = textures_.dataAtOne() - textures_.dataAtZero();
     const core::IntensityWindow window = scene.classifier.window;
     const glm::vec2 textureWindow(static_cast<float>((window.centre - zero) / scale), static_cast<float>(window.width / scale));
@@ -83,56 +95,52 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
 
     const core::gl::ScopedRenderState restore;
 
-    // Entry and exit points of the clip box.
-    if (!entry_ || entry_->size() != size) {
-        entry_ = std::make_unique<core::gl::Framebuffer>(size, core::gl::ColorFormat::RGBA32F, core::gl::DepthBuffer::Depth24);
-        exit_ = std::make_unique<core::gl::Framebuffer>(size, core::gl::ColorFormat::RGBA32F, core::gl::DepthBuffer::Depth24);
+    if (!samples_ || samples_->size() != size)
         samples_ = std::make_unique<core::gl::Framebuffer>(size, core::gl::ColorFormat::RGBA32F);
+    if (rayBox.empty()) {
+        // Nothing the classifier can show: no ray to cast.
+        target.clear(glm::vec4(0.0f));
+        samples_->clear(glm::vec4(0.0f));
+        return;
     }
-    const core::gl::Framebuffer& entry = *entry_;
-    const core::gl::Framebuffer& exit = *exit_;
-    // Entry points: the nearest front face; exit points: the farthest back face (of the box, or
-    // of the visible bricks).
-    const std::vector<glm::vec3>* proxyFaces = nullptr;
-    std::vector<glm::vec3> box;
-    if (skip) {
-        std::vector<bool> visible = core::visibleBricks(textures_.brickRanges(), scene.classifier);
-        if (proxy_.empty() || visible != proxyVisible_ || clip.min != proxyClip_.min || clip.max != proxyClip_.max) {
-            proxy_ = visibleBrickFaces(textures_.brickRanges(), visible, scene.worldBox(), scene.volume->spacing(), clip);
-            proxyVisible_ = std::move(visible);
-            proxyClip_ = clip;
+    if (useProxy) {
+        // Entry points: the nearest front face of the visible bricks; exit points: the farthest
+        // back face.
+        if (!entry_ || entry_->size() != size) {
+            entry_ = std::make_unique<core::gl::Framebuffer>(size, core::gl::ColorFormat::RGBA32F, core::gl::DepthBuffer::Depth24);
+            exit_ = std::make_unique<core::gl::Framebuffer>(size, core::gl::ColorFormat::RGBA32F, core::gl::DepthBuffer::Depth24);
         }
-        proxyFaces = &proxy_;
-    } else {
-        box = boxTriangles(clip);
-        proxyFaces = &box;
+        const core::gl::Program& proxy = programs_.get({.vertexStage = "raycast_proxy.vert",
+                                                        .fragmentStage = "raycast_proxy.frag",
+                                                        .chunks = {},
+                                                        .features = {}});
+        glBindVertexArray(boxArray_.name());
+        glBindBuffer(GL_ARRAY_BUFFER, boxVertices_.name());
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(proxy_.size() * sizeof(glm::vec3)), proxy_.data(),
+                     GL_STREAM_DRAW);
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+        glDisable(GL_BLEND);
+        glEnable(GL_DEPTH_TEST);
+        glDepthMask(GL_TRUE);
+        glEnable(GL_CULL_FACE);
+        proxy.use();
+        proxy.set("uViewProjection", glm::mat4(camera.viewProjection()));
+        for (const auto& [framebuffer, culled, depthTest, clearDepth] :
+             {std::tuple{entry_.get(), GL_BACK, GL_LESS, 1.0}, std::tuple{exit_.get(), GL_FRONT, GL_GREATER, 0.0}}) {
+            framebuffer->bind();
+            glClearColor(0, 0, 0, 0);
+            glClearDepth(clearDepth);
+            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            glCullFace(culled);
+            glDepthFunc(depthTest);
+            glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(proxy_.size()));
+        }
+        glDepthFunc(GL_LESS);
+        glClearDepth(1.0);
+        glDisable(GL_DEPTH_TEST);
+        glDisable(GL_CULL_FACE);
     }
-    glBindVertexArray(boxArray_.name());
-    glBindBuffer(GL_ARRAY_BUFFER, boxVertices_.name());
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(proxyFaces->size() * sizeof(glm::vec3)), proxyFaces->data(),
-                 GL_STREAM_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
-    glDisable(GL_BLEND);
-    glEnable(GL_DEPTH_TEST);
-    glDepthMask(GL_TRUE);
-    glEnable(GL_CULL_FACE);
-    proxy.use();
-    proxy.set("uViewProjection", glm::mat4(camera.viewProjection()));
-    for (const auto& [framebuffer, culled, depthTest, clearDepth] :
-         {std::tuple{&entry, GL_BACK, GL_LESS, 1.0}, std::tuple{&exit, GL_FRONT, GL_GREATER, 0.0}}) {
-        framebuffer->bind();
-        glClearColor(0, 0, 0, 0);
-        glClearDepth(clearDepth);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        glCullFace(culled);
-        glDepthFunc(depthTest);
-        glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(proxyFaces->size()));
-    }
-    glDepthFunc(GL_LESS);
-    glClearDepth(1.0);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_CULL_FACE);
 
     // The colour target and the sample counter, drawn together.
     core::gl::FramebufferName framebuffer = core::gl::makeFramebuffer();
@@ -146,10 +154,12 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     glViewport(0, 0, size.x, size.y);
 
     const core::Volume& volume = *scene.volume;
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, entry.colorTexture());
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, exit.colorTexture());
+    if (useProxy) {
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, entry_->colorTexture());
+        glActiveTexture(GL_TEXTURE1);
+        glBindTexture(GL_TEXTURE_2D, exit_->colorTexture());
+    }
     glActiveTexture(GL_TEXTURE2);
     glBindTexture(GL_TEXTURE_3D, textures_.scalar3D().name());
     if (!mip) {
@@ -169,11 +179,12 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     caster.set("uTransferSize", static_cast<float>(core::gl::SceneTextures::kTransferTableSize));
     const core::Box worldBox = scene.worldBox();
     caster.set("uInverseViewProjection", glm::mat4(glm::inverse(camera.viewProjection())));
-    caster.set("uEye", glm::vec3(camera.eye));
     caster.set("uBoxMin", glm::vec3(worldBox.min));
     caster.set("uBoxSize", glm::vec3(worldBox.size()));
     caster.set("uClipMin", glm::vec3(clip.min));
     caster.set("uClipMax", glm::vec3(clip.max));
+    caster.set("uRayBoxMin", glm::vec3(rayBox.min));
+    caster.set("uRayBoxMax", glm::vec3(rayBox.max));
     const double ds0 = scene.classifier.referenceDistance;
     caster.set("uStep", static_cast<float>(s.step * ds0));
     caster.set("uReferenceDistance", static_cast<float>(ds0));

@@ -1,13 +1,14 @@
 #pragma once
-// RayCaster: the single-pass GLSL ray caster, for comparison with the slicers on equal terms. Ray
-// entry and exit points come from the clip box's front and back faces rendered into float
-// textures (Voreen's entry/exit points), so the clip box shared with the slicer just works; where
-// the camera is inside the box, rays start at the near plane. Rays parallel to a face need no
-// division. Classification and shading are the slicer's GLSL chunks, unchanged.
+// RayCaster: the single-pass GLSL ray caster, for comparison with the slicers on equal terms. Each
+// pixel's ray runs from the near plane; its span in the clip box (shared with the slicer) is a
+// slab test in the shader, so a camera inside the box just works. Skipping empty space (DVR), the
+// span shrinks to the visible bricks' bounds, or comes from their outer faces rendered into float
+// textures (Voreen's entry/exit points) where those hug the visible part tighter; the steps stay
+// laid from the clip box, so the image is the one sampling everything gives. Classification and
+// shading are the slicer's GLSL chunks, unchanged.
 // Supports: DVR front to back with early ray termination, MIP, isosurfaces (first crossing
 // refined by bisection, shaded), steps from 1/16 to 4 voxels (any positive step works), jitter,
-// precomputed (RGB8, RGB16F) or on-the-fly gradients, empty-space skipping by proxy geometry
-// (the faces of the visible bricks). Leaves out: pre-integration.
+// precomputed (RGB8, RGB16F) or on-the-fly gradients. Leaves out: pre-integration.
 
 #include "core/camera.h"
 #include "core/gl/framebuffer.h"
@@ -24,8 +25,8 @@ struct RayCastSettings {
     bool jitter = false;
     double earlyExit = core::kDefaultEarlyExit;  // 1 disables early termination
     bool onTheFlyGradients = false;
-    // DVR: rays start at the first brick the classifier can make visible and end after the last
-    // (raycaster/brick_proxy.h); off, or with the camera at or inside the clip box, the box's faces.
+    // DVR: rays sample only the bricks the classifier can make visible, from the first to the
+    // last along each ray (core/brick_ranges.h, raycaster/brick_proxy.h).
     bool skipEmptySpace = true;
 };
 
@@ -49,7 +50,8 @@ public:
     double totalSamples() const;
 
 private:
-    // Entry points, exit points and the per-pixel sample count, kept between frames of one size.
+    // Entry and exit points (only when the brick proxy is drawn) and the per-pixel sample count,
+    // kept between frames of one size.
     std::unique_ptr<core::gl::Framebuffer> entry_, exit_, samples_;
     // The proxy of the last draw that skipped empty space, rebuilt when visibility or clip change.
     std::vector<bool> proxyVisible_;

@@ -1,14 +1,18 @@
-// The single-pass GLSL ray caster: one ray per pixel from the entry to the exit point, sampled at
-// equal steps with the classification every renderer shares (window, transfer function, opacity
-// correction, shading). Where the camera is inside the box the entry is the near plane.
+// The single-pass GLSL ray caster: one ray per pixel through the box, sampled at equal steps
+// with the classification every renderer shares (window, transfer function, opacity correction,
+// shading). Each pixel's ray runs from the near plane towards the far plane; its span in a box is
+// a slab test, so where the camera is inside the box the ray starts at the near plane.
 // Features:
-//   PRECLASSIFIED (DVR): full steps classified from the premultiplied table (common_classify.glsl)
 //   COMPOSITE_DVR | COMPOSITE_MIP | COMPOSITE_ISO  front to back with early termination, the
 //                                                   maximum, or the first crossing of uIso refined by bisection
-//   SKIP_EMPTY (DVR): the ray starts and ends at visible bricks' faces, its steps still laid from the clip box
+//   PRECLASSIFIED (DVR): full steps classified from the premultiplied table (common_classify.glsl)
+//   ENTRY_FROM_PROXY (DVR): the ray's span comes from rasterised entry and exit points (the
+//                    visible bricks' faces, raycaster/brick_proxy.h) instead of the box uRayBox
 //   LIGHTING, GRADIENT_RGB8 | GRADIENT_RGB16F | GRADIENT_ONTHEFLY, OPACITY_CORRECTION, JITTER, ORTHO
 // Each step is an interval of the ray sampled at its middle (jittered within it with JITTER), so
-// a step ds evaluates the same midpoint sum as view-aligned slices ds apart.
+// a step ds evaluates the same midpoint sum as view-aligned slices ds apart. The steps are laid
+// from where the ray enters the clip box whatever span is sampled, so skipping empty space never
+// moves a sample.
 in vec2 vUv;
 layout(location = 0) out vec4 fragColor;
 layout(location = 1) out float fragSamples;
@@ -18,11 +22,12 @@ uniform sampler2D uExit;
 uniform sampler3D uScalar;
 uniform sampler3D uGradient;
 uniform mat4 uInverseViewProjection;
-uniform vec3 uEye;
 uniform vec3 uBoxMin;
 uniform vec3 uBoxSize;
-uniform vec3 uClipMin;             // SKIP_EMPTY: the clip box, world units
+uniform vec3 uClipMin;             // the clip box, world units
 uniform vec3 uClipMax;
+uniform vec3 uRayBoxMin;           // without ENTRY_FROM_PROXY: the box rays sample, inside the clip box
+uniform vec3 uRayBoxMax;
 uniform float uStep;               // world units
 uniform float uReferenceDistance;  // ds0, world units
 uniform float uEarlyExit;          // DVR stops once alpha reaches this
@@ -67,46 +72,45 @@ float jitter()
 #endif
 }
 
+// The span (enter, leave) of the ray origin + t direction in a box; enter > leave where it misses.
+vec2 slab(vec3 origin, vec3 direction, vec3 lo, vec3 hi)
+{
+    vec3 inverse = 1.0 / direction;  // +-inf for a ray parallel to a face: the test still holds
+    vec3 a = (lo - origin) * inverse, b = (hi - origin) * inverse;
+    vec3 near = min(a, b), far = max(a, b);
+    return vec2(max(max(near.x, near.y), near.z), min(min(far.x, far.y), far.z));
+}
+
 void main()
 {
     fragSamples = 0.0;
+    fragColor = vec4(0.0);
+    vec4 nearPoint = uInverseViewProjection * vec4(vUv * 2.0 - 1.0, -1.0, 1.0);
+    vec4 farPoint = uInverseViewProjection * vec4(vUv * 2.0 - 1.0, 1.0, 1.0);
+    vec3 origin = nearPoint.xyz / nearPoint.w;
+    vec3 direction = normalize(farPoint.xyz / farPoint.w - origin);
+    vec2 clip = slab(origin, direction, uClipMin, uClipMax);
+    clip.x = max(clip.x, 0.0);
+#ifdef ENTRY_FROM_PROXY
     vec4 exitPoint = texture(uExit, vUv);
-    if (exitPoint.a == 0.0) {
-        fragColor = vec4(0.0);
+    if (exitPoint.a == 0.0)
         return;
-    }
-    vec4 entryPoint = texture(uEntry, vUv);
-    vec3 start = entryPoint.xyz;
-    if (entryPoint.a == 0.0) {
-        // The front face was clipped by the near plane: the camera is inside the box.
-        vec4 near = uInverseViewProjection * vec4(vUv * 2.0 - 1.0, -1.0, 1.0);
-        start = near.xyz / near.w;
-    }
-    vec3 ray = exitPoint.xyz - start;
-    float rayLength = length(ray);
-    if (!(rayLength > 0.0)) {
-        fragColor = vec4(0.0);
+    vec2 span = vec2(dot(texture(uEntry, vUv).xyz - origin, direction), dot(exitPoint.xyz - origin, direction));
+#else
+    vec2 span = slab(origin, direction, uRayBoxMin, uRayBoxMax);
+#endif
+    span = vec2(max(span.x, clip.x), min(span.y, clip.y));
+    if (!(span.y > span.x))
         return;
-    }
-    vec3 direction = ray / rayLength;
     float offset = jitter();
 #if defined(COMPOSITE_DVR)
-    // The ray's steps are laid from where it enters the clip box, whatever proxy started it: with
-    // SKIP_EMPTY the ray starts at a visible brick's face (rayLength ends at the last one's), and
-    // only the steps between are taken, each the very step the whole box's ray would take.
-    float anchor = 0.0;  // the box entry, relative to start
-    float boxLength = rayLength;
-#ifdef SKIP_EMPTY
-    vec3 inverse = 1.0 / direction;
-    vec3 a = (uClipMin - start) * inverse, b = (uClipMax - start) * inverse;
-    vec3 near = min(a, b), far = max(a, b);
-    anchor = min(max(max(near.x, near.y), near.z), 0.0);
-    boxLength = max(min(min(far.x, far.y), far.z), rayLength) - anchor;
-#endif
+    // Step k covers [clip.x + k uStep, clip.x + (k + 1) uStep] of the clip box's span; the span
+    // sampled is the steps from the one holding span.x to the one holding span.y.
+    float boxLength = clip.y - clip.x;
     int steps = max(int(ceil(boxLength / uStep - 1e-4)), 1);
-    int k = max(int(floor(-anchor / uStep)), 0);
-    int end = min(int(ceil((rayLength - anchor) / uStep - 1e-4)), steps);
-    vec3 first = toTexture(start + direction * (anchor + offset * uStep));
+    int k = clamp(int(floor((span.x - clip.x) / uStep)), 0, steps - 1);
+    int end = clamp(int(ceil((span.y - clip.x) / uStep - 1e-4)), k + 1, steps);
+    vec3 first = toTexture(origin + direction * (clip.x + offset * uStep));
     vec3 delta = direction * uStep / uBoxSize;  // one full step in texture coordinates
     // Every step but the box's last is a full uStep, so it is classified for that one distance
     // (from the premultiplied table with PRECLASSIFIED); the last, shorter step for its own.
@@ -130,7 +134,7 @@ void main()
     if (end == steps && accumulated.a < uEarlyExit) {
         float t0 = float(steps - 1) * uStep;
         float last = boxLength - t0;
-        vec3 p = toTexture(start + direction * (anchor + t0 + offset * last));
+        vec3 p = toTexture(origin + direction * (clip.x + t0 + offset * last));
         vec4 c = classify(sampleScalar(p), last / uReferenceDistance);
 #ifdef LIGHTING
         if (c.a > 0.0)
@@ -142,6 +146,8 @@ void main()
     fragColor = accumulated;
     fragSamples = float(taken);
 #elif defined(COMPOSITE_MIP)
+    vec3 start = origin + direction * span.x;
+    float rayLength = span.y - span.x;
     int steps = max(int(ceil(rayLength / uStep - 1e-4)), 1);
     float maximum = 0.0;
     for (int k = 0; k < steps; ++k) {
@@ -153,6 +159,8 @@ void main()
     fragSamples = float(steps);
 #else
     // The first crossing of uIso, refined by bisection between the two samples around it.
+    vec3 start = origin + direction * span.x;
+    float rayLength = span.y - span.x;
     int steps = max(int(ceil(rayLength / uStep - 1e-4)), 1);
     float previous = 0.0;
     fragColor = vec4(0.0);
