@@ -515,6 +515,9 @@ int runBench(const std::vector<std::string>& args)
                         const raycaster::RayCastSettings settings{step, false, o.earlyExit, false};
                         row.times = core::gl::timeFrames(o.frames, gl.timerQueriesTrusted,
                                                          scaled([&](const auto& into) { caster.draw(scene, camera, settings, into); }));
+                        caster.setCountSamples(true);
+                        scaled([&](const auto& into) { caster.draw(scene, camera, settings, into); })();
+                        caster.setCountSamples(false);
                         samples = caster.totalSamples();
                         row.step = step;
                     } else {

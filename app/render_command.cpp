@@ -206,6 +206,9 @@ int runRender(const std::vector<std::string>& args)
             });
             summary.step = settings.step;
             summary.sampleDistance = settings.step;
+            // One more frame, counted, for the samples per ray (outside the timed ones).
+            caster.setCountSamples(true);
+            reduced.render(target, scale, [&](const auto& into) { caster.draw(scene, camera, settings, into); });
             summary.samplesPerRay = caster.meanSamplesPerRay();
         } else {
         slicer::SlicingSettings settings;

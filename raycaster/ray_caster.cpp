@@ -80,6 +80,8 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     }
     if (useProxy)
         features.enable("ENTRY_FROM_PROXY");
+    if (countSamples_)
+        features.enable("COUNT_SAMPLES");
     const double zero = textures_.dataAtZero(), scale = textures_.dataAtOne() - textures_.dataAtZero();
     const core::IntensityWindow window = scene.classifier.window;
     const glm::vec2 textureWindow(static_cast<float>((window.centre - zero) / scale), static_cast<float>(window.width / scale));
@@ -95,12 +97,13 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
 
     const core::gl::ScopedRenderState restore;
 
-    if (!samples_ || samples_->size() != size)
+    if (countSamples_ && (!samples_ || samples_->size() != size))
         samples_ = std::make_unique<core::gl::Framebuffer>(size, core::gl::ColorFormat::RGBA32F);
     if (rayBox.empty()) {
         // Nothing the classifier can show: no ray to cast.
         target.clear(glm::vec4(0.0f));
-        samples_->clear(glm::vec4(0.0f));
+        if (countSamples_)
+            samples_->clear(glm::vec4(0.0f));
         return;
     }
     if (useProxy) {
@@ -142,13 +145,14 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
         glDisable(GL_CULL_FACE);
     }
 
-    // The colour target and the sample counter, drawn together.
+    // The colour target, and the sample counter when counting.
     core::gl::FramebufferName framebuffer = core::gl::makeFramebuffer();
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer.name());
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target.colorTexture(), 0);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, samples_->colorTexture(), 0);
+    if (countSamples_)
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, samples_->colorTexture(), 0);
     const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-    glDrawBuffers(2, buffers);
+    glDrawBuffers(countSamples_ ? 2 : 1, buffers);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         throw core::InternalError("ray caster framebuffer incomplete");
     glViewport(0, 0, size.x, size.y);

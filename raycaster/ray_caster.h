@@ -43,16 +43,20 @@ public:
     void draw(const core::Scene& scene, const core::Camera& camera, const RayCastSettings& settings,
               const core::gl::Framebuffer& target);
 
-    // Samples per ray of the last draw, averaged over the pixels whose ray meets the box (so the
-    // saving of early termination is visible). Reads back from the GPU: call outside timing.
+    // Counts the samples each ray takes in the following draws, into a second target read back
+    // by the functions below (a write a pixel, and a stall to read: use it outside timed frames).
+    void setCountSamples(bool count) { countSamples_ = count; }
+    // Samples per ray of the last counted draw, averaged over the pixels whose ray took any (so
+    // the saving of early termination is visible).
     double meanSamplesPerRay() const;
-    // All samples of the last draw (the sum over pixels). Reads back from the GPU.
+    // All samples of the last counted draw (the sum over pixels).
     double totalSamples() const;
 
 private:
-    // Entry and exit points (only when the brick proxy is drawn) and the per-pixel sample count,
-    // kept between frames of one size.
+    // Entry and exit points (only when the brick proxy is drawn) and the per-pixel sample count
+    // (only when counting), kept between frames of one size.
     std::unique_ptr<core::gl::Framebuffer> entry_, exit_, samples_;
+    bool countSamples_ = false;
     // The proxy of the last draw that skipped empty space, rebuilt when visibility or clip change.
     std::vector<bool> proxyVisible_;
     core::Box proxyClip_;

@@ -8,6 +8,7 @@
 //   PRECLASSIFIED (DVR): full steps classified from the premultiplied table (common_classify.glsl)
 //   ENTRY_FROM_PROXY (DVR): the ray's span comes from rasterised entry and exit points (the
 //                    visible bricks' faces, raycaster/brick_proxy.h) instead of the box uRayBox
+//   COUNT_SAMPLES: the samples each ray takes, into a second target
 //   LIGHTING, GRADIENT_RGB8 | GRADIENT_RGB16F | GRADIENT_ONTHEFLY, OPACITY_CORRECTION, JITTER, ORTHO
 // Each step is an interval of the ray sampled at its middle (jittered within it with JITTER), so
 // a step ds evaluates the same midpoint sum as view-aligned slices ds apart. The steps are laid
@@ -15,7 +16,11 @@
 // moves a sample.
 in vec2 vUv;
 layout(location = 0) out vec4 fragColor;
-layout(location = 1) out float fragSamples;
+#ifdef COUNT_SAMPLES
+layout(location = 1) out float fragSamples;  // the samples this ray took
+#else
+float fragSamples;  // counted only when asked: the second target costs a write a pixel
+#endif
 
 uniform sampler2D uEntry;
 uniform sampler2D uExit;

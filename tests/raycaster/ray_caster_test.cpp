@@ -48,6 +48,7 @@ core::Image cast(const core::Scene& scene, const View& v, const raycaster::RayCa
     core::gl::SceneTextures textures(*scene.volume);
     raycaster::RayCaster caster(programs, textures);
     const core::gl::Framebuffer target(v.size, core::gl::ColorFormat::RGBA32F);
+    caster.setCountSamples(samplesPerRay != nullptr);
     caster.draw(scene, cameraFor(scene, v), s, target);
     if (samplesPerRay)
         *samplesPerRay = caster.meanSamplesPerRay();
@@ -277,6 +278,7 @@ TEST_CASE("empty-space skipping takes fewer samples and leaves the image as samp
                 core::gl::ProgramCache programs;
                 core::gl::SceneTextures textures(sphere);
                 raycaster::RayCaster caster(programs, textures);
+                caster.setCountSamples(true);
                 const core::gl::Framebuffer target(v.size, core::gl::ColorFormat::RGBA32F);
                 raycaster::RayCastSettings s{.step = step, .jitter = jitter};
                 s.skipEmptySpace = false;
