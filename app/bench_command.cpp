@@ -364,7 +364,8 @@ void writeText(const fs::path& path, const std::string& text)
     });
 }
 
-// PSNR against frame time, one curve per mode, log time axis; drawn by gnuplot.
+// PSNR against frame time, per mode its configurations and their Pareto front, log time axis;
+// drawn by gnuplot.
 bool plot(const fs::path& dir, const std::vector<Row>& rows, const std::vector<std::string>& volumes, std::string& note)
 {
     if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
@@ -386,15 +387,23 @@ bool plot(const fs::path& dir, const std::vector<Row>& rows, const std::vector<s
             if (std::isfinite(c.worstPsnr))
                 byMode[c.mode].push_back(c);
         script << "set title \"" << volumes[v] << " (mean over views; worst-view PSNR)\" noenhanced\nplot ";
+        // Per mode: every configuration as a dot, its Pareto front (steps and render scales
+        // together) as the line.
         bool first = true;
+        int colour = 1;
         for (auto& [mode, configs] : byMode) {
-            std::sort(configs.begin(), configs.end(), [](const auto& a, const auto& b) { return a.ms < b.ms; });
-            const fs::path file = data / (std::to_string(v) + "_" + mode + ".dat");
-            std::ofstream out(file);
+            const fs::path all = data / (std::to_string(v) + "_" + mode + ".dat");
+            const fs::path front = data / (std::to_string(v) + "_" + mode + "_front.dat");
+            std::ofstream allOut(all), frontOut(front);
             for (const auto& c : configs)
-                out << c.ms << " " << c.worstPsnr << "\n";
-            script << (first ? "" : ", ") << "'" << file.string() << "' using 1:2 with linespoints lw 2 pt 7 title '" << mode << "'";
+                allOut << c.ms << " " << c.worstPsnr << "\n";
+            for (const auto& c : paretoFront(configs))
+                frontOut << c.ms << " " << c.worstPsnr << "\n";
+            script << (first ? "" : ", ") << "'" << all.string() << "' using 1:2 with points pt 7 ps 0.6 lc " << colour
+                   << " notitle, '" << front.string() << "' using 1:2 with linespoints lw 2 pt 7 lc " << colour << " title '"
+                   << mode << "'";
             first = false;
+            ++colour;
         }
         script << "\n";
     }
