@@ -1,6 +1,6 @@
-// The slicing roofline's geometry: uSlices full-screen quads, back to front in one draw call, from
+// The slicing roofline's geometry: uFetches full-screen quads in one draw call, from
 // gl_VertexID alone (six vertices a quad).
-uniform int uSlices;
+uniform int uFetches;  // the number of slices
 out vec3 vTexture;
 
 void main()
@@ -9,6 +9,6 @@ void main()
     int corner = gl_VertexID % 6;
     // Two triangles: corners (0,0) (1,0) (1,1) and (0,0) (1,1) (0,1).
     vec2 uv = vec2(corner == 1 || corner == 2 || corner == 4 ? 1.0 : 0.0, corner == 2 || corner == 4 || corner == 5 ? 1.0 : 0.0);
-    vTexture = vec3(uv, (float(slice) + 0.5) / float(uSlices));
+    vTexture = vec3(uv, (float(slice) + 0.5) / float(uFetches));
     gl_Position = vec4(uv * 2.0 - 1.0, 0.0, 1.0);
 }

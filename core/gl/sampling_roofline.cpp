@@ -3,20 +3,33 @@
 #include "core/gl/framebuffer.h"
 #include "core/gl/scoped_render_state.h"
 
+#include <functional>
+#include <string>
+
 namespace cornrow::core::gl {
 
-Roofline measureSamplingRoofline(ProgramCache& programs, const VolumeTexture& texture, glm::ivec2 size, int fetches,
-                                 int frames, bool gpuTimer)
+namespace {
+
+// Times one roofline shader: `fetches` trilinear fetches of `texture` per pixel, drawn by `draw`
+// into a float target with blending as `blend` says.
+Roofline measure(ProgramCache& programs, const std::string& vertexStage, const std::string& fragmentStage,
+                 const VolumeTexture& texture, glm::ivec2 size, int fetches, bool blend, int frames, bool gpuTimer,
+                 const std::function<void(const Framebuffer&)>& draw)
 {
-    const Program& program = programs.get({.vertexStage = "common_fullscreen.vert",
-                                           .fragmentStage = "bench_roofline.frag",
-                                           .chunks = {},
-                                           .features = {}});
+    const Program& program = programs.get(
+        {.vertexStage = vertexStage, .fragmentStage = fragmentStage, .chunks = {}, .features = {}});
     const Framebuffer target(size, ColorFormat::RGBA32F);
     const VertexArrayName vertexArray = makeVertexArray();
     const ScopedRenderState restore;
     target.bind();
-    glDisable(GL_BLEND);
+    if (blend) {
+        // The slicers' front-to-back under operator.
+        glEnable(GL_BLEND);
+        glBlendEquation(GL_FUNC_ADD);
+        glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);
+    } else {
+        glDisable(GL_BLEND);
+    }
     program.use();
     program.set("uScalar", 0);
     program.set("uFetches", fetches);
@@ -25,39 +38,28 @@ Roofline measureSamplingRoofline(ProgramCache& programs, const VolumeTexture& te
     glBindVertexArray(vertexArray.name());
     Roofline r;
     r.fetchesPerPixel = fetches;
-    r.times = timeFrames(frames, gpuTimer, [] { glDrawArrays(GL_TRIANGLES, 0, 3); });
+    r.times = timeFrames(frames, gpuTimer, [&] { draw(target); });
     r.samplesPerSecond = static_cast<double>(size.x) * size.y * fetches / (r.times.medianMs * 1e-3);
     return r;
+}
+
+}  // namespace
+
+Roofline measureSamplingRoofline(ProgramCache& programs, const VolumeTexture& texture, glm::ivec2 size, int fetches,
+                                 int frames, bool gpuTimer)
+{
+    return measure(programs, "common_fullscreen.vert", "bench_roofline.frag", texture, size, fetches, false, frames,
+                   gpuTimer, [](const Framebuffer&) { glDrawArrays(GL_TRIANGLES, 0, 3); });
 }
 
 Roofline measureSlicingRoofline(ProgramCache& programs, const VolumeTexture& texture, glm::ivec2 size, int slices,
                                 int frames, bool gpuTimer)
 {
-    const Program& program = programs.get({.vertexStage = "bench_roofline_slices.vert",
-                                           .fragmentStage = "bench_roofline_slices.frag",
-                                           .chunks = {},
-                                           .features = {}});
-    const Framebuffer target(size, ColorFormat::RGBA32F);
-    const VertexArrayName vertexArray = makeVertexArray();
-    const ScopedRenderState restore;
-    target.bind();
-    glEnable(GL_BLEND);
-    glBlendEquation(GL_FUNC_ADD);
-    glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);
-    program.use();
-    program.set("uScalar", 0);
-    program.set("uSlices", slices);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_3D, texture.name());
-    glBindVertexArray(vertexArray.name());
-    Roofline r;
-    r.fetchesPerPixel = slices;
-    r.times = timeFrames(frames, gpuTimer, [&] {
-        target.clear(glm::vec4(0.0f));
-        glDrawArrays(GL_TRIANGLES, 0, 6 * slices);
-    });
-    r.samplesPerSecond = static_cast<double>(size.x) * size.y * slices / (r.times.medianMs * 1e-3);
-    return r;
+    return measure(programs, "bench_roofline_slices.vert", "bench_roofline_slices.frag", texture, size, slices, true,
+                   frames, gpuTimer, [slices](const Framebuffer& target) {
+                       target.clear(glm::vec4(0.0f));
+                       glDrawArrays(GL_TRIANGLES, 0, 6 * slices);
+                   });
 }
 
 }  // namespace cornrow::core::gl
