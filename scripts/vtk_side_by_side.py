@@ -253,7 +253,10 @@ def cornrow_side(args, out):
     # By default every step of VTK's, a coarser one, and the image at full and at the volume's
     # projected resolution (P1 has four pixels a voxel face).
     defaults = ["--steps", "8,4,2,1,0.5", "--render-scales", "1,auto,1/4"]
-    subprocess.run([args.cornrow, "bench", *flags, *(args.bench_flags or defaults)], check=True)
+    done = subprocess.run([args.cornrow, "bench", *flags, *(args.bench_flags or defaults)])
+    if done.returncode != 0:  # cornrow has said why on stderr
+        print(f"vtk_side_by_side: cornrow bench failed (exit {done.returncode})", file=sys.stderr)
+        sys.exit(done.returncode)
     return bench_rows(out)
 
 
