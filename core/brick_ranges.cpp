@@ -103,4 +103,18 @@ Box visibleBounds(const BrickRanges& ranges, const std::vector<bool>& visible, c
     return bounds.empty() ? Box{} : bounds;
 }
 
+bool fillsBounds(const BrickRanges& ranges, const std::vector<bool>& visible, const Box& box, glm::dvec3 spacing,
+                 const Box& bounds)
+{
+    for (int z = 0; z < ranges.bricks.z; ++z)
+        for (int y = 0; y < ranges.bricks.y; ++y)
+            for (int x = 0; x < ranges.bricks.x; ++x) {
+                const Box b = brickBox(ranges, {x, y, z}, box, spacing);
+                const Box inside{glm::max(b.min, bounds.min), glm::min(b.max, bounds.max)};
+                if (!inside.empty() && !visible[ranges.index({x, y, z})])
+                    return false;
+            }
+    return true;
+}
+
 }  // namespace cornrow::core

@@ -42,4 +42,19 @@ Box brickBox(const BrickRanges& ranges, glm::ivec3 b, const Box& box, glm::dvec3
 Box visibleBounds(const BrickRanges& ranges, const std::vector<bool>& visible, const Box& box, glm::dvec3 spacing,
                   const Box& clip);
 
+// Whether every brick that meets `bounds` is visible: then the bounds are as tight as the
+// visible bricks' faces.
+bool fillsBounds(const BrickRanges& ranges, const std::vector<bool>& visible, const Box& box, glm::dvec3 spacing,
+                 const Box& bounds);
+
+// What one classifier and clip box leave of a volume: per brick whether it is visible, the
+// visible bricks' bounds in the clip box, and whether they fill them. `generation` changes
+// whenever the rest does, so users can cache what they build from it.
+struct EmptySpace {
+    std::vector<bool> visible;
+    Box bounds;
+    bool fillsBounds = true;
+    unsigned generation = 0;
+};
+
 }  // namespace cornrow::core

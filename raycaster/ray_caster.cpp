@@ -13,22 +13,6 @@ namespace cornrow::raycaster {
 
 namespace {
 
-// Whether every brick that meets `bounds` is visible: then the bounds are as tight as the
-// bricks' faces, and rays need no rasterised entry and exit points.
-bool fillsBounds(const core::BrickRanges& ranges, const std::vector<bool>& visible, const core::Box& box,
-                 glm::dvec3 spacing, const core::Box& bounds)
-{
-    for (int z = 0; z < ranges.bricks.z; ++z)
-        for (int y = 0; y < ranges.bricks.y; ++y)
-            for (int x = 0; x < ranges.bricks.x; ++x) {
-                const core::Box b = core::brickBox(ranges, {x, y, z}, box, spacing);
-                const core::Box inside{glm::max(b.min, bounds.min), glm::min(b.max, bounds.max)};
-                if (!inside.empty() && !visible[ranges.index({x, y, z})])
-                    return false;
-            }
-    return true;
-}
-
 }  // namespace
 
 void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const RayCastSettings& s,
@@ -63,19 +47,17 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     bool useProxy = false;
     const bool skip = s.skipEmptySpace && !mip && !iso;
     if (skip) {
-        const core::BrickRanges& ranges = textures_.brickRanges();
-        std::vector<bool> visible = core::visibleBricks(ranges, scene.classifier);
-        rayBox = core::visibleBounds(ranges, visible, scene.worldBox(), scene.volume->spacing(), clip);
+        const core::EmptySpace& empty = textures_.emptySpace(scene.classifier, clip);
+        rayBox = empty.bounds;
         bool inFront = true;
         for (int i = 0; i < 8; ++i) {
             const glm::dvec3 corner(i & 1 ? clip.max.x : clip.min.x, i & 2 ? clip.max.y : clip.min.y, i & 4 ? clip.max.z : clip.min.z);
             inFront = inFront && -(camera.view * glm::dvec4(corner, 1.0)).z > camera.nearPlane * 1.001;
         }
-        useProxy = inFront && !rayBox.empty() && !fillsBounds(ranges, visible, scene.worldBox(), scene.volume->spacing(), rayBox);
-        if (useProxy && (proxy_.empty() || visible != proxyVisible_ || clip.min != proxyClip_.min || clip.max != proxyClip_.max)) {
-            proxy_ = visibleBrickFaces(ranges, visible, scene.worldBox(), scene.volume->spacing(), clip);
-            proxyVisible_ = std::move(visible);
-            proxyClip_ = clip;
+        useProxy = inFront && !rayBox.empty() && !empty.fillsBounds;
+        if (useProxy && (proxy_.empty() || empty.generation != proxyGeneration_)) {
+            proxy_ = visibleBrickFaces(textures_.brickRanges(), empty.visible, scene.worldBox(), scene.volume->spacing(), clip);
+            proxyGeneration_ = empty.generation;
         }
     }
     if (useProxy)

@@ -58,8 +58,7 @@ private:
     std::unique_ptr<core::gl::Framebuffer> entry_, exit_, samples_;
     bool countSamples_ = false;
     // The proxy of the last draw that skipped empty space, rebuilt when visibility or clip change.
-    std::vector<bool> proxyVisible_;
-    core::Box proxyClip_;
+    unsigned proxyGeneration_ = 0;  // of the textures' EmptySpace it was built from
     std::vector<glm::vec3> proxy_;
     core::gl::ProgramCache& programs_;
     core::gl::SceneTextures& textures_;

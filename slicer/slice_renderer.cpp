@@ -16,11 +16,8 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
         throw core::InternalError("the scene needs gradients but has none");
     // DVR skips empty space: planes are cut to the bounds of the bricks the classifier can show.
     std::optional<core::Box> visible;
-    if (scene.compositing == core::Compositing::Dvr && settings.skipEmptySpace) {
-        const core::BrickRanges& ranges = textures_.brickRanges();
-        visible = core::visibleBounds(ranges, core::visibleBricks(ranges, scene.classifier), scene.worldBox(),
-                                      scene.volume->spacing(), scene.worldClipBox());
-    }
+    if (scene.compositing == core::Compositing::Dvr && settings.skipEmptySpace)
+        visible = textures_.emptySpace(scene.classifier, scene.worldClipBox()).bounds;
     const SlicePlan plan = planSlices(scene, camera, settings, visible);
     const bool stacks = settings.method == SlicingMethod::Axis2D;
     const bool mip = scene.compositing == core::Compositing::Mip;

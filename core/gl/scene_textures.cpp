@@ -8,6 +8,15 @@ namespace cornrow::core::gl {
 
 namespace {
 
+bool samePoints(const std::vector<TransferPoint>& a, const std::vector<TransferPoint>& b)
+{
+    if (a.size() != b.size())
+        return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (a[i].t != b[i].t || a[i].rgba != b[i].rgba)
+            return false;
+    return true;
+}
 
 TexelLayout gradientLayout(GradientPacking packing)
 {
@@ -29,6 +38,24 @@ const BrickRanges& SceneTextures::brickRanges()
     if (!brickRanges_)
         brickRanges_ = computeBrickRanges(normalised(), volume_.dims());
     return *brickRanges_;
+}
+
+const EmptySpace& SceneTextures::emptySpace(const Classifier& classifier, const Box& clip)
+{
+    const auto& k = emptySpaceKey_;
+    const bool same = k && samePoints(k->points, classifier.transferFunction.points()) &&
+                      k->window.centre == classifier.window.centre && k->window.width == classifier.window.width &&
+                      k->clip.min == clip.min && k->clip.max == clip.max;
+    if (!same) {
+        const BrickRanges& ranges = brickRanges();
+        const Box box = Box::centred(volume_.extent());
+        emptySpace_.visible = visibleBricks(ranges, classifier);
+        emptySpace_.bounds = visibleBounds(ranges, emptySpace_.visible, box, volume_.spacing(), clip);
+        emptySpace_.fillsBounds = fillsBounds(ranges, emptySpace_.visible, box, volume_.spacing(), emptySpace_.bounds);
+        ++emptySpace_.generation;
+        emptySpaceKey_ = EmptySpaceKey{classifier.transferFunction.points(), classifier.window, clip};
+    }
+    return emptySpace_;
 }
 
 double SceneTextures::dataAtZero() { return normalised().dataAtZero; }
@@ -89,19 +116,6 @@ GLuint SceneTextures::gradientStack(const GradientVolume& gradients, GradientPac
     return texture.name();
 }
 
-namespace {
-
-bool samePoints(const std::vector<TransferPoint>& a, const std::vector<TransferPoint>& b)
-{
-    if (a.size() != b.size())
-        return false;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        if (a[i].t != b[i].t || a[i].rgba != b[i].rgba)
-            return false;
-    return true;
-}
-
-}  // namespace
 
 GLuint SceneTextures::transferFunction(const TransferFunction& tf)
 {

@@ -4,7 +4,9 @@
 // three stacks of 2D slices (only the stack a view needs), the gradient textures in the packing
 // asked for, and the transfer function's lookup table. Nothing a scene does not use is uploaded.
 
+#include "core/box.h"
 #include "core/brick_ranges.h"
+#include "core/classifier.h"
 #include "core/gl/objects.h"
 #include "core/gl/volume_texture.h"
 #include "core/gradient_volume.h"
@@ -52,8 +54,10 @@ public:
     std::size_t bytesUploaded() const { return bytesUploaded_; }
 
     // CPU-side, for empty-space skipping: the value range of each brick of the normalised
-    // voxels, computed on first use.
+    // voxels, computed on first use; and what a classifier and clip box (world units) leave
+    // visible, kept for the last pair asked (a frame's classification is not redone per frame).
     const BrickRanges& brickRanges();
+    const EmptySpace& emptySpace(const Classifier& classifier, const Box& clip);
 
 private:
     const NormalisedVoxels& normalised();
@@ -62,6 +66,13 @@ private:
     const Volume& volume_;
     std::optional<NormalisedVoxels> normalised_;
     std::optional<BrickRanges> brickRanges_;
+    struct EmptySpaceKey {
+        std::vector<TransferPoint> points;
+        IntensityWindow window;
+        Box clip;
+    };
+    std::optional<EmptySpaceKey> emptySpaceKey_;
+    EmptySpace emptySpace_;
     std::unique_ptr<VolumeTexture> scalar3D_;
     std::array<TextureName, 3> scalarStacks_;
     std::map<GradientPacking, PackedGradients> packed_;

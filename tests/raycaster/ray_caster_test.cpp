@@ -346,3 +346,26 @@ TEST_CASE("render scale: a constant volume upsampled from half resolution is the
     CHECK(test::rmse(full, half) < 1e-5);
     CHECK_THROWS(reduced.render(target, 0.0, [](const auto&) {}));
 }
+
+TEST_CASE("the empty space follows the classifier from one draw to the next", "[gl][raycaster][empty-space]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto sphere = datasets::loadVolume("synthetic:sphere:n=32,value=0.5,radius=0.3");
+    auto scene = sceneOf(sphere, core::TransferFunction({{0.0, {1, 1, 1, 0}}, {0.9, {1, 1, 1, 0}}, {1.0, {1, 1, 1, 1}}}, "above"));
+    View v;
+    v.size = {32, 32};
+    core::gl::ProgramCache programs;
+    core::gl::SceneTextures textures(sphere);
+    raycaster::RayCaster caster(programs, textures);
+    const core::gl::Framebuffer target(v.size, core::gl::ColorFormat::RGBA32F);
+    caster.draw(scene, cameraFor(scene, v), {}, target);
+    CHECK(test::mean(target.read(), 3) == 0.0);
+    // The same renderer and textures, a transfer function that shows the sphere; then the window.
+    scene.classifier.transferFunction = faintRamp(0.5);
+    caster.draw(scene, cameraFor(scene, v), {}, target);
+    const double shown = test::mean(target.read(), 3);
+    CHECK(shown > 0.05);
+    scene.classifier.window = {2.0, 0.5};  // everything below the window: t = 0, opacity 0
+    caster.draw(scene, cameraFor(scene, v), {}, target);
+    CHECK(test::mean(target.read(), 3) == 0.0);
+}
