@@ -4,6 +4,7 @@
 // under DIR/cache by a hash of the scene. Progress goes to stderr; the Pareto table to stdout.
 
 #include "app/commands.h"
+#include "app/number_text.h"
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -84,26 +85,6 @@ std::vector<std::string> splitList(const std::string& flag, const std::string& t
     return items;
 }
 
-double parseNumber(const std::string& flag, const std::string& text)
-{
-    const auto slash = text.find('/');
-    try {
-        std::size_t used = 0;
-        if (slash != std::string::npos) {
-            const double den = std::stod(text.substr(slash + 1));
-            const double v = std::stod(text.substr(0, slash), &used) / den;
-            if (std::isfinite(v))
-                return v;
-        } else {
-            const double v = std::stod(text, &used);
-            if (used == text.size() && std::isfinite(v))
-                return v;
-        }
-    } catch (const std::exception&) {
-    }
-    throw InputError(flag + ": expected a number, got '" + text + "'");
-}
-
 BenchOptions parseBench(const std::vector<std::string>& args)
 {
     BenchOptions o;
@@ -127,7 +108,7 @@ BenchOptions parseBench(const std::vector<std::string>& args)
         } else if (flag == "--slices") {
             o.slices.clear();
             for (const auto& n : splitList(flag, value())) {
-                const double v = parseNumber(flag, n);
+                const double v = parseNumberOrFraction(flag, n);
                 if (v < 1 || v > 65536 || v != std::floor(v))
                     throw InputError("--slices: expected positive integers, got '" + n + "'");
                 o.slices.push_back(static_cast<int>(v));
@@ -135,7 +116,7 @@ BenchOptions parseBench(const std::vector<std::string>& args)
         } else if (flag == "--steps") {
             o.steps.clear();
             for (const auto& s : splitList(flag, value())) {
-                const double v = parseNumber(flag, s);
+                const double v = parseNumberOrFraction(flag, s);
                 if (!(v >= 1.0 / 64 && v <= 16))
                     throw InputError("--steps: expected steps between 1/64 and 16 voxels, got '" + s + "'");
                 o.steps.push_back(v);
@@ -143,9 +124,9 @@ BenchOptions parseBench(const std::vector<std::string>& args)
         } else if (flag == "--azimuths") {
             o.azimuths.clear();
             for (const auto& a : splitList(flag, value()))
-                o.azimuths.push_back(parseNumber(flag, a));
+                o.azimuths.push_back(parseNumberOrFraction(flag, a));
         } else if (flag == "--frames") {
-            const double v = parseNumber(flag, value());
+            const double v = parseNumberOrFraction(flag, value());
             if (v < 1 || v > 1000 || v != std::floor(v))
                 throw InputError("--frames: expected an integer in 1..1000");
             o.frames = static_cast<int>(v);
@@ -168,7 +149,7 @@ BenchOptions parseBench(const std::vector<std::string>& args)
                 throw InputError("--lighting: expected on or off, got '" + v + "'");
             o.lighting = v == "on";
         } else if (flag == "--elevation") {
-            o.elevation = parseNumber(flag, value());
+            o.elevation = parseNumberOrFraction(flag, value());
         } else if (flag == "--projection") {
             const std::string v = value();
             if (v != "perspective" && v != "ortho")
@@ -179,20 +160,20 @@ BenchOptions parseBench(const std::vector<std::string>& args)
             const auto comma = v.find(',');
             if (comma == std::string::npos)
                 throw InputError("--window: expected C,W (centre and width in data units), got '" + v + "'");
-            const double width = parseNumber(flag, v.substr(comma + 1));
+            const double width = parseNumberOrFraction(flag, v.substr(comma + 1));
             if (width < 0.0)
                 throw InputError("--window: expected a width of 0 or more, got '" + v + "'");
-            o.window = core::IntensityWindow{parseNumber(flag, v.substr(0, comma)), width};
+            o.window = core::IntensityWindow{parseNumberOrFraction(flag, v.substr(0, comma)), width};
         } else if (flag == "--early-exit") {
-            o.earlyExit = parseNumber(flag, value());
+            o.earlyExit = parseNumberOrFraction(flag, value());
             if (!(o.earlyExit > 0.0 && o.earlyExit <= 1.0))
                 throw InputError("--early-exit: expected an opacity in (0, 1]");
         } else if (flag == "--render-scales") {
             o.renderScales.clear();
             for (const auto& item : splitList(flag, value()))
-                o.renderScales.push_back(core::RenderScale::parse(flag, item));
+                o.renderScales.push_back(parseRenderScale(flag, item));
         } else if (flag == "--reference-step") {
-            o.referenceStep = parseNumber(flag, value());
+            o.referenceStep = parseNumberOrFraction(flag, value());
             if (!(o.referenceStep >= 1.0 / 256 && o.referenceStep <= 1.0))
                 throw InputError("--reference-step: expected a step between 1/256 and 1 voxel");
         } else {

@@ -1,5 +1,6 @@
 #include "app/render_options.h"
 
+#include "app/number_text.h"
 #include "core/error.h"
 #include "core/transfer_function.h"
 #include "datasets/volume_spec.h"
@@ -44,33 +45,11 @@ namespace {
     throw InputError(flag + ": expected " + expected + ", got '" + got + "'");
 }
 
-double number(const std::string& flag, const std::string& text)
-{
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-        v = std::stod(text, &used);
-    } catch (const std::exception&) {
-        bad(flag, "a number", text);
-    }
-    if (used != text.size() || !std::isfinite(v))
-        bad(flag, "a number", text);
-    return v;
-}
+double number(const std::string& flag, const std::string& text) { return parseNumber(flag, text); }
 
-// Accepts "0.25" and "1/4": steps are naturally written as fractions of a voxel.
 double positiveNumberOrFraction(const std::string& flag, const std::string& text)
 {
-    const auto slash = text.find('/');
-    double v;
-    if (slash == std::string::npos) {
-        v = number(flag, text);
-    } else {
-        const double den = number(flag, text.substr(slash + 1));
-        if (den == 0.0)
-            bad(flag, "a positive number or fraction", text);
-        v = number(flag, text.substr(0, slash)) / den;
-    }
+    const double v = parseNumberOrFraction(flag, text);
     if (!(v > 0.0))
         bad(flag, "a positive number or fraction", text);
     return v;
@@ -138,7 +117,7 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args)
              if (*o.step < 1.0 / 1024 || *o.step > 64)
                  bad(f, "a step between 1/1024 and 64 voxels", v);
          }},
-        {"--render-scale", [&](auto& f, auto& v) { o.renderScale = core::RenderScale::parse(f, v); }},
+        {"--render-scale", [&](auto& f, auto& v) { o.renderScale = parseRenderScale(f, v); }},
         {"--empty-space", [&](auto& f, auto& v) {
              if (v != "skip" && v != "sample")
                  bad(f, "skip or sample", v);

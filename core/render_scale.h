@@ -19,8 +19,6 @@ struct RenderScale {
     bool automatic = false;
     double fixed = 1.0;  // in (0, 1] when not automatic
 
-    // "auto" or a number in (0, 1] (a fraction like 1/2 too); InputError naming `flag` otherwise.
-    static RenderScale parse(const std::string& flag, const std::string& text);
     double resolve(const Camera& camera, const Box& box, double voxel, glm::ivec2 imageSize) const
     {
         return automatic ? voxelMatchedScale(camera, box, voxel, imageSize) : fixed;

@@ -55,7 +55,7 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
             inFront = inFront && -(camera.view * glm::dvec4(corner, 1.0)).z > camera.nearPlane * 1.001;
         }
         useProxy = inFront && !rayBox.empty() && !empty.fillsBounds;
-        if (useProxy && (proxy_.empty() || empty.generation != proxyGeneration_)) {
+        if (useProxy && empty.generation != proxyGeneration_) {
             proxy_ = visibleBrickFaces(textures_.brickRanges(), empty.visible, scene.worldBox(), scene.volume->spacing(), clip);
             proxyGeneration_ = empty.generation;
         }
@@ -64,9 +64,7 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
         features.enable("ENTRY_FROM_PROXY");
     if (countSamples_)
         features.enable("COUNT_SAMPLES");
-    const double zero = textures_.dataAtZero(), scale = textures_.dataAtOne() - textures_.dataAtZero();
-    const core::IntensityWindow window = scene.classifier.window;
-    const glm::vec2 textureWindow(static_cast<float>((window.centre - zero) / scale), static_cast<float>(window.width / scale));
+    const glm::vec2 textureWindow = textures_.textureWindow(scene.classifier.window);
     // A zero-width window is a step, which no interpolated table reproduces: classified per sample.
     const bool preclassified = !mip && !iso && textureWindow.y > 0.0f;
     if (preclassified)
@@ -99,12 +97,17 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
                                                         .fragmentStage = "raycast_proxy.frag",
                                                         .chunks = {},
                                                         .features = {}});
-        glBindVertexArray(boxArray_.name());
-        glBindBuffer(GL_ARRAY_BUFFER, boxVertices_.name());
-        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(proxy_.size() * sizeof(glm::vec3)), proxy_.data(),
-                     GL_STREAM_DRAW);
-        glEnableVertexAttribArray(0);
-        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+        glBindVertexArray(proxyArray_.name());
+        if (!proxy_.empty()) {
+            // Uploaded once per rebuild; the vertex array keeps the buffer and its layout.
+            glBindBuffer(GL_ARRAY_BUFFER, proxyVertices_.name());
+            glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(proxy_.size() * sizeof(glm::vec3)), proxy_.data(),
+                         GL_STATIC_DRAW);
+            glEnableVertexAttribArray(0);
+            glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+            proxyVertexCount_ = static_cast<GLsizei>(proxy_.size());
+            proxy_.clear();
+        }
         glDisable(GL_BLEND);
         glEnable(GL_DEPTH_TEST);
         glDepthMask(GL_TRUE);
@@ -119,7 +122,7 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
             glCullFace(culled);
             glDepthFunc(depthTest);
-            glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(proxy_.size()));
+            glDrawArrays(GL_TRIANGLES, 0, proxyVertexCount_);
         }
         glDepthFunc(GL_LESS);
         glClearDepth(1.0);
@@ -175,6 +178,7 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     caster.set("uStep", static_cast<float>(s.step * ds0));
     caster.set("uReferenceDistance", static_cast<float>(ds0));
     caster.set("uEarlyExit", static_cast<float>(s.earlyExit));
+    const double zero = textures_.dataAtZero(), scale = textures_.dataAtOne() - zero;
     caster.set("uIso", static_cast<float>((scene.iso - zero) / scale));
     caster.set("uVoxel", glm::vec3(1.0f) / glm::vec3(volume.dims()));
     caster.set("uSpacing", glm::vec3(volume.spacing()));

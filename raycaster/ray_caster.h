@@ -57,13 +57,15 @@ private:
     // (only when counting), kept between frames of one size.
     std::unique_ptr<core::gl::Framebuffer> entry_, exit_, samples_;
     bool countSamples_ = false;
-    // The proxy of the last draw that skipped empty space, rebuilt when visibility or clip change.
+    // The proxy of the last draw that skipped empty space, rebuilt when visibility or clip change:
+    // its triangles wait in proxy_ until uploaded to proxyVertices_.
     unsigned proxyGeneration_ = 0;  // of the textures' EmptySpace it was built from
     std::vector<glm::vec3> proxy_;
+    GLsizei proxyVertexCount_ = 0;
     core::gl::ProgramCache& programs_;
     core::gl::SceneTextures& textures_;
-    core::gl::VertexArrayName boxArray_ = core::gl::makeVertexArray();
-    core::gl::BufferName boxVertices_ = core::gl::makeBuffer();
+    core::gl::VertexArrayName proxyArray_ = core::gl::makeVertexArray();
+    core::gl::BufferName proxyVertices_ = core::gl::makeBuffer();
     core::gl::VertexArrayName emptyArray_ = core::gl::makeVertexArray();
 };
 

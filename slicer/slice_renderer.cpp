@@ -91,11 +91,7 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     program.set("uTransferSize", static_cast<float>(core::gl::SceneTextures::kTransferTableSize));
     if (stacks)
         program.set("uLayers", static_cast<float>(volume.dims()[plan.stackAxis]));
-    // The window in texture units.
-    const double scale = textures_.dataAtOne() - textures_.dataAtZero();
-    const auto& window = scene.classifier.window;
-    program.set("uWindow", glm::vec2(static_cast<float>((window.centre - textures_.dataAtZero()) / scale),
-                                     static_cast<float>(window.width / scale)));
+    program.set("uWindow", textures_.textureWindow(scene.classifier.window));
     if (gradients) {
         const float gradientScale = textures_.gradientScale(*scene.gradients, scene.gradientPacking);
         program.set("uGradientScale", gradientScale);

@@ -48,6 +48,8 @@ public:
     // The mapping of the scalar textures back to data units (computed without uploading).
     double dataAtZero();
     double dataAtOne();
+    // A window in data units as (centre, width) in texture units, as the shaders take it.
+    glm::vec2 textureWindow(const IntensityWindow& window);
     // The largest gradient magnitude the packed textures are scaled by.
     float gradientScale(const GradientVolume& gradients, GradientPacking packing);
 

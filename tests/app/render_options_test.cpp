@@ -1,5 +1,6 @@
 #include "app/render_options.h"
 
+#include "app/number_text.h"
 #include "support/input_error.h"
 
 #include <catch2/catch.hpp>
@@ -92,4 +93,15 @@ TEST_CASE("flags a mode does not use are reported", "[app]")
     CHECK(flagsWithoutEffect(r).empty());
     const auto v = parseRenderOptions({"--mode", "view", "--jitter"});
     CHECK(flagsWithoutEffect(v) == std::vector<std::string>{"--jitter"});
+}
+
+TEST_CASE("the render scale parses auto, decimals and fractions above 0 up to 1", "[unit][render-scale]")
+{
+    CHECK(cornrow::app::parseRenderScale("--render-scale", "auto").automatic);
+    CHECK(cornrow::app::parseRenderScale("--render-scale", "0.5").fixed == 0.5);
+    CHECK(cornrow::app::parseRenderScale("--render-scale", "1/3").fixed == Approx(1.0 / 3));
+    for (const char* bad : {"0", "-1", "1.5", "x", "0.5x", "nan", "", "1/0"})
+        CHECK_THROWS_AS(cornrow::app::parseRenderScale("--render-scale", bad), cornrow::core::InputError);
+    CHECK(parseRenderOptions({"--render-scale", "1/4"}).renderScale.fixed == 0.25);
+    CHECK(errorOf({"--render-scale", "2"}).find("--render-scale") != std::string::npos);
 }

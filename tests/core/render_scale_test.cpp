@@ -1,19 +1,8 @@
 #include "core/render_scale.h"
 
-#include "support/input_error.h"
-
 #include <catch2/catch.hpp>
 
 using namespace cornrow;
-
-TEST_CASE("the render scale parses auto, decimals and fractions above 0 up to 1", "[unit][render-scale]")
-{
-    CHECK(core::RenderScale::parse("--render-scale", "auto").automatic);
-    CHECK(core::RenderScale::parse("--render-scale", "0.5").fixed == 0.5);
-    CHECK(core::RenderScale::parse("--render-scale", "1/3").fixed == Approx(1.0 / 3));
-    for (const char* bad : {"0", "-1", "1.5", "x", "0.5x", "nan", ""})
-        CHECK_THROWS_AS(core::RenderScale::parse("--render-scale", bad), core::InputError);
-}
 
 TEST_CASE("voxel-matched scale: one pixel per voxel, never above 1", "[unit][render-scale]")
 {
