@@ -6,6 +6,7 @@ add_library(cornrow_core STATIC
   gradient_volume.cpp
   image_io.cpp
   image_metrics.cpp
+  preintegration.cpp
   render_scale.cpp
   shader_composer.cpp
   texture_data.cpp

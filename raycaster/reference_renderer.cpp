@@ -1,7 +1,9 @@
 #include "raycaster/reference_renderer.h"
 
 #include "core/error.h"
+#include "core/image_metrics.h"
 #include "core/parallel.h"
+#include "core/preintegration.h"
 #include "core/volume_statistics.h"
 
 #include <algorithm>
@@ -93,17 +95,26 @@ bool clipRay(const Ray& ray, const core::Box& box, double& t0, double& t1)
     return t1 > t0;
 }
 
-glm::dvec3 shade(const core::Lighting& l, const glm::dvec3& colour, const glm::dvec3& gradient,
-                 const glm::dvec3& toEye, double threshold)
+// Blinn-Phong with a headlight (the twin of blinnPhong in shaders/common_shade.glsl): the straight
+// colour c becomes c * diffuse + specular; below the magnitude threshold a sample stays unlit.
+core::SegmentShading shading(const core::Lighting& l, const glm::dvec3& gradient, const glm::dvec3& toEye,
+                             double threshold)
 {
     const double magnitude = glm::length(gradient);
     if (!(magnitude > threshold))
-        return colour;
+        return {};
     glm::dvec3 n = -gradient / magnitude;
     if (glm::dot(n, toEye) < 0.0)
         n = -n;
     const double cosine = std::max(glm::dot(n, toEye), 0.0);
-    return colour * (l.ambient + l.diffuse * cosine) + glm::dvec3(l.specular * std::pow(cosine, l.shininess));
+    return {l.ambient + l.diffuse * cosine, l.specular * std::pow(cosine, l.shininess)};
+}
+
+glm::dvec3 shade(const core::Lighting& l, const glm::dvec3& colour, const glm::dvec3& gradient,
+                 const glm::dvec3& toEye, double threshold)
+{
+    const core::SegmentShading s = shading(l, gradient, toEye, threshold);
+    return colour * s.diffuse + glm::dvec3(s.specular);
 }
 
 }  // namespace
@@ -147,6 +158,7 @@ core::Image renderReference(const core::Scene& scene, const core::Camera& camera
     const double ds = settings.step * ds0;
     const double threshold = lit ? scene.lighting.gradientThreshold * scene.gradients->maxMagnitude : 0.0;
     const glm::dmat4 inverse = glm::inverse(camera.viewProjection());
+    const core::SegmentIntegrator integrator(classifier.transferFunction);
 
     core::Image image(size.x, size.y);
     core::parallelFor(0, size.y, [&](int row) {
@@ -162,10 +174,35 @@ core::Image renderReference(const core::Scene& scene, const core::Camera& camera
             const double length = t1 - t0;
             const int steps = static_cast<int>(std::ceil(length / ds - 1e-4));
             glm::dvec4 sum(0.0);
+            const auto at = [&](double a) { return ray.origin + ray.direction * (t0 + a); };
+            if (!mip && !iso && classifier.opacityCorrection) {
+                // Sub-intervals [k ds, (k + 1) ds] from the entry, the last one ending at the exit;
+                // the scalar is taken as linear over each and the transfer function, the window
+                // and the opacity integrated exactly across it (core/preintegration.h), so the
+                // error is the scalar's linearisation and the lighting's, O(ds^2), however steep
+                // the transfer function.
+                double front = value(at(0.0));
+                for (int k = 0; k < steps && sum.a < 1.0; ++k) {
+                    const double a0 = k * ds, a1 = std::min(a0 + ds, length);
+                    const double back = value(at(a1));
+                    const double f = classifier.window.apply(front), b = classifier.window.apply(back);
+                    if (!integrator.transparent(std::min(f, b), std::max(f, b))) {
+                        const core::SegmentShading light = lit ? shading(scene.lighting, gradient(at(0.5 * (a0 + a1))),
+                                                                         -ray.direction, threshold)
+                                                               : core::SegmentShading{};
+                        const glm::dvec4 segment =
+                            integrator.integrateValues(classifier.window, front, back, (a1 - a0) / ds0, light);
+                        sum += (1.0 - sum.a) * segment;
+                    }
+                    front = back;
+                }
+                image.at(column, row) = glm::vec4(sum);
+                continue;
+            }
             double maximum = 0.0, previous = 0.0;
             for (int k = 0; k < steps; ++k) {
                 const double a0 = k * ds, a1 = std::min(a0 + ds, length);
-                const glm::dvec3 position = ray.origin + ray.direction * (t0 + 0.5 * (a0 + a1));
+                const glm::dvec3 position = at(0.5 * (a0 + a1));
                 const double v = value(position);
                 if (mip) {
                     maximum = std::max(maximum, classifier.window.apply(v));
@@ -195,10 +232,10 @@ core::Image renderReference(const core::Scene& scene, const core::Camera& camera
                     previous = v;
                     continue;
                 }
+                // Opacity correction off: the model is the samples themselves, each of opacity a
+                // whatever the distance it stands for, so the reference composites its own.
                 const glm::dvec4 tf = classifier.transferFunction.evaluate(classifier.window.apply(v));
-                double alpha = std::clamp(tf.a, 0.0, 1.0);
-                if (classifier.opacityCorrection)
-                    alpha = core::correctOpacity(alpha, (a1 - a0) / ds0);
+                const double alpha = std::clamp(tf.a, 0.0, 1.0);
                 glm::dvec3 colour(tf);
                 if (lit && alpha > 0.0)
                     colour = shade(scene.lighting, colour, gradient(position), -ray.direction, threshold);
@@ -210,6 +247,23 @@ core::Image renderReference(const core::Scene& scene, const core::Camera& camera
         }
     });
     return image;
+}
+
+double ReferenceError::psnr() const
+{
+    return core::psnr(rmse);
+}
+
+ReferenceImage renderReferenceWithError(const core::Scene& scene, const core::Camera& camera, glm::ivec2 size,
+                                        const ReferenceSettings& settings)
+{
+    ReferenceImage result{renderReference(scene, camera, size, settings), {}};
+    ReferenceSettings coarse = settings;
+    coarse.step = 2.0 * settings.step;
+    const core::ImageComparison difference =
+        core::compareImages(renderReference(scene, camera, size, coarse), result.image);
+    result.error = {settings.step, coarse.step, difference.rmse, difference.maxAbs};
+    return result;
 }
 
 }  // namespace cornrow::raycaster

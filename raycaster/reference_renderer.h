@@ -1,14 +1,19 @@
 #pragma once
 // The reference: a CPU ray caster in double precision of the same model as the GPU modes, the
 // ground truth they converge to. Per pixel one ray through the pixel centre, clipped to the clip
-// box analytically; each step an interval sampled at its middle (as the GPU ray caster), with a
-// fine step (1/16 voxel by default). Reconstruction is trilinear on the voxel grid with the
-// texture's conventions (voxel centres at (i + 0.5) / n, clamped at the edges, non-finite values
-// replaced as the texture replaces them), or the volume's analytic function itself where it has
-// one. Classification evaluates the transfer function exactly (no lookup table), then opacity
-// correction, Blinn-Phong with the same headlight and threshold, and DVR (no early
-// termination), MIP or isosurface compositing. Rows run in parallel; the result does not depend
-// on the number of threads.
+// box analytically, cut into fine sub-intervals (1/16 voxel by default). Reconstruction is
+// trilinear on the voxel grid with the texture's conventions (voxel centres at (i + 0.5) / n,
+// clamped at the edges, non-finite values replaced as the texture replaces them), or the volume's
+// analytic function itself where it has one.
+// DVR takes the scalar as linear over each sub-interval and integrates the emission-absorption
+// model across it exactly: the window's clamp, the transfer function's breakpoints and the
+// opacity (core/preintegration.h), with Blinn-Phong (same headlight and threshold as the GPU
+// modes) from the gradient at the sub-interval's middle. So its error is the linearisation of the
+// scalar and of the shading, second order in the step, whatever the steepness of the transfer
+// function; no early termination. With opacity correction off the model is the samples
+// themselves, and the reference composites its own (one per sub-interval, uncorrected). MIP and
+// isosurfaces sample each sub-interval at its middle; isosurfaces are refined by bisection.
+// Rows run in parallel; the result does not depend on the number of threads.
 
 #include "core/camera.h"
 #include "core/image.h"
@@ -27,5 +32,24 @@ struct ReferenceSettings {
 // scene has no gradient volume (its largest magnitude sets the unlit threshold).
 core::Image renderReference(const core::Scene& scene, const core::Camera& camera, glm::ivec2 size,
                             const ReferenceSettings& settings);
+
+// The reference's own error, from a second render at twice the step: if the error falls with the
+// step at any order p >= 1, the difference between the two images (the coarse one's error minus
+// the fine one's, (2^p - 1) times the fine one's) bounds the fine image's error. Metrics as
+// core::compareImages (RGB channels).
+struct ReferenceError {
+    double step = 0.0, comparedStep = 0.0;  // voxels
+    double rmse = 0.0, maxAbs = 0.0;
+    double psnr() const;
+};
+
+struct ReferenceImage {
+    core::Image image;  // at settings.step
+    ReferenceError error;
+};
+
+// 1.5 times the work of renderReference.
+ReferenceImage renderReferenceWithError(const core::Scene& scene, const core::Camera& camera, glm::ivec2 size,
+                                        const ReferenceSettings& settings);
 
 }  // namespace cornrow::raycaster
