@@ -25,6 +25,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <optional>
 #include <iostream>
@@ -42,6 +43,7 @@ struct RenderSummary {
     std::optional<double> renderScale;  // the scale the GPU modes drew at
     std::optional<glm::ivec2> renderSize;
     std::size_t textureBytes = 0;
+    std::optional<raycaster::ReferenceError> referenceError;  // --mode reference
 };
 
 nlohmann::json optional(const std::optional<double>& v)
@@ -55,6 +57,20 @@ nlohmann::json statsJson(const RenderOptions& o, const core::Volume& volume, con
     nlohmann::json j;
     j["mode"] = toString(o.mode);
     j["compositing"] = o.mode == Mode::Slice ? nlohmann::json(nullptr) : nlohmann::json(toString(o.compositing));
+    j["classification"] = o.mode == Mode::Slice || o.mode == Mode::Reference ? nlohmann::json(nullptr)
+                                                                             : nlohmann::json(toString(o.classification));
+    if (r.referenceError) {
+        const auto& e = *r.referenceError;
+        j["reference_error"] = {{"rmse", e.rmse},
+                                {"psnr", std::isinf(e.psnr()) ? nlohmann::json(nullptr) : nlohmann::json(e.psnr())},
+                                {"max_abs", e.maxAbs},
+                                {"step", e.step},
+                                {"compared_step", e.comparedStep},
+                                {"estimate", "the difference against a render at twice the step: a bound on this "
+                                             "image's error for convergence of any order >= 1"}};
+    } else {
+        j["reference_error"] = nullptr;
+    }
     j["slices"] = r.slices ? nlohmann::json(*r.slices) : nlohmann::json(nullptr);
     j["step"] = optional(r.step);
     j["sample_distance"] = optional(r.sampleDistance);
@@ -143,6 +159,7 @@ int runRender(const std::vector<std::string>& args)
         scene.classifier.window = window;
         scene.classifier.transferFunction = core::TransferFunction::fromSpec(o.transferFunction);
         scene.classifier.opacityCorrection = o.opacityCorrection;
+        scene.classifier.classification = o.classification;
         const glm::dvec3 spacing = volume.spacing();
         scene.classifier.referenceDistance = std::min({spacing.x, spacing.y, spacing.z});
         scene.lighting.enabled = o.lighting;
@@ -195,6 +212,8 @@ int runRender(const std::vector<std::string>& args)
             summary.times.maxMs = *std::max_element(ms.begin(), ms.end());
             summary.step = settings.step;
             summary.sampleDistance = settings.step;
+            // Its own error, from one more render at twice the step (outside the timed frames).
+            summary.referenceError = raycaster::estimateReferenceError(scene, camera, settings, image);
             reference = std::move(image);
         } else if (ray) {
             raycaster::RayCaster caster(programs, textures);
@@ -242,6 +261,9 @@ int runRender(const std::vector<std::string>& args)
               << (o.frames == 1 ? "" : "s") << " on " << context->info().renderer;
     if (o.out)
         std::cout << " -> " << *o.out;
+    if (summary.referenceError)
+        std::cout << "; own error (against step " << summary.referenceError->comparedStep << "): RMSE "
+                  << summary.referenceError->rmse << ", PSNR " << summary.referenceError->psnr() << " dB";
     std::cout << "\n";
     return 0;
 }

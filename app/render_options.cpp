@@ -38,6 +38,11 @@ std::string toString(Compositing compositing)
     return "?";
 }
 
+std::string toString(core::Classification classification)
+{
+    return classification == core::Classification::Preintegrated ? "preintegrated" : "post";
+}
+
 namespace {
 
 [[noreturn]] void bad(const std::string& flag, const std::string& expected, const std::string& got)
@@ -145,6 +150,10 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args)
         {"--opacity-correction", [&](auto& f, auto& v) {
              o.opacityCorrection = choice<bool>(f, v, {{"on", true}, {"off", false}});
          }},
+        {"--classification", [&](auto& f, auto& v) {
+             o.classification = choice<core::Classification>(
+                 f, v, {{"post", core::Classification::Post}, {"preintegrated", core::Classification::Preintegrated}});
+         }},
         {"--early-exit", [&](auto& f, auto& v) {
              o.earlyExit = number(f, v);
              if (!(o.earlyExit > 0.0 && o.earlyExit <= 1.0))
@@ -239,6 +248,14 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args)
         throw InputError("--slices and --step: give one or the other, not both");
     if (o.compositing == Compositing::Iso && !o.iso)
         throw InputError("--compositing iso: needs --iso VALUE (in data units)");
+    if (o.classification == core::Classification::Preintegrated && o.mode != Mode::Slice) {
+        if (o.compositing != Compositing::Dvr)
+            throw InputError("--classification preintegrated: pre-integration classifies the segments of "
+                             "--compositing dvr; MIP and isosurfaces take samples");
+        if (!o.opacityCorrection)
+            throw InputError("--classification preintegrated with --opacity-correction off: pre-integration "
+                             "integrates each segment over its real length, so its opacity is always corrected");
+    }
     return o;
 }
 
@@ -251,6 +268,7 @@ std::vector<std::string> flagsWithoutEffect(const RenderOptions& o)
     } else {
         used.insert({"--compositing", "--iso", "--slices", "--step", "--tf", "--lighting",
                      "--gradients", "--gradient-filter", "--show-gradients", "--opacity-correction",
+                     "--classification",
                      "--projection", "--azimuth", "--elevation", "--zoom", "--clip", "--target"});
         if (o.mode != Mode::Reference)
             used.insert("--render-scale");
@@ -258,8 +276,10 @@ std::vector<std::string> flagsWithoutEffect(const RenderOptions& o)
             used.insert({"--jitter", "--early-exit"});
         if (o.mode != Mode::Reference)
             used.insert("--empty-space");
-        if (o.mode == Mode::Reference)
+        if (o.mode == Mode::Reference) {
             used.insert("--reference-source");
+            used.erase("--classification");  // the reference integrates exactly either way
+        }
     }
     std::vector<std::string> unused;
     for (const auto& flag : o.given)

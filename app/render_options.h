@@ -26,6 +26,7 @@ using core::Projection;
 
 std::string toString(Mode mode);
 std::string toString(Compositing compositing);
+std::string toString(core::Classification classification);
 
 struct RenderOptions {
     std::string volume;  // spec; the built-in default scene when not given
@@ -43,6 +44,7 @@ struct RenderOptions {
     TargetFormat target = TargetFormat::Rgba32F;
     core::Box clip{glm::dvec3(0.0), glm::dvec3(1.0)};  // normalised box coordinates
     bool opacityCorrection = true;
+    core::Classification classification = core::Classification::Post;  // --classification post|preintegrated
     bool jitter = false;
     double earlyExit = core::kDefaultEarlyExit;
     core::RenderScale renderScale;         // --render-scale S|auto

@@ -1,6 +1,7 @@
 #include "core/brick_ranges.h"
 
 #include "core/parallel.h"
+#include "core/preintegration.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -10,8 +11,6 @@
 namespace cornrow::core {
 
 namespace {
-
-constexpr double kTableMargin = 1.0 / 512;
 
 float texelAt(const NormalisedVoxels& v, std::size_t i)
 {
@@ -68,14 +67,21 @@ BrickRanges computeBrickRanges(const NormalisedVoxels& voxels, glm::ivec3 dims, 
 
 std::vector<bool> visibleBricks(const BrickRanges& ranges, const Classifier& classifier)
 {
+    return visibleBricks(ranges, classifier,
+                         classifier.classification == Classification::Preintegrated ? kPreintegrationMargin
+                                                                                     : kPostClassificationMargin);
+}
+
+std::vector<bool> visibleBricks(const BrickRanges& ranges, const Classifier& classifier, double margin)
+{
     std::vector<bool> visible(ranges.range.size());
     const double scale = ranges.dataAtOne - ranges.dataAtZero;
     for (std::size_t i = 0; i < visible.size(); ++i) {
         // The window is monotonic, so the brick's t range is the window of its ends; widened by
         // the GPU table's spacing, over which it interpolates an opacity that starts at a point.
         const glm::vec2 r = ranges.range[i];
-        const double t0 = classifier.window.apply(ranges.dataAtZero + r.x * scale) - kTableMargin;
-        const double t1 = classifier.window.apply(ranges.dataAtZero + r.y * scale) + kTableMargin;
+        const double t0 = classifier.window.apply(ranges.dataAtZero + r.x * scale) - margin;
+        const double t1 = classifier.window.apply(ranges.dataAtZero + r.y * scale) + margin;
         visible[i] = classifier.transferFunction.maxOpacity(t0, t1) > 0.0;
     }
     return visible;

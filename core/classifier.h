@@ -22,8 +22,13 @@ inline double correctOpacity(double alpha, double distanceRatio)
     return 1.0 - std::pow(1.0 - alpha, distanceRatio);
 }
 
+// Post-classification classifies each sample; pre-integration classifies each segment between two
+// samples from its front and back value (core/preintegration.h, shaders/common_preintegrate.glsl).
+enum class Classification { Post, Preintegrated };
+
 struct Classifier {
     IntensityWindow window;
+    Classification classification = Classification::Post;
     TransferFunction transferFunction = TransferFunction::preset("ramp");
     bool opacityCorrection = true;
     // ds0, the distance at which the transfer function's opacities hold: one voxel of the

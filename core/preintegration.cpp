@@ -233,4 +233,12 @@ std::vector<glm::vec4> preintegrationTable(const TransferFunction& tf, int size,
     return table;
 }
 
+glm::vec4 constantSegment(const TransferFunction& tf, double t)
+{
+    const glm::dvec4 rgba = tf.evaluate(t);
+    const double a = std::clamp(rgba.a, 0.0, 1.0);
+    const double extinction = a >= 1.0 ? kMaxExtinction : std::min(-std::log1p(-a), kMaxExtinction);
+    return glm::vec4(glm::vec3(glm::dvec3(rgba)), static_cast<float>(extinction));
+}
+
 }  // namespace cornrow::core

@@ -79,4 +79,13 @@ inline constexpr double kMaxExtinction = 1.0e4;
 // between two entries.
 std::vector<glm::vec4> preintegrationTable(const TransferFunction& tf, int size, double length);
 
+// The same pair for the constant function outside the window (t = 0 below it, t = 1 above): the
+// straight colour and the extinction per ds0 at `t`.
+glm::vec4 constantSegment(const TransferFunction& tf, double t);
+
+// The table's resolution in the GPU modes, and how far (in t) its interpolation and its texel-wide
+// diagonal reach beyond a feature: what empty-space skipping must widen a brick's range by.
+inline constexpr int kPreintegrationTableSize = 256;
+inline constexpr double kPreintegrationMargin = 2.0 / (kPreintegrationTableSize - 1);
+
 }  // namespace cornrow::core

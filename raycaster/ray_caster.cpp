@@ -25,11 +25,20 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     const bool lit = scene.lighting.enabled && !mip;
     if (lit && !s.onTheFlyGradients && !scene.gradients)
         throw core::InternalError("the scene is lit but has no gradients");
+    const bool preintegrated = scene.classifier.classification == core::Classification::Preintegrated;
+    if (preintegrated && (mip || iso))
+        throw core::InputError("--classification preintegrated: pre-integration classifies the segments of DVR; "
+                               "MIP and isosurfaces take samples (use --classification post)");
+    if (preintegrated && !scene.classifier.opacityCorrection)
+        throw core::InputError("--opacity-correction off: pre-integration integrates each segment over its real "
+                               "length, so its opacity is always corrected (use --classification post)");
     const glm::ivec2 size = target.size();
     core::ShaderFeatures features;
     features.enable(iso ? "COMPOSITE_ISO" : mip ? "COMPOSITE_MIP" : "COMPOSITE_DVR");
-    if (!mip && !iso && scene.classifier.opacityCorrection)
+    if (!mip && !iso && scene.classifier.opacityCorrection && !preintegrated)
         features.enable("OPACITY_CORRECTION");
+    if (preintegrated)
+        features.enable("PREINTEGRATED");
     if (lit) {
         features.enable("LIGHTING");
         features.enable(s.onTheFlyGradients ? "GRADIENT_ONTHEFLY"
@@ -66,13 +75,13 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
         features.enable("COUNT_SAMPLES");
     const glm::vec2 textureWindow = textures_.textureWindow(scene.classifier.window);
     // A zero-width window is a step, which no interpolated table reproduces: classified per sample.
-    const bool preclassified = !mip && !iso && textureWindow.y > 0.0f;
+    const bool preclassified = !mip && !iso && !preintegrated && textureWindow.y > 0.0f;
     if (preclassified)
         features.enable("PRECLASSIFIED");
     const core::gl::Program& caster = programs_.get(
         {.vertexStage = "common_fullscreen.vert",
          .fragmentStage = "raycast.frag",
-         .chunks = {"common_window.glsl", "common_classify.glsl", "common_shade.glsl"},
+         .chunks = {"common_window.glsl", "common_classify.glsl", "common_preintegrate.glsl", "common_shade.glsl"},
          .features = features});
 
     const core::gl::ScopedRenderState restore;
@@ -151,7 +160,7 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     }
     glActiveTexture(GL_TEXTURE2);
     glBindTexture(GL_TEXTURE_3D, textures_.scalar3D().name());
-    if (!mip) {
+    if (!mip && !preintegrated) {
         glActiveTexture(GL_TEXTURE3);
         glBindTexture(GL_TEXTURE_1D, textures_.transferFunction(scene.classifier.transferFunction));
     }
@@ -190,6 +199,15 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
                                                                           scene.classifier.opacityCorrection));
         caster.set("uClassified", 5);
         caster.set("uClassifiedMap", core::gl::SceneTextures::classifiedTableMap(textureWindow));
+    }
+    if (preintegrated) {
+        // The table is exact for a full step's length (the interior segments).
+        glActiveTexture(GL_TEXTURE6);
+        glBindTexture(GL_TEXTURE_2D, textures_.preintegrationTable(scene.classifier.transferFunction, s.step));
+        caster.set("uPreintegration", 6);
+        caster.set("uPreintegrationSize", static_cast<float>(textures_.preintegrationSize()));
+        caster.set("uBelowWindow", core::constantSegment(scene.classifier.transferFunction, 0.0));
+        caster.set("uAboveWindow", core::constantSegment(scene.classifier.transferFunction, 1.0));
     }
     if (lit) {
         const float gradientScale = s.onTheFlyGradients ? 1.0f : textures_.gradientScale(*scene.gradients, scene.gradientPacking);

@@ -74,6 +74,48 @@ struct Ray {
     glm::dvec3 origin, direction;
 };
 
+// Where a ray p(a) = start + a velocity (normalised box coordinates) crosses the planes of voxel
+// centres, u = (i + 0.5) / n along each axis, in increasing a. No planes for dims 0 (an analytic
+// source, smooth everywhere).
+class CellCrossings {
+public:
+    CellCrossings(glm::ivec3 dims, const glm::dvec3& start, const glm::dvec3& velocity)
+    {
+        for (int axis = 0; axis < 3; ++axis) {
+            const double u = start[axis] * dims[axis] - 0.5, du = velocity[axis] * dims[axis];
+            if (dims[axis] < 2 || du == 0.0) {
+                perUnit_[axis] = 0.0;
+                continue;
+            }
+            // a at which the voxel coordinate reaches index j: (j - u) / du.
+            start_[axis] = u;
+            perUnit_[axis] = 1.0 / du;
+            index_[axis] = du > 0.0 ? std::floor(u) + 1.0 : std::ceil(u) - 1.0;
+            direction_[axis] = du > 0.0 ? 1.0 : -1.0;
+            last_[axis] = du > 0.0 ? dims[axis] - 1.0 : 0.0;
+        }
+    }
+
+    // The first crossing beyond a + tolerance (infinity when none is left).
+    double next(double a, double tolerance)
+    {
+        double best = std::numeric_limits<double>::infinity();
+        for (int axis = 0; axis < 3; ++axis) {
+            if (perUnit_[axis] == 0.0)
+                continue;
+            double& j = index_[axis];
+            while ((j - last_[axis]) * direction_[axis] <= 0.0 && (j - start_[axis]) * perUnit_[axis] <= a + tolerance)
+                j += direction_[axis];
+            if ((j - last_[axis]) * direction_[axis] <= 0.0)
+                best = std::min(best, (j - start_[axis]) * perUnit_[axis]);
+        }
+        return best;
+    }
+
+private:
+    glm::dvec3 start_{0.0}, perUnit_{0.0}, index_{0.0}, direction_{0.0}, last_{0.0};
+};
+
 // Slab intersection with the box; directions parallel to a face give infinities, not NaN.
 bool clipRay(const Ray& ray, const core::Box& box, double& t0, double& t1)
 {
@@ -176,14 +218,20 @@ core::Image renderReference(const core::Scene& scene, const core::Camera& camera
             glm::dvec4 sum(0.0);
             const auto at = [&](double a) { return ray.origin + ray.direction * (t0 + a); };
             if (!mip && !iso && classifier.opacityCorrection) {
-                // Sub-intervals [k ds, (k + 1) ds] from the entry, the last one ending at the exit;
-                // the scalar is taken as linear over each and the transfer function, the window
-                // and the opacity integrated exactly across it (core/preintegration.h), so the
-                // error is the scalar's linearisation and the lighting's, O(ds^2), however steep
-                // the transfer function.
-                double front = value(at(0.0));
-                for (int k = 0; k < steps && sum.a < 1.0; ++k) {
-                    const double a0 = k * ds, a1 = std::min(a0 + ds, length);
+                // Sub-intervals of at most ds from the entry to the exit, also cut where the ray
+                // crosses a plane of voxel centres (on the grid: there trilinear reconstruction has
+                // its kinks, smooth cubics between them); the scalar is taken as linear over each
+                // and the transfer function, the window and the opacity integrated exactly across
+                // it (core/preintegration.h). So the error is the scalar's linearisation and the
+                // lighting's, O(ds^2), however steep the transfer function.
+                CellCrossings crossings(analytic ? glm::ivec3(0) : volume.dims(), toBox(at(0.0)),
+                                        ray.direction / boxSize);
+                double a0 = 0.0, front = value(at(0.0));
+                for (int k = 0; a0 < length && sum.a < 1.0;) {
+                    const double grid = std::min((k + 1) * ds, length);
+                    const double a1 = std::min(grid, crossings.next(a0, 1e-9 * ds));
+                    if (a1 >= grid)
+                        ++k;
                     const double back = value(at(a1));
                     const double f = classifier.window.apply(front), b = classifier.window.apply(back);
                     if (!integrator.transparent(std::min(f, b), std::max(f, b))) {
@@ -195,6 +243,7 @@ core::Image renderReference(const core::Scene& scene, const core::Camera& camera
                         sum += (1.0 - sum.a) * segment;
                     }
                     front = back;
+                    a0 = a1;
                 }
                 image.at(column, row) = glm::vec4(sum);
                 continue;
@@ -254,15 +303,25 @@ double ReferenceError::psnr() const
     return core::psnr(rmse);
 }
 
+ReferenceError estimateReferenceError(const core::Scene& scene, const core::Camera& camera, const ReferenceSettings& settings,
+                                      const core::Image& image)
+{
+    ReferenceSettings coarse = settings;
+    coarse.step = 2.0 * settings.step;
+    const core::Image other = renderReference(scene, camera, {image.width(), image.height()}, coarse);
+    const double rmse = core::rmse(other, image);
+    double largest = 0.0;
+    for (std::size_t i = 0; i < image.pixels().size(); ++i)
+        for (int c = 0; c < 3; ++c)
+            largest = std::max(largest, static_cast<double>(std::abs(other.pixels()[i][c] - image.pixels()[i][c])));
+    return {settings.step, coarse.step, rmse, largest};
+}
+
 ReferenceImage renderReferenceWithError(const core::Scene& scene, const core::Camera& camera, glm::ivec2 size,
                                         const ReferenceSettings& settings)
 {
     ReferenceImage result{renderReference(scene, camera, size, settings), {}};
-    ReferenceSettings coarse = settings;
-    coarse.step = 2.0 * settings.step;
-    const core::ImageComparison difference =
-        core::compareImages(renderReference(scene, camera, size, coarse), result.image);
-    result.error = {settings.step, coarse.step, difference.rmse, difference.maxAbs};
+    result.error = estimateReferenceError(scene, camera, settings, result.image);
     return result;
 }
 

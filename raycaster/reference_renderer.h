@@ -48,6 +48,10 @@ struct ReferenceImage {
     ReferenceError error;
 };
 
+// The error of `image`, rendered by renderReference with `settings`, from the second render.
+ReferenceError estimateReferenceError(const core::Scene& scene, const core::Camera& camera, const ReferenceSettings& settings,
+                                      const core::Image& image);
+
 // 1.5 times the work of renderReference.
 ReferenceImage renderReferenceWithError(const core::Scene& scene, const core::Camera& camera, glm::ivec2 size,
                                         const ReferenceSettings& settings);

@@ -6,6 +6,8 @@
 //   COMPOSITE_DVR | COMPOSITE_MIP | COMPOSITE_ISO  front to back with early termination, the
 //                                                   maximum, or the first crossing of uIso refined by bisection
 //   PRECLASSIFIED (DVR): full steps classified from the premultiplied table (common_classify.glsl)
+//   PREINTEGRATED (DVR): each segment between two samples classified from its front and back
+//                    value (common_preintegrate.glsl), lit with the gradient at its middle
 //   ENTRY_FROM_PROXY (DVR): the ray's span comes from rasterised entry and exit points (the
 //                    visible bricks' faces, raycaster/brick_proxy.h) instead of the box uRayBox
 //   COUNT_SAMPLES: the samples each ray takes, into a second target
@@ -108,7 +110,39 @@ void main()
     if (!(span.y > span.x))
         return;
     float offset = jitter();
-#if defined(COMPOSITE_DVR)
+#if defined(COMPOSITE_DVR) && defined(PREINTEGRATED)
+    // Segments between the samples post-classification takes, at B_k = (k + o - 1) uStep from the
+    // clip box entry (o the jitter offset, 1/2 without jitter), and from the box's entry to the
+    // first and from the last to its exit: the first and last are shorter, the others a full
+    // step; the scalar is taken as linear over each. The segments sampled are those from the one
+    // holding span.x to the one holding span.y; the others are empty space.
+    float boxLength = clip.y - clip.x;
+    float o = offset;
+    int segments = max(int(ceil(boxLength / uStep - o + 1.0 - 1e-4)), 1);
+    int k = clamp(int(floor((span.x - clip.x) / uStep - o + 1.0)), 0, segments - 1);
+    int last = clamp(int(floor((span.y - clip.x) / uStep - o + 1.0)), k, segments - 1);
+    vec3 entry = toTexture(origin + direction * clip.x);
+    vec3 along = direction / uBoxSize;  // texture coordinates per world unit along the ray
+    float b0 = clamp((float(k) + o - 1.0) * uStep, 0.0, boxLength);
+    float front = sampleScalar(entry + along * b0);
+    vec4 accumulated = vec4(0.0);
+    int taken = 1;
+    for (; k <= last && accumulated.a < uEarlyExit; ++k) {
+        float b1 = k + 1 == segments ? boxLength : clamp((float(k) + o) * uStep, 0.0, boxLength);
+        float back = sampleScalar(entry + along * b1);
+        vec4 c = preintegrate(front, back, (b1 - b0) / uReferenceDistance);
+#ifdef LIGHTING
+        if (c.a > 0.0)
+            c = shadePremultiplied(c, sampleGradient(entry + along * (0.5 * (b0 + b1))), -direction);
+#endif
+        accumulated += (1.0 - accumulated.a) * c;
+        front = back;
+        b0 = b1;
+        ++taken;
+    }
+    fragColor = accumulated;
+    fragSamples = float(taken);
+#elif defined(COMPOSITE_DVR)
     // Step k covers [clip.x + k uStep, clip.x + (k + 1) uStep] of the clip box's span; the span
     // sampled is the steps from the one holding span.x to the one holding span.y.
     float boxLength = clip.y - clip.x;

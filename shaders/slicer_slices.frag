@@ -5,6 +5,8 @@
 //     INTERMEDIATE                    blend the two nearest layers (Rezk-Salama et al. 2000)
 //   SOURCE_3D                         axis3d and view: the 3D texture, trilinear
 //   COMPOSITE_MIP                     the windowed value as grey for max blending (no TF)
+//   PREINTEGRATED                     classify the segment to the next plane from its two ends
+//                                     (common_preintegrate.glsl), lit with the gradient at its middle
 //   LIGHTING, SHOW_GRADIENTS, GRADIENT_RGB8 | GRADIENT_RGB16F, OPACITY_CORRECTION, ORTHO
 in vec3 vWorld;
 in vec3 vTexture;
@@ -17,6 +19,21 @@ uniform float uPlaneSpacing;      // distance between planes, world units
 uniform float uReferenceDistance; // ds0, world units
 uniform vec3 uClipMin;            // the clip box, world units
 uniform vec3 uClipMax;
+uniform vec3 uBoxSize;            // the volume's box, world units (world -> texture coordinates)
+
+// Where the ray through this fragment enters (x <= 0) and leaves (y >= 0) the clip box, and the
+// distance to the next plane along it (z), in world units relative to the fragment.
+vec3 rayInBox(vec3 ray)
+{
+    float along = uPlaneSpacing / max(abs(dot(ray, uPlaneNormal)), 1e-6);
+    vec3 inverse = 1.0 / ray;  // +-inf for a ray parallel to a face: the slab test still holds
+    vec3 a = (uClipMin - vWorld) * inverse;
+    vec3 b = (uClipMax - vWorld) * inverse;
+    vec3 near = min(a, b), far = max(a, b);
+    float enter = min(max(max(near.x, near.y), near.z), 0.0);
+    float leave = max(min(min(far.x, far.y), far.z), 0.0);
+    return vec3(enter, leave, along);
+}
 
 // The part of the ray this slice stands for, as a distance over ds0. Each plane owns the half
 // spacing on either side of it along the ray, clipped to the box; the first and last plane a ray
@@ -25,17 +42,19 @@ uniform vec3 uClipMax;
 // is lost or counted twice.
 float distanceRatio(vec3 ray)
 {
-    float along = uPlaneSpacing / max(abs(dot(ray, uPlaneNormal)), 1e-6);
-    // Where the ray through this fragment enters and leaves the box, relative to the fragment.
-    vec3 inverse = 1.0 / ray;  // +-inf for a ray parallel to a face: the slab test still holds
-    vec3 a = (uClipMin - vWorld) * inverse;
-    vec3 b = (uClipMax - vWorld) * inverse;
-    vec3 near = min(a, b), far = max(a, b);
-    float enter = min(max(max(near.x, near.y), near.z), 0.0);
-    float leave = max(min(min(far.x, far.y), far.z), 0.0);
-    float lo = -along <= enter ? enter : max(-0.5 * along, enter);
-    float hi = along >= leave ? leave : min(0.5 * along, leave);
+    vec3 r = rayInBox(ray);
+    float lo = -r.z <= r.x ? r.x : max(-0.5 * r.z, r.x);
+    float hi = r.z >= r.y ? r.y : min(0.5 * r.z, r.y);
     return max(hi - lo, 0.0) / uReferenceDistance;
+}
+
+// Pre-integrated: the segment this slice stands for, from the fragment to the next plane (or to
+// where the ray leaves the box); on the first plane a ray meets, from where it enters the box. The
+// segments partition every ray's path through the box, as the ray caster's do.
+vec2 segmentOf(vec3 ray)
+{
+    vec3 r = rayInBox(ray);
+    return vec2(-r.z <= r.x ? r.x : 0.0, min(r.z, r.y));
 }
 
 #ifdef SOURCE_STACKS
@@ -82,11 +101,26 @@ void main()
 #else
     vec3 ray = normalize(vWorld - uEye);
 #endif
-    float value = sampleScalar(vTexture);
-#ifdef COMPOSITE_MIP
-    fragColor = vec4(applyWindow(value));
+#if defined(COMPOSITE_MIP)
+    fragColor = vec4(applyWindow(sampleScalar(vTexture)));
+#elif defined(PREINTEGRATED)
+    vec2 segment = segmentOf(ray);
+    vec3 along = ray / uBoxSize;  // texture coordinates per world unit along the ray
+    float front = sampleScalar(vTexture + along * segment.x);
+    float back = sampleScalar(vTexture + along * segment.y);
+    vec4 c = preintegrate(front, back, (segment.y - segment.x) / uReferenceDistance);
+#if defined(LIGHTING) || defined(SHOW_GRADIENTS)
+    vec3 gradient = sampleGradient(vTexture + along * (0.5 * (segment.x + segment.y)));
+#endif
+#ifdef SHOW_GRADIENTS
+    c.rgb = gradientColour(gradient) * c.a;
+#endif
+#ifdef LIGHTING
+    c = shadePremultiplied(c, gradient, -ray);
+#endif
+    fragColor = c;
 #else
-    vec4 c = classify(value, distanceRatio(ray));
+    vec4 c = classify(sampleScalar(vTexture), distanceRatio(ray));
 #if defined(LIGHTING) || defined(SHOW_GRADIENTS)
     vec3 gradient = sampleGradient(vTexture);
 #endif

@@ -7,6 +7,26 @@
 
 namespace cornrow::slicer {
 
+namespace {
+
+// The smallest |cos| between the planes' normal and a ray through the clip box; tiny (no cut)
+// where a ray could run along the planes or the camera is inside the box.
+double segmentCosine(const core::Box& clip, const core::Camera& camera, const glm::dvec3& normal)
+{
+    if (camera.projection == core::Projection::Ortho)
+        return std::max(std::abs(glm::dot(camera.forward, normal)), 1e-6);
+    if (glm::all(glm::greaterThanEqual(camera.eye, clip.min)) && glm::all(glm::lessThanEqual(camera.eye, clip.max)))
+        return 1e-6;
+    double smallest = 1.0;
+    for (int i = 0; i < 8; ++i) {
+        const glm::dvec3 corner(i & 1 ? clip.max.x : clip.min.x, i & 2 ? clip.max.y : clip.min.y, i & 4 ? clip.max.z : clip.min.z);
+        smallest = std::min(smallest, glm::dot(glm::normalize(corner - camera.eye), normal));
+    }
+    return std::max(smallest / 1.01, 1e-6);  // 1% for rounding
+}
+
+}  // namespace
+
 SlicePlan planSlices(const core::Scene& scene, const core::Camera& camera, const SlicingSettings& s,
                      const std::optional<core::Box>& visible)
 {
@@ -43,7 +63,19 @@ SlicePlan planSlices(const core::Scene& scene, const core::Camera& camera, const
                                std::to_string(kMaxSlices));
     plan.planned = count;
     const double centre = glm::dot(clip.centre(), plan.normal);
-    const core::Box cut = visible ? core::Box{glm::max(clip.min, visible->min), glm::min(clip.max, visible->max)} : clip;
+    core::Box cut = clip;
+    if (visible) {
+        core::Box reach = *visible;
+        if (scene.classifier.classification == core::Classification::Preintegrated && !reach.empty()) {
+            // A plane's segment runs to the next plane along each ray, so a plane whose segment
+            // reaches into the visible box may lie outside it: the box grows by the longest such
+            // segment, the spacing over the smallest cosine between a ray and the normal (at a
+            // corner of the clip box: the rays with cosine >= c form a convex cone).
+            const double reachOut = plan.spacing / segmentCosine(clip, camera, plan.normal);
+            reach = {reach.min - reachOut, reach.max + reachOut};
+        }
+        cut = core::Box{glm::max(clip.min, reach.min), glm::min(clip.max, reach.max)};
+    }
     for (double offset : centredOffsets(centre, plan.spacing, count)) {
         if (cut.empty())
             break;

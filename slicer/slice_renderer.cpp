@@ -14,6 +14,13 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
         throw core::InputError("--compositing iso: the slicers composite DVR and MIP; isosurfaces need --mode ray");
     if (scene.needsGradients() && !scene.gradients)
         throw core::InternalError("the scene needs gradients but has none");
+    const bool preintegrated = scene.classifier.classification == core::Classification::Preintegrated;
+    if (preintegrated && scene.compositing == core::Compositing::Mip)
+        throw core::InputError("--classification preintegrated: pre-integration classifies the segments of DVR; "
+                               "MIP takes samples (use --classification post)");
+    if (preintegrated && !scene.classifier.opacityCorrection)
+        throw core::InputError("--opacity-correction off: pre-integration integrates each segment over its real "
+                               "length, so its opacity is always corrected (use --classification post)");
     // DVR skips empty space: planes are cut to the bounds of the bricks the classifier can show.
     std::optional<core::Box> visible;
     if (scene.compositing == core::Compositing::Dvr && settings.skipEmptySpace)
@@ -26,15 +33,18 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     core::ShaderFeatures features;
     if (stacks) {
         features.enable("SOURCE_STACKS").enable("STACK_AXIS", std::to_string(plan.stackAxis));
-        if (plan.intermediate)
+        // A pre-integrated segment may end between layers (where a ray enters or leaves the box).
+        if (plan.intermediate || preintegrated)
             features.enable("INTERMEDIATE");
     } else {
         features.enable("SOURCE_3D");
     }
     if (mip)
         features.enable("COMPOSITE_MIP");
-    if (!mip && scene.classifier.opacityCorrection)
+    if (!mip && scene.classifier.opacityCorrection && !preintegrated)
         features.enable("OPACITY_CORRECTION");
+    if (preintegrated)
+        features.enable("PREINTEGRATED");
     if (!mip && scene.lighting.enabled)
         features.enable("LIGHTING");
     if (!mip && scene.showGradients)
@@ -46,7 +56,7 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     const core::gl::Program& program = programs_.get(
         {.vertexStage = "slicer_slices.vert",
          .fragmentStage = "slicer_slices.frag",
-         .chunks = {"common_window.glsl", "common_classify.glsl", "common_shade.glsl"},
+         .chunks = {"common_window.glsl", "common_classify.glsl", "common_preintegrate.glsl", "common_shade.glsl"},
          .features = features});
 
     const std::vector<glm::vec3> vertices = triangulate(plan.polygons);
@@ -60,9 +70,16 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
         glBindTexture(GL_TEXTURE_2D_ARRAY, textures_.scalarStack(plan.stackAxis));
     else
         glBindTexture(GL_TEXTURE_3D, textures_.scalar3D().name());
-    if (!mip) {
+    if (!mip && !preintegrated) {
         glActiveTexture(GL_TEXTURE1);
         glBindTexture(GL_TEXTURE_1D, textures_.transferFunction(scene.classifier.transferFunction));
+    }
+    if (preintegrated) {
+        // Exact for the central ray's distance between planes; every other length reads the
+        // same table (core::preintegrationTable).
+        glActiveTexture(GL_TEXTURE3);
+        glBindTexture(GL_TEXTURE_2D, textures_.preintegrationTable(scene.classifier.transferFunction,
+                                                                   plan.sampleDistance(camera.forward)));
     }
     if (gradients) {
         glActiveTexture(GL_TEXTURE2);
@@ -76,6 +93,12 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     program.set("uScalar", 0);
     program.set("uTransferFunction", 1);
     program.set("uGradient", 2);
+    if (preintegrated) {
+        program.set("uPreintegration", 3);
+        program.set("uPreintegrationSize", static_cast<float>(textures_.preintegrationSize()));
+        program.set("uBelowWindow", core::constantSegment(scene.classifier.transferFunction, 0.0));
+        program.set("uAboveWindow", core::constantSegment(scene.classifier.transferFunction, 1.0));
+    }
     const core::Box box = scene.worldBox();
     program.set("uViewProjection", glm::mat4(camera.viewProjection()));
     program.set("uBoxMin", glm::vec3(box.min));

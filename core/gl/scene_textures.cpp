@@ -45,15 +45,18 @@ const EmptySpace& SceneTextures::emptySpace(const Classifier& classifier, const 
     const auto& k = emptySpaceKey_;
     const bool same = k && samePoints(k->points, classifier.transferFunction.points()) &&
                       k->window.centre == classifier.window.centre && k->window.width == classifier.window.width &&
+                      k->classification == classifier.classification &&
                       k->clip.min == clip.min && k->clip.max == clip.max;
     if (!same) {
         const BrickRanges& ranges = brickRanges();
         const Box box = Box::centred(volume_.extent());
-        emptySpace_.visible = visibleBricks(ranges, classifier);
+        const bool preintegrated = classifier.classification == Classification::Preintegrated;
+        emptySpace_.visible = visibleBricks(ranges, classifier,
+                                            preintegrated ? 2.0 / (preintegrationSize_ - 1) : kPostClassificationMargin);
         emptySpace_.bounds = visibleBounds(ranges, emptySpace_.visible, box, volume_.spacing(), clip);
         emptySpace_.fillsBounds = fillsBounds(ranges, emptySpace_.visible, box, volume_.spacing(), emptySpace_.bounds);
         ++emptySpace_.generation;
-        emptySpaceKey_ = EmptySpaceKey{classifier.transferFunction.points(), classifier.window, clip};
+        emptySpaceKey_ = EmptySpaceKey{classifier.transferFunction.points(), classifier.window, classifier.classification, clip};
     }
     return emptySpace_;
 }
@@ -143,6 +146,30 @@ GLuint SceneTextures::classifiedTransferFunction(const TransferFunction& tf, dou
     classified_.push_back({tf.points(), distanceRatio, correct,
                            uploadLookupTable(classifiedLookupTable(tf, kTransferTableSize, distanceRatio, correct))});
     return classified_.back().texture.name();
+}
+
+GLuint SceneTextures::preintegrationTable(const TransferFunction& tf, double length)
+{
+    for (const PreintegrationTable& p : preintegration_)
+        if (p.length == length && samePoints(p.points, tf.points()))
+            return p.texture.name();
+    constexpr std::size_t kKept = 8;
+    if (preintegration_.size() == kKept)
+        preintegration_.erase(preintegration_.begin());
+    preintegration_.push_back({tf.points(), length,
+                               uploadTable2D(core::preintegrationTable(tf, preintegrationSize_, length), preintegrationSize_,
+                                             preintegrationHalf_ ? GL_RGBA16F : GL_RGBA32F)});
+    return preintegration_.back().texture.name();
+}
+
+void SceneTextures::setPreintegrationFormat(int size, bool halfFloat)
+{
+    if (size != preintegrationSize_ || halfFloat != preintegrationHalf_) {
+        preintegration_.clear();
+        emptySpaceKey_.reset();
+    }
+    preintegrationSize_ = size;
+    preintegrationHalf_ = halfFloat;
 }
 
 }  // namespace cornrow::core::gl

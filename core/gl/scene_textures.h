@@ -10,6 +10,7 @@
 #include "core/gl/objects.h"
 #include "core/gl/volume_texture.h"
 #include "core/gradient_volume.h"
+#include "core/preintegration.h"
 #include "core/transfer_function.h"
 #include "core/volume.h"
 
@@ -36,6 +37,12 @@ public:
     // (core::classifiedLookupTable); the last few are kept, so modes and steps can alternate.
     GLuint classifiedTransferFunction(const TransferFunction& tf, double distanceRatio, bool correct);
     static constexpr int kTransferTableSize = 1024;
+    // The pre-integration table for segments of `length` ds0 (core::preintegrationTable); the
+    // last few are kept. Its size and format are kPreintegrationTableSize and RGBA32F unless set
+    // (for measuring them).
+    GLuint preintegrationTable(const TransferFunction& tf, double length);
+    void setPreintegrationFormat(int size, bool halfFloat);
+    int preintegrationSize() const { return preintegrationSize_; }
     // For a window (centre, width > 0) in texture units: (x, y) such that a texture value v reads
     // its classified entry at v * x + y (the window's t, mapped onto the table's texel centres).
     static glm::vec2 classifiedTableMap(glm::vec2 textureWindow)
@@ -71,6 +78,7 @@ private:
     struct EmptySpaceKey {
         std::vector<TransferPoint> points;
         IntensityWindow window;
+        Classification classification;
         Box clip;
     };
     std::optional<EmptySpaceKey> emptySpaceKey_;
@@ -89,6 +97,14 @@ private:
         TextureName texture;
     };
     std::vector<ClassifiedTable> classified_;  // most recent last
+    struct PreintegrationTable {
+        std::vector<TransferPoint> points;
+        double length;
+        TextureName texture;
+    };
+    std::vector<PreintegrationTable> preintegration_;  // most recent last
+    int preintegrationSize_ = kPreintegrationTableSize;
+    bool preintegrationHalf_ = false;
     std::size_t bytesUploaded_ = 0;
 };
 

@@ -129,4 +129,15 @@ TextureName uploadLookupTable(const std::vector<glm::vec4>& table)
     return texture;
 }
 
+TextureName uploadTable2D(const std::vector<glm::vec4>& table, int size, GLenum internalFormat)
+{
+    TextureName texture = makeTexture();
+    UploadScope scope(GL_TEXTURE_2D, GL_TEXTURE_BINDING_2D);
+    glBindTexture(GL_TEXTURE_2D, texture.name());
+    glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internalFormat), size, size, 0, GL_RGBA, GL_FLOAT, table.data());
+    checkUpload("pre-integration table", table.size() * (internalFormat == GL_RGBA16F ? 8 : 16));
+    setFiltering(GL_TEXTURE_2D, GL_LINEAR);
+    return texture;
+}
+
 }  // namespace cornrow::core::gl

@@ -34,4 +34,8 @@ TextureName uploadStack(const std::string& label, glm::ivec3 dims, std::span<con
 // RGBA32F, linear, clamped: entries at t = i / (n - 1), sampled at (t (n - 1) + 0.5) / n.
 TextureName uploadLookupTable(const std::vector<glm::vec4>& table);
 
+// A size x size table (x fastest) as GL_RGBA32F or GL_RGBA16F, bilinear, clamped: the
+// pre-integration table.
+TextureName uploadTable2D(const std::vector<glm::vec4>& table, int size, GLenum internalFormat);
+
 }  // namespace cornrow::core::gl

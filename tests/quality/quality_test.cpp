@@ -204,6 +204,10 @@ TEST_CASE("the reference converges as its own step refines", "[quality]")
     const auto scene = sceneOf(subject);
     test::ViewSettings v;
     v.azimuth = 30;
+    // Marschner-Lobb is a function of z plus one of (x, y): at elevation 0 the rays see no cross
+    // term inside a cell, trilinear reconstruction is linear between the voxel planes the
+    // reference cuts at, and it is exact at any step. Elevation brings in the x-y term.
+    v.elevation = 20;
     v.size = {48, 48};
     const auto finest = test::renderWith(Mode::Reference, scene, v, test::stepOf(1.0 / 64));
     std::vector<double> errors;
