@@ -5,6 +5,7 @@
 
 #include "app/commands.h"
 #include "app/number_text.h"
+#include "app/render_options.h"
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -71,6 +72,7 @@ struct BenchOptions {
     std::optional<core::IntensityWindow> window;  // data units; default: the data's range
     double earlyExit = core::kDefaultEarlyExit;
     std::vector<core::RenderScale> renderScales{core::RenderScale{}};
+    std::vector<core::Classification> classifications{core::Classification::Post};
 };
 
 std::vector<std::string> splitList(const std::string& flag, const std::string& text)
@@ -172,6 +174,13 @@ BenchOptions parseBench(const std::vector<std::string>& args)
             o.renderScales.clear();
             for (const auto& item : splitList(flag, value()))
                 o.renderScales.push_back(parseRenderScale(flag, item));
+        } else if (flag == "--classifications") {
+            o.classifications.clear();
+            for (const auto& c : splitList(flag, value())) {
+                if (c == "post") o.classifications.push_back(core::Classification::Post);
+                else if (c == "preintegrated") o.classifications.push_back(core::Classification::Preintegrated);
+                else throw InputError("--classifications: unknown classification '" + c + "' (post, preintegrated)");
+            }
         } else if (flag == "--reference-step") {
             o.referenceStep = parseNumberOrFraction(flag, value());
             if (!(o.referenceStep >= 1.0 / 256 && o.referenceStep <= 1.0))
@@ -192,6 +201,7 @@ BenchOptions parseBench(const std::vector<std::string>& args)
 struct Row {
     std::string volume;
     std::string mode;
+    core::Classification classification = core::Classification::Post;
     std::string sampling;  // as asked: "step 0.5" or "64 slices" (the plane count varies by view)
     std::optional<int> slices;
     double step = 0;  // voxels: plane spacing or ray step
@@ -199,6 +209,17 @@ struct Row {
     double azimuth = 0;
     core::gl::FrameTimes times;
     core::ImageComparison error;
+    // The reference's own error (RMSE) in this view. A measured RMSE m is within r of the true
+    // one, so it is backed when r <= m / 3 (the true PSNR then within -2.5..+3.5 dB of it);
+    // otherwise the row claims only what is sure, PSNR(m + r), as a lower bound.
+    double referenceRmse = 0;
+    bool backed() const { return referenceRmse <= error.rmse / 3.0; }
+    double claimedPsnr() const { return backed() ? error.psnr : core::psnr(error.rmse + referenceRmse); }
+    // Mode and classification: what the tables and the plot tell apart.
+    std::string variant() const
+    {
+        return mode + (classification == core::Classification::Preintegrated ? " pre" : "");
+    }
     double cornrow = 0;
     double samplesPerPixel = 0;
     double samplesPerSecond = 0;
@@ -228,6 +249,8 @@ std::string fixed(double v, int digits)
 }
 
 std::string psnrText(double psnr) { return std::isinf(psnr) ? "inf" : fixed(psnr, 2); }
+// A claimed PSNR: "> X" where it is only a lower bound (the reference cannot resolve more).
+std::string psnrText(double psnr, bool backed) { return (backed ? "" : "> ") + psnrText(psnr); }
 
 struct Progress {
     std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
@@ -248,8 +271,9 @@ struct Progress {
 
 // A configuration across the views of its orbit: mean frame time, worst view's PSNR.
 struct Configuration {
-    std::string mode, sampling;
-    double ms = 0, worstPsnr = 0;
+    std::string mode, sampling;  // mode: the row's variant (mode and classification)
+    double ms = 0, worstPsnr = 0;  // the worst view's claimed PSNR
+    bool backed = true;            // every view's PSNR backed by the reference
 };
 
 std::vector<Configuration> configurations(const std::vector<Row>& rows, const std::string& volume)
@@ -257,13 +281,16 @@ std::vector<Configuration> configurations(const std::vector<Row>& rows, const st
     std::map<std::pair<std::string, std::string>, std::vector<const Row*>> groups;
     for (const Row& r : rows)
         if (r.volume == volume)
-            groups[{r.mode, r.sampling}].push_back(&r);
+            groups[{r.variant(), r.sampling}].push_back(&r);
     std::vector<Configuration> list;
     for (const auto& [key, members] : groups) {
         Configuration c{key.first, key.second, 0.0, std::numeric_limits<double>::infinity()};
         for (const Row* r : members) {
             c.ms += r->times.medianMs / static_cast<double>(members.size());
-            c.worstPsnr = std::min(c.worstPsnr, r->error.psnr);
+            if (r->claimedPsnr() < c.worstPsnr) {
+                c.worstPsnr = r->claimedPsnr();
+                c.backed = r->backed();
+            }
         }
         list.push_back(c);
     }
@@ -290,7 +317,7 @@ std::string paretoTable(const std::vector<Row>& rows, const std::string& volume)
     std::ostringstream s;
     s << "| mode | sampling | mean frame ms | worst-view PSNR dB |\n| --- | --- | --- | --- |\n";
     for (const auto& c : paretoFront(list))
-        s << "| " << c.mode << " | " << c.sampling << " | " << fixed(c.ms, 1) << " | " << psnrText(c.worstPsnr) << " |\n";
+        s << "| " << c.mode << " | " << c.sampling << " | " << fixed(c.ms, 1) << " | " << psnrText(c.worstPsnr, c.backed) << " |\n";
     s << "\n| error level | fastest configuration | mean frame ms |\n| --- | --- | --- |\n";
     for (double level : {30.0, 35.0, 40.0, 45.0, 50.0}) {
         const Configuration* fastest = nullptr;
@@ -423,6 +450,7 @@ int runBench(const std::vector<std::string>& args)
     std::vector<Row> rows;
     std::map<std::string, core::gl::Roofline> rooflines, slicingRooflines;
     std::vector<std::string> names;
+    std::map<std::string, std::vector<std::pair<double, raycaster::ReferenceError>>> referenceErrors;  // per volume, per view
 
     // Everything is loaded first so that progress can count the work.
     std::vector<core::Volume> volumes;
@@ -431,7 +459,7 @@ int runBench(const std::vector<std::string>& args)
     for (const auto& v : volumes) {
         names.push_back(v.name());
         for (BenchMode m : o.modes)
-            progress.total += static_cast<int>(o.azimuths.size() * o.renderScales.size() *
+            progress.total += static_cast<int>(o.azimuths.size() * o.renderScales.size() * o.classifications.size() *
                                                (m != BenchMode::Ray && !o.slices.empty() ? o.slices.size() : o.steps.size()));
         progress.total += static_cast<int>(o.azimuths.size());  // references
     }
@@ -465,21 +493,38 @@ int runBench(const std::vector<std::string>& args)
                 core::makeCamera({o.projection, azimuth, o.elevation, 1.0}, volume.extent(), o.size);
             // The reference of this view, from the cache when the same scene was rendered before.
             std::ostringstream key;
-            key << "v2|" << volume.name() << "|" << scene.classifier.window.centre << "," << scene.classifier.window.width << "|" << volume.dims().x << "x" << volume.dims().y << "x" << volume.dims().z
+            key << "v3|" << volume.name() << "|" << scene.classifier.window.centre << "," << scene.classifier.window.width << "|" << volume.dims().x << "x" << volume.dims().y << "x" << volume.dims().z
                 << "|" << o.transferFunction << "|" << o.lighting << "|" << azimuth << "|" << o.elevation << "|"
                 << static_cast<int>(o.projection) << "|" << o.size.x << "x" << o.size.y << "|" << o.referenceStep;
             for (const auto& p : scene.classifier.transferFunction.points())
                 key << "|" << p.t << "," << p.rgba.r << "," << p.rgba.g << "," << p.rgba.b << "," << p.rgba.a;
+            // With it, its own error (core: renderReferenceWithError), in a JSON file beside it.
             const fs::path cached = dir / "cache" / (hexHash(key.str()) + ".tif");
+            fs::path cachedError = cached;
+            cachedError.replace_extension(".json");
             core::Image reference;
-            if (fs::exists(cached, ec)) {
+            raycaster::ReferenceError referenceError;
+            if (fs::exists(cached, ec) && fs::exists(cachedError, ec)) {
                 reference = core::readImage(cached);
+                const auto e = nlohmann::json::parse(std::ifstream(cachedError));
+                referenceError = {e.at("step").get<double>(), e.at("compared_step").get<double>(), e.at("rmse").get<double>(),
+                                  e.at("max_abs").get<double>()};
                 progress.report(volume.name() + " azimuth " + fixed(azimuth, 1) + ": reference from the cache");
             } else {
-                reference = raycaster::renderReference(scene, camera, o.size, {o.referenceStep, raycaster::ReferenceSource::Grid});
+                const auto rendered =
+                    raycaster::renderReferenceWithError(scene, camera, o.size, {o.referenceStep, raycaster::ReferenceSource::Grid});
+                reference = rendered.image;
+                referenceError = rendered.error;
                 core::writeFloatTiff(cached, reference);
-                progress.report(volume.name() + " azimuth " + fixed(azimuth, 1) + ": reference rendered");
+                writeText(cachedError, nlohmann::json{{"step", referenceError.step},
+                                                      {"compared_step", referenceError.comparedStep},
+                                                      {"rmse", referenceError.rmse},
+                                                      {"max_abs", referenceError.maxAbs}}
+                                               .dump() + "\n");
+                progress.report(volume.name() + " azimuth " + fixed(azimuth, 1) + ": reference rendered, own PSNR " +
+                                psnrText(referenceError.psnr()) + " dB");
             }
+            referenceErrors[volume.name()].push_back({azimuth, referenceError});
             for (BenchMode mode : o.modes) {
                 std::vector<std::pair<std::optional<int>, double>> samplings;
                 if (mode != BenchMode::Ray && !o.slices.empty())
@@ -488,10 +533,14 @@ int runBench(const std::vector<std::string>& args)
                 else
                     for (double s : o.steps)
                         samplings.emplace_back(std::nullopt, s);
+                for (const core::Classification classification : o.classifications)
                 for (const auto& [slices, step] : samplings)
                 for (const core::RenderScale& renderScale : o.renderScales) {
+                    scene.classifier.classification = classification;
                     Row row;
                     row.volume = volume.name();
+                    row.classification = classification;
+                    row.referenceRmse = referenceError.rmse;
                     row.mode = toString(mode);
                     row.azimuth = azimuth;
                     row.sampling = (slices ? std::to_string(*slices) + " slices" : "step " + fixed(step, 3)) +
@@ -534,11 +583,11 @@ int runBench(const std::vector<std::string>& args)
                     row.samplesPerSecond = samples / (row.times.medianMs * 1e-3);
                     row.rooflineFraction = row.samplesPerSecond / (mode == BenchMode::Ray ? rooflines : slicingRooflines)[volume.name()].samplesPerSecond;
                     row.textureBytes = textures.bytesUploaded();
-                    progress.report(volume.name() + " " + row.mode + " " +
+                    progress.report(volume.name() + " " + row.variant() + " " +
                                     (mode == BenchMode::Ray ? "step " + fixed(step, 3) : std::to_string(*row.slices) + " slices") +
                                     (row.renderScale != 1.0 ? " scale " + fixed(row.renderScale, 3) : "") +
                                     " azimuth " + fixed(azimuth, 1) + ": " + fixed(row.times.medianMs, 1) + " ms, PSNR " +
-                                    psnrText(row.error.psnr) + " dB");
+                                    psnrText(row.claimedPsnr(), row.backed()) + " dB");
                     rows.push_back(row);
                 }
             }
@@ -548,7 +597,8 @@ int runBench(const std::vector<std::string>& args)
     // results.csv and results.json
     std::ostringstream csv;
     csv << "volume,mode,compositing,slices,step,azimuth,frame_ms_median,frame_ms_p90,frame_ms_min,gpu_ms_median,"
-           "rmse,psnr,ssim,cornrow,samples_per_pixel,samples_per_second,roofline_fraction,texture_bytes,render_scale\n";
+           "rmse,psnr,ssim,cornrow,samples_per_pixel,samples_per_second,roofline_fraction,texture_bytes,render_scale,"
+           "classification,reference_rmse,psnr_backed,psnr_claimed\n";
     nlohmann::json jsonRows = nlohmann::json::array();
     for (const Row& r : rows) {
         const std::string gpu = r.times.gpuMedianMs ? std::to_string(*r.times.gpuMedianMs) : "";
@@ -556,7 +606,9 @@ int runBench(const std::vector<std::string>& args)
             << r.step << "," << r.azimuth << "," << r.times.medianMs << "," << r.times.p90Ms << "," << r.times.minMs << ","
             << gpu << "," << r.error.rmse << "," << (std::isinf(r.error.psnr) ? "inf" : std::to_string(r.error.psnr)) << ","
             << r.error.ssim << "," << r.cornrow << "," << r.samplesPerPixel << "," << r.samplesPerSecond << ","
-            << r.rooflineFraction << "," << r.textureBytes << "," << r.renderScale << "\n";
+            << r.rooflineFraction << "," << r.textureBytes << "," << r.renderScale << "," << toString(r.classification) << ","
+            << r.referenceRmse << "," << (r.backed() ? "true" : "false") << ","
+            << (std::isinf(r.claimedPsnr()) ? "inf" : std::to_string(r.claimedPsnr())) << "\n";
         jsonRows.push_back({{"volume", r.volume},
                             {"mode", r.mode},
                             {"compositing", "dvr"},
@@ -575,7 +627,11 @@ int runBench(const std::vector<std::string>& args)
                             {"samples_per_second", r.samplesPerSecond},
                             {"roofline_fraction", r.rooflineFraction},
                             {"texture_bytes", r.textureBytes},
-                            {"render_scale", r.renderScale}});
+                            {"render_scale", r.renderScale},
+                            {"classification", toString(r.classification)},
+                            {"reference_rmse", r.referenceRmse},
+                            {"psnr_backed", r.backed()},
+                            {"psnr_claimed", std::isinf(r.claimedPsnr()) ? nlohmann::json(nullptr) : nlohmann::json(r.claimedPsnr())}});
     }
     writeText(dir / "results.csv", csv.str());
     nlohmann::json meta{{"machine", machine()},
@@ -587,6 +643,13 @@ int runBench(const std::vector<std::string>& args)
                         {"lighting", o.lighting},
                         {"reference_step", o.referenceStep}};
     meta["early_exit"] = o.earlyExit;
+    for (const auto& [name, views] : referenceErrors)
+        for (const auto& [azimuth, e] : views)
+            meta["reference_error"][name].push_back({{"azimuth", azimuth},
+                                                     {"rmse", e.rmse},
+                                                     {"psnr", std::isinf(e.psnr()) ? nlohmann::json(nullptr) : nlohmann::json(e.psnr())},
+                                                     {"max_abs", e.maxAbs},
+                                                     {"compared_step", e.comparedStep}});
     for (const auto& [name, r] : rooflines)
         meta["roofline_samples_per_second"][name] = r.samplesPerSecond;
     for (const auto& [name, r] : slicingRooflines)
@@ -606,7 +669,11 @@ int runBench(const std::vector<std::string>& args)
            << o.transferFunction << ", lighting " << (o.lighting ? "on" : "off") << ", elevation " << o.elevation
            << ", window " << (o.window ? fixed(o.window->centre, 2) + "," + fixed(o.window->width, 2) : std::string("the data range"))
            << ", ray early exit at opacity " << fixed(o.earlyExit, 4)
-           << ". Error against the CPU reference at step " << fixed(o.referenceStep, 4) << " voxel.\n\n";
+           << ". Error against the CPU reference at step " << fixed(o.referenceStep, 4)
+           << " voxel (sub-intervals integrated exactly; its own error, the difference against a render at twice its "
+              "step, is listed per view). A PSNR is backed when the reference's own RMSE is at most a third of the "
+              "measured one; otherwise the report claims only the lower bound PSNR(measured + reference RMSE), "
+              "written \"> X\", and uses that bound in every table.\n\n";
     if (plotted)
         report << "![PSNR against frame time](error_vs_time.png)\n\n";
     else
@@ -619,15 +686,19 @@ int runBench(const std::vector<std::string>& args)
                << " M samples/s; blended slices, " << slicing.fetchesPerPixel << " full-screen slices of one trilinear fetch in "
                << fixed(slicing.times.medianMs, 2) << " ms = " << fixed(slicing.samplesPerSecond / 1e6, 1)
                << " M samples/s. \"Of roofline\" is against the ray loop's for ray and the blended slices' for the slicers.\n\n"
-               << "### Pareto front\n\n" << paretoTable(rows, name)
+               << "### The reference's own error\n\n| azimuth | RMSE | PSNR dB | max abs | against step |\n| --- | --- | --- | --- | --- |\n";
+        for (const auto& [azimuth, e] : referenceErrors[name])
+            report << "| " << azimuth << " | " << e.rmse << " | " << psnrText(e.psnr()) << " | " << fixed(e.maxAbs, 5) << " | "
+                   << fixed(e.comparedStep, 4) << " |\n";
+        report << "\n### Pareto front\n\n" << paretoTable(rows, name)
                << "\n### Fastest configuration of each mode\n\n" << perModeTable(rows, name)
-               << "\n### All rows\n\n| mode | slices | step | scale | azimuth | median ms | p90 ms | PSNR dB | SSIM | cornrow | "
-                  "samples/px | M samples/s | of roofline |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+               << "\n### All rows\n\n| mode | classification | slices | step | scale | azimuth | median ms | p90 ms | PSNR dB | SSIM | cornrow | "
+                  "samples/px | M samples/s | of roofline |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
         for (const Row& r : rows)
             if (r.volume == name)
-                report << "| " << r.mode << " | " << (r.slices ? std::to_string(*r.slices) : "-") << " | " << fixed(r.step, 3)
+                report << "| " << r.mode << " | " << toString(r.classification) << " | " << (r.slices ? std::to_string(*r.slices) : "-") << " | " << fixed(r.step, 3)
                        << " | " << fixed(r.renderScale, 3) << " | " << r.azimuth << " | " << fixed(r.times.medianMs, 1) << " | " << fixed(r.times.p90Ms, 1)
-                       << " | " << psnrText(r.error.psnr) << " | " << fixed(r.error.ssim, 4) << " | " << fixed(r.cornrow, 5)
+                       << " | " << psnrText(r.claimedPsnr(), r.backed()) << " | " << fixed(r.error.ssim, 4) << " | " << fixed(r.cornrow, 5)
                        << " | " << fixed(r.samplesPerPixel, 1) << " | " << fixed(r.samplesPerSecond / 1e6, 1) << " | "
                        << fixed(100.0 * r.rooflineFraction, 0) << "% |\n";
         report << "\n";

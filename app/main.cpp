@@ -23,6 +23,8 @@ commands:
                              --tf PRESET --lighting on|off --elevation DEG --projection P
                              --reference-step S (default 1/16) --window C,W
                              --early-exit A --render-scales LIST (default 1; e.g. 1,auto)
+                             --classifications LIST (post, preintegrated; default post)
+                             The report marks a PSNR the reference cannot back as "> X".
   help                       this text
 
 volume SPEC: a .raw (with NAME.raw.json sidecar, or named name_WxHxD_TYPE.raw), .tif/.tiff,
@@ -34,7 +36,10 @@ volume SPEC: a .raw (with NAME.raw.json sidecar, or named name_WxHxD_TYPE.raw), 
 render flags:
   --volume SPEC --mode axis2d|axis3d|view|ray|reference|slice (default view)
   --compositing dvr|mip|iso --iso VALUE --slices N --step S --window C,W
-  --tf PRESET|FILE.json (ramp mid-band ct-bone ct-skin mri-brain brain-surface)
+  --tf PRESET|FILE.json (ramp mid-band ct-bone ct-skin mri-brain brain-surface, and the stiff
+                             narrow-band step surface-band)
+  --classification post|preintegrated   DVR: classify samples (default), or each segment
+                             between two samples from a pre-integrated 2D table
   --lighting
   --gradients rgb8|rgb16f|onthefly --gradient-filter central|sobel --show-gradients
   --target rgba32f|rgba16f|rgba8 --clip x0,y0,z0,x1,y1,z1 (normalised box)
@@ -44,7 +49,8 @@ render flags:
                              visible bricks' bounds (default skip)
   --projection perspective|ortho --azimuth DEG --elevation DEG --zoom Z
   --size WxH --frames N --out FILE.png --out-float FILE.tif --stats FILE.json
-  --reference-source grid|analytic           (--mode reference; step default 1/16)
+  --reference-source grid|analytic           (--mode reference; step default 1/16; its own
+                             error, against a render at twice the step, in --stats)
   --slice-axis x|y|z --slice-position F     (--mode slice)
 
 exit codes: 0 success, 2 bad input or usage, 1 internal error

@@ -137,13 +137,24 @@ bool SegmentIntegrator::transparent(double t0, double t1) const
     return true;
 }
 
+SegmentShading SegmentShading::part(double u0, double u1) const
+{
+    const auto at = [](double a, double b, double u) { return a + (b - a) * u; };
+    return {at(frontDiffuse, backDiffuse, u0), at(frontSpecular, backSpecular, u0), at(frontDiffuse, backDiffuse, u1),
+            at(frontSpecular, backSpecular, u1)};
+}
+
+glm::dvec4 SegmentShading::lit(const glm::dvec4& rgba, double u) const
+{
+    const double diffuse = frontDiffuse + (backDiffuse - frontDiffuse) * u;
+    const double specular = frontSpecular + (backSpecular - frontSpecular) * u;
+    return glm::dvec4(glm::dvec3(rgba) * diffuse + specular, rgba.a);
+}
+
 glm::dvec4 SegmentIntegrator::integrate(double t0, double t1, double length, const SegmentShading& shading) const
 {
     if (!(length > 0.0))
         return glm::dvec4(0.0);
-    const auto lit = [&](glm::dvec4 rgba) {
-        return glm::dvec4(glm::dvec3(rgba) * shading.diffuse + shading.specular, rgba.a);
-    };
     const auto inside = [](const Piece& p, double t) {
         if (!std::isfinite(p.t0) || !std::isfinite(p.t1))
             return p.rgba0;
@@ -155,19 +166,20 @@ glm::dvec4 SegmentIntegrator::integrate(double t0, double t1, double length, con
         for (const Piece& p : pieces_)
             if (p.t0 <= t0)
                 holder = &p;
-        const glm::dvec4 rgba = lit(inside(*holder, t0));
-        return integratePiece(rgba, rgba, length);
+        const glm::dvec4 rgba = inside(*holder, t0);
+        return integratePiece(shading.lit(rgba, 0.0), shading.lit(rgba, 1.0), length);
     }
     const bool ascending = t1 > t0;
-    const double perT = length / std::abs(t1 - t0);
     glm::dvec4 sum(0.0);
-    // The pieces the segment crosses, in the order the segment meets them.
+    // The pieces the segment crosses, in the order the segment meets them; u: fraction along it.
     const auto visit = [&](const Piece& p) {
         const double lo = std::max(std::min(t0, t1), p.t0), hi = std::min(std::max(t0, t1), p.t1);
         if (!(hi > lo) || sum.a >= 1.0)
             return;
         const double front = ascending ? lo : hi, back = ascending ? hi : lo;
-        sum = under(sum, integratePiece(lit(inside(p, front)), lit(inside(p, back)), (hi - lo) * perT));
+        const double u0 = (front - t0) / (t1 - t0), u1 = (back - t0) / (t1 - t0);
+        sum = under(sum, integratePiece(shading.lit(inside(p, front), u0), shading.lit(inside(p, back), u1),
+                                        (u1 - u0) * length));
     };
     if (ascending)
         std::for_each(pieces_.begin(), pieces_.end(), visit);
@@ -185,7 +197,8 @@ glm::dvec4 SegmentIntegrator::integrateValues(const IntensityWindow& window, dou
         if (t0 == t1)
             return integrate(t0, t0, length, shading);
         const double cross = std::clamp((window.centre - v0) / (v1 - v0), 0.0, 1.0);
-        return under(integrate(t0, t0, cross * length, shading), integrate(t1, t1, (1.0 - cross) * length, shading));
+        return under(integrate(t0, t0, cross * length, shading.part(0.0, cross)),
+                     integrate(t1, t1, (1.0 - cross) * length, shading.part(cross, 1.0)));
     }
     const double r0 = (v0 - window.lower()) / window.width, r1 = (v1 - window.lower()) / window.width;
     if (r0 == r1)
@@ -194,11 +207,11 @@ glm::dvec4 SegmentIntegrator::integrateValues(const IntensityWindow& window, dou
     const double ua = std::clamp((0.0 - r0) / (r1 - r0), 0.0, 1.0), ub = std::clamp((1.0 - r0) / (r1 - r0), 0.0, 1.0);
     const double u0 = std::min(ua, ub), u1 = std::max(ua, ub);
     const double c0 = std::clamp(r0, 0.0, 1.0), c1 = std::clamp(r1, 0.0, 1.0);
-    glm::dvec4 sum = integrate(c0, c0, u0 * length, shading);
+    glm::dvec4 sum = integrate(c0, c0, u0 * length, shading.part(0.0, u0));
     if (sum.a < 1.0)
-        sum = under(sum, integrate(c0, c1, (u1 - u0) * length, shading));
+        sum = under(sum, integrate(c0, c1, (u1 - u0) * length, shading.part(u0, u1)));
     if (sum.a < 1.0)
-        sum = under(sum, integrate(c1, c1, (1.0 - u1) * length, shading));
+        sum = under(sum, integrate(c1, c1, (1.0 - u1) * length, shading.part(u1, 1.0)));
     return sum;
 }
 

@@ -26,11 +26,18 @@
 
 namespace cornrow::core {
 
-// Blinn-Phong over a segment, held constant along it: the straight colour c becomes
-// c * diffuse + specular (diffuse includes the ambient term). Unlit: (1, 0).
+// Blinn-Phong along a segment: at a point the straight colour c becomes c * diffuse + specular
+// (diffuse includes the ambient term). The two terms are given at the segment's front and back and
+// taken as linear between them, so a thin surface anywhere inside is lit as at its own position,
+// to second order. Unlit: (1, 0) at both ends.
 struct SegmentShading {
-    double diffuse = 1.0;
-    double specular = 0.0;
+    double frontDiffuse = 1.0, frontSpecular = 0.0;
+    double backDiffuse = 1.0, backSpecular = 0.0;
+
+    static SegmentShading constant(double diffuse, double specular) { return {diffuse, specular, diffuse, specular}; }
+    // The shading over the part [u0, u1] (fractions of the segment).
+    SegmentShading part(double u0, double u1) const;
+    glm::dvec4 lit(const glm::dvec4& rgba, double u) const;  // straight colour at fraction u
 };
 
 class SegmentIntegrator {

@@ -50,6 +50,16 @@ std::vector<TransferPoint> presetPoints(std::string_view name)
                 {0.5, {0.95, 0.78, 0.68, 0.35}},
                 {0.7, {1.0, 0.92, 0.85, 0.5}},
                 {1.0, {1.0, 1.0, 1.0, 0.6}}};
+    // Stiff functions, where post-classification misses what lies between its samples.
+    if (name == "narrow-band")  // a tent 0.04 of the window wide, opacity 0.6 per voxel at its peak
+        return {{0.0, {1, 0.95, 0.85, 0}}, {0.40, {1, 0.95, 0.85, 0}}, {0.42, {1, 0.95, 0.85, 0.6}},
+                {0.44, {1, 0.95, 0.85, 0}}, {1.0, {1, 0.95, 0.85, 0}}};
+    if (name == "step")  // opacity 0 to 1 within 1/256 of the window: a surface at t = 0.5
+        return {{0.0, {0.9, 0.8, 0.7, 0}}, {0.5, {0.9, 0.8, 0.7, 0}}, {0.5 + 1.0 / 256, {0.9, 0.8, 0.7, 1}},
+                {1.0, {0.9, 0.8, 0.7, 1}}};
+    if (name == "surface-band")  // a high-opacity band 0.06 wide, colour across it
+        return {{0.0, {0, 0, 0, 0}}, {0.47, {0.9, 0.4, 0.2, 0}}, {0.5, {1.0, 0.85, 0.6, 0.95}},
+                {0.53, {0.6, 0.7, 1.0, 0}}, {1.0, {0, 0, 0, 0}}};
     return {};
 }
 
@@ -92,7 +102,7 @@ TransferFunction TransferFunction::preset(std::string_view name)
 
 std::vector<std::string> TransferFunction::presetNames()
 {
-    return {"ramp", "mid-band", "ct-bone", "ct-skin", "mri-brain", "brain-surface"};
+    return {"ramp", "mid-band", "ct-bone", "ct-skin", "mri-brain", "brain-surface", "narrow-band", "step", "surface-band"};
 }
 
 TransferFunction TransferFunction::fromJsonFile(const std::filesystem::path& path)

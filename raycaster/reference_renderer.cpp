@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace cornrow::raycaster {
 
@@ -149,14 +150,14 @@ core::SegmentShading shading(const core::Lighting& l, const glm::dvec3& gradient
     if (glm::dot(n, toEye) < 0.0)
         n = -n;
     const double cosine = std::max(glm::dot(n, toEye), 0.0);
-    return {l.ambient + l.diffuse * cosine, l.specular * std::pow(cosine, l.shininess)};
+    return core::SegmentShading::constant(l.ambient + l.diffuse * cosine, l.specular * std::pow(cosine, l.shininess));
 }
 
 glm::dvec3 shade(const core::Lighting& l, const glm::dvec3& colour, const glm::dvec3& gradient,
                  const glm::dvec3& toEye, double threshold)
 {
     const core::SegmentShading s = shading(l, gradient, toEye, threshold);
-    return colour * s.diffuse + glm::dvec3(s.specular);
+    return colour * s.frontDiffuse + glm::dvec3(s.frontSpecular);
 }
 
 }  // namespace
@@ -226,7 +227,12 @@ core::Image renderReference(const core::Scene& scene, const core::Camera& camera
                 // lighting's, O(ds^2), however steep the transfer function.
                 CellCrossings crossings(analytic ? glm::ivec3(0) : volume.dims(), toBox(at(0.0)),
                                         ray.direction / boxSize);
+                // Shading: Blinn-Phong from the gradient at each sub-interval's ends, linear between.
+                const auto shadingAt = [&](double a) {
+                    return shading(scene.lighting, gradient(at(a)), -ray.direction, threshold);
+                };
                 double a0 = 0.0, front = value(at(0.0));
+                std::optional<core::SegmentShading> frontShading;  // at a0, once a lit sub-interval needed it
                 for (int k = 0; a0 < length && sum.a < 1.0;) {
                     const double grid = std::min((k + 1) * ds, length);
                     const double a1 = std::min(grid, crossings.next(a0, 1e-9 * ds));
@@ -234,15 +240,22 @@ core::Image renderReference(const core::Scene& scene, const core::Camera& camera
                         ++k;
                     const double back = value(at(a1));
                     const double f = classifier.window.apply(front), b = classifier.window.apply(back);
+                    std::optional<core::SegmentShading> backShading;
                     if (!integrator.transparent(std::min(f, b), std::max(f, b))) {
-                        const core::SegmentShading light = lit ? shading(scene.lighting, gradient(at(0.5 * (a0 + a1))),
-                                                                         -ray.direction, threshold)
-                                                               : core::SegmentShading{};
+                        core::SegmentShading light;
+                        if (lit) {
+                            if (!frontShading)
+                                frontShading = shadingAt(a0);
+                            backShading = shadingAt(a1);
+                            light = {frontShading->frontDiffuse, frontShading->frontSpecular, backShading->frontDiffuse,
+                                     backShading->frontSpecular};
+                        }
                         const glm::dvec4 segment =
                             integrator.integrateValues(classifier.window, front, back, (a1 - a0) / ds0, light);
                         sum += (1.0 - sum.a) * segment;
                     }
                     front = back;
+                    frontShading = backShading;
                     a0 = a1;
                 }
                 image.at(column, row) = glm::vec4(sum);

@@ -8,7 +8,7 @@
 // DVR takes the scalar as linear over each sub-interval and integrates the emission-absorption
 // model across it exactly: the window's clamp, the transfer function's breakpoints and the
 // opacity (core/preintegration.h), with Blinn-Phong (same headlight and threshold as the GPU
-// modes) from the gradient at the sub-interval's middle. So its error is the linearisation of the
+// modes) from the gradient at the sub-interval's ends, linear between them. So its error is the linearisation of the
 // scalar and of the shading, second order in the step, whatever the steepness of the transfer
 // function; no early termination. With opacity correction off the model is the samples
 // themselves, and the reference composites its own (one per sub-interval, uncorrected). MIP and

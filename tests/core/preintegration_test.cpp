@@ -110,7 +110,7 @@ TEST_CASE("segments across breakpoints, both directions, against brute force", "
 TEST_CASE("lighting is the shaded straight colour along the segment", "[preintegration]")
 {
     const core::SegmentIntegrator integrator(kBand);
-    const core::SegmentShading light{0.6, 0.25};
+    const core::SegmentShading light = core::SegmentShading::constant(0.6, 0.25);
     const glm::dvec4 lit = integrator.integrate(0.38, 0.46, 1.0, light);
     const glm::dvec4 brute = bruteForce(
         [&](double u) {
@@ -119,6 +119,25 @@ TEST_CASE("lighting is the shaded straight colour along the segment", "[preinteg
         },
         1.0);
     CHECK(largestDifference(lit, brute) < 1e-7);
+}
+
+TEST_CASE("shading linear along the segment lights a thin band where it lies", "[preintegration]")
+{
+    const core::SegmentIntegrator integrator(kBand);
+    const core::SegmentShading light{0.2, 0.0, 1.0, 0.4};  // front: dark, back: bright with a highlight
+    const glm::dvec4 lit = integrator.integrate(0.30, 0.50, 1.0, light);
+    const glm::dvec4 brute = bruteForce(
+        [&](double u) {
+            const glm::dvec4 c = kBand.evaluate(0.30 + 0.20 * u);
+            return glm::dvec4(glm::dvec3(c) * (0.2 + 0.8 * u) + 0.4 * u, c.a);
+        },
+        1.0);
+    // The product of two linear functions is not linear: each piece takes the lit colour as
+    // linear between its ends, exact to the square of the piece's share of the shading change.
+    CHECK(largestDifference(lit, brute) < 2e-3);
+    // The band sits at 0.6 of the way: lit as there, not as at the segment's middle.
+    const glm::dvec4 unlit = integrator.integrate(0.30, 0.50, 1.0);
+    CHECK(lit.r / unlit.r == Approx(0.2 + 0.8 * 0.6 + 0.4 * 0.6 / kBand.evaluate(0.42).r).epsilon(0.05));
 }
 
 TEST_CASE("the window's clamp and a zero-width window are integrated exactly", "[preintegration]")

@@ -1,0 +1,165 @@
+// Stiff transfer functions against the reference (ctest label `quality`): a narrow band, a step
+// from opacity 0 to 1 within one data unit of the window, and a high-opacity surface band, on the
+// Colin27 MRI (brain extracted, Debian's mricron-data) and on Marschner-Lobb. Post-classification
+// and pre-integrated classification at steps 2, 1 and 1/2 in every GPU mode, with the observed
+// convergence order; the reference's own error is checked to be far below what is measured. The
+// numbers are printed (WARN).
+#include "core/gl/headless_context.h"
+#include "core/image_metrics.h"
+#include "core/volume_statistics.h"
+#include "datasets/volume_spec.h"
+#include "gradients/gradient_filter.h"
+#include "support/render_modes.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+using namespace cornrow;
+using test::Mode;
+
+namespace {
+
+const char* const kMri = "/usr/share/mricron/templates/ch2bet.nii.gz";
+
+core::TransferFunction stepWithin(double width)
+{
+    // Opacity 0 to 1 between t = 0.5 and 0.5 + width, one colour.
+    return core::TransferFunction({{0.5, {0.9, 0.8, 0.7, 0.0}}, {0.5 + width, {0.9, 0.8, 0.7, 1.0}}}, "step");
+}
+
+struct Stiff {
+    std::string label;
+    core::TransferFunction tf;
+    bool lit = false;  // the step is an opaque surface: lit, its picture is its shape
+    // What pre-integration gains over post-classification at each step, at least (dB). Measured on
+    // llvmpipe 22.3 at 72x72: the bands 5 to 12 dB; the lit step 2.5 to 4, since an opaque
+    // surface's error is mostly where it lies between two samples, which both classifications
+    // place by the same linear reconstruction.
+    double gain = 5.0;
+};
+
+std::vector<Stiff> stiffFunctions(const core::Volume& volume, const core::IntensityWindow& window)
+{
+    // One unit of integer data; a float volume's window (Marschner-Lobb: 0..1) has 256 levels.
+    const bool integer = volume.type() != core::VoxelType::Float32;
+    return {{"narrow band", core::TransferFunction::preset("narrow-band")},
+            {integer ? "step within one data unit" : "step within 1/256 of the window",
+             stepWithin(integer ? 1.0 / window.width : 1.0 / 256), true, 2.0},
+            {"surface band", core::TransferFunction::preset("surface-band")}};
+}
+
+core::Scene sceneOf(const core::Volume& volume, const core::TransferFunction& tf, const core::IntensityWindow& window)
+{
+    core::Scene scene;
+    scene.volume = &volume;
+    scene.classifier.window = window;
+    scene.classifier.transferFunction = tf;
+    return scene;
+}
+
+double psnrOf(Mode mode, core::Scene scene, core::Classification c, const test::ViewSettings& v, double step,
+              const core::Image& reference)
+{
+    scene.classifier.classification = c;
+    return core::psnr(core::rmse(test::renderWith(mode, scene, v, test::stepOf(step)), reference));
+}
+
+// The reference with its own error; every accuracy claimed below is at least 10 dB under it.
+core::Image checkedReference(const core::Scene& scene, const test::ViewSettings& v, double& ownPsnr)
+{
+    const auto r = raycaster::renderReferenceWithError(scene, test::cameraFor(scene, v), v.size, {1.0 / 16});
+    ownPsnr = r.error.psnr();
+    return r.image;
+}
+
+const Mode kModes[] = {Mode::Axis2D, Mode::Axis3D, Mode::View, Mode::Ray};
+
+}  // namespace
+
+TEST_CASE("stiff transfer functions: pre-integration beats post-classification at every step and converges",
+          "[quality][slow]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    std::vector<std::pair<std::string, core::Volume>> subjects;
+    subjects.emplace_back("marschner-lobb", datasets::loadVolume("synthetic:marschner-lobb:n=48"));
+    if (std::filesystem::exists(kMri))
+        subjects.emplace_back("ch2bet", datasets::loadVolume(kMri));
+    else
+        WARN(kMri << " is missing (Debian's mricron-data): the MRI cases are skipped");
+    for (const auto& [name, volume] : subjects) {
+        const auto stats = core::computeStatistics(volume, 1);
+        const core::IntensityWindow window = core::IntensityWindow::fromRange(stats.min, stats.max);
+        test::ViewSettings v;
+        v.projection = core::Projection::Perspective;
+        v.azimuth = 30;
+        v.elevation = 20;
+        v.size = {72, 72};
+        const core::GradientVolume gradients = gradients::computeGradients(volume);
+        for (const Stiff& stiff : stiffFunctions(volume, window)) {
+            core::Scene scene = sceneOf(volume, stiff.tf, window);
+            if (stiff.lit) {
+                scene.lighting.enabled = true;
+                scene.gradients = &gradients;
+            }
+            double own = 0.0;
+            const core::Image reference = checkedReference(scene, v, own);
+            std::ostringstream report;
+            report << name << ", " << stiff.label << (stiff.lit ? ", lit" : "") << ": reference's own PSNR " << own << " dB";
+            for (Mode m : kModes) {
+                double post[3], pre[3];
+                const double steps[] = {2.0, 1.0, 0.5};
+                for (int k = 0; k < 3; ++k) {
+                    post[k] = psnrOf(m, scene, core::Classification::Post, v, steps[k], reference);
+                    pre[k] = psnrOf(m, scene, core::Classification::Preintegrated, v, steps[k], reference);
+                }
+                // Order from two halvings of the step: 20 log10(2^p) dB per halving.
+                const double orderPost = (post[2] - post[0]) / (2 * 6.0206), orderPre = (pre[2] - pre[0]) / (2 * 6.0206);
+                report << "\n  " << test::name(m) << " PSNR at steps 2, 1, 1/2: post " << post[0] << " " << post[1] << " "
+                       << post[2] << " (order " << orderPost << "), pre-integrated " << pre[0] << " " << pre[1] << " "
+                       << pre[2] << " (order " << orderPre << ")";
+                INFO(name << ", " << stiff.label << ", " << test::name(m));
+                for (int k = 0; k < 3; ++k) {
+                    CHECK(pre[k] > post[k] + stiff.gain);
+                    CHECK(pre[k] < own - 10.0);  // the reference backs the number
+                }
+                CHECK(pre[1] > pre[0] + 1.0);
+                CHECK(pre[2] > pre[1] + 1.0);
+                // Measured 0.4 to 1.3: a steep function of a trilinear field converges at first
+                // order or so (where a segment crosses a voxel plane, the scalar is not linear along it).
+                CHECK(orderPre > 0.3);
+            }
+            WARN(report.str());
+        }
+    }
+}
+
+TEST_CASE("the issue's scene: the MRI with a narrow band, one pixel per voxel column, along z", "[quality][slow]")
+{
+    if (!std::filesystem::exists(kMri)) {
+        WARN(kMri << " is missing (Debian's mricron-data): skipped");
+        return;
+    }
+    const auto context = core::gl::HeadlessContext::create();
+    const auto mri = datasets::loadVolume(kMri);
+    const auto stats = core::computeStatistics(mri, 1);
+    const core::Scene scene =
+        sceneOf(mri, core::TransferFunction::preset("narrow-band"), core::IntensityWindow::fromRange(stats.min, stats.max));
+    test::ViewSettings v;
+    v.size = {mri.dims().x, mri.dims().y};
+    double own = 0.0;
+    const core::Image reference = checkedReference(scene, v, own);
+    const double rayPre = psnrOf(Mode::Ray, scene, core::Classification::Preintegrated, v, 1.0, reference);
+    const double viewPre = psnrOf(Mode::View, scene, core::Classification::Preintegrated, v, 1.0, reference);
+    const double rayPost = psnrOf(Mode::Ray, scene, core::Classification::Post, v, 0.25, reference);
+    const double viewPost = psnrOf(Mode::View, scene, core::Classification::Post, v, 0.25, reference);
+    WARN("ch2bet, narrow band, ortho along z: reference's own PSNR " << own << " dB; pre-integrated at step 1: ray "
+         << rayPre << " dB, view " << viewPre << " dB; post at step 1/4: ray " << rayPost << " dB, view " << viewPost << " dB");
+    CHECK(own >= 55.0);
+    CHECK(rayPre >= 40.0);
+    CHECK(viewPre >= 40.0);
+    CHECK(rayPre > rayPost + 10.0);
+    CHECK(viewPre > viewPost + 10.0);
+}
