@@ -48,14 +48,25 @@ float distanceRatio(vec3 ray)
     return max(hi - lo, 0.0) / uReferenceDistance;
 }
 
-// Pre-integrated: the segment this slice stands for, from the fragment to the next plane (or to
-// where the ray leaves the box); on the first plane a ray meets, from where it enters the box. The
-// segments partition every ray's path through the box, as the ray caster's do.
-vec2 segmentOf(vec3 ray)
+#ifdef PREINTEGRATED
+uniform float uEntryFaces;  // 1 while the box's entry faces are drawn, 0 for the planes
+uniform float uFirstPlane;  // offset of the first plane along uPlaneNormal, world units
+uniform float uPlaneCount;
+
+// Pre-integrated: the length of the segment this fragment stands for, in world units along the
+// ray. A plane's runs to the next plane, or to where the ray leaves the box; an entry face's, from
+// where the ray enters the box to the first plane it meets. So the segments partition every ray's
+// path through the box, as the ray caster's do.
+float segmentOf(vec3 ray)
 {
     vec3 r = rayInBox(ray);
-    return vec2(-r.z <= r.x ? r.x : 0.0, min(r.z, r.y));
+    float cosine = max(abs(dot(ray, uPlaneNormal)), 1e-6);
+    float next = ceil((dot(vWorld, uPlaneNormal) - uFirstPlane) / uPlaneSpacing - 1e-4);
+    float toFirst = next < uPlaneCount ? (uFirstPlane + max(next, 0.0) * uPlaneSpacing - dot(vWorld, uPlaneNormal)) / cosine
+                                       : r.y;
+    return min(mix(r.z, toFirst, uEntryFaces), r.y);
 }
+#endif
 
 #ifdef SOURCE_STACKS
 uniform sampler2DArray uScalar;
@@ -104,13 +115,11 @@ void main()
 #if defined(COMPOSITE_MIP)
     fragColor = vec4(applyWindow(sampleScalar(vTexture)));
 #elif defined(PREINTEGRATED)
-    vec2 segment = segmentOf(ray);
+    float segment = segmentOf(ray);
     vec3 along = ray / uBoxSize;  // texture coordinates per world unit along the ray
-    float front = sampleScalar(vTexture + along * segment.x);
-    float back = sampleScalar(vTexture + along * segment.y);
-    vec4 c = preintegrate(front, back, (segment.y - segment.x) / uReferenceDistance);
+    vec4 c = preintegrate(sampleScalar(vTexture), sampleScalar(vTexture + along * segment), segment / uReferenceDistance);
 #if defined(LIGHTING) || defined(SHOW_GRADIENTS)
-    vec3 gradient = sampleGradient(vTexture + along * (0.5 * (segment.x + segment.y)));
+    vec3 gradient = sampleGradient(vTexture + along * (0.5 * segment));
 #endif
 #ifdef SHOW_GRADIENTS
     c.rgb = gradientColour(gradient) * c.a;

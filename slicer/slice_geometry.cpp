@@ -26,6 +26,33 @@ std::vector<double> centredOffsets(double centre, double spacing, int count)
     return offsets;
 }
 
+std::vector<Polygon> entryFaces(const core::Box& box, bool ortho, const glm::dvec3& eyeOrForward, const core::Box& cut)
+{
+    std::vector<Polygon> faces;
+    for (int axis = 0; axis < 3; ++axis)
+        for (int side = 0; side < 2; ++side) {
+            const double at = side ? box.max[axis] : box.min[axis];
+            const bool entry = ortho ? (side ? eyeOrForward[axis] < 0.0 : eyeOrForward[axis] > 0.0)
+                                     : (side ? eyeOrForward[axis] > at : eyeOrForward[axis] < at);
+            if (!entry || at < cut.min[axis] || at > cut.max[axis])
+                continue;
+            const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+            const double u0 = std::max(box.min[u], cut.min[u]), u1 = std::min(box.max[u], cut.max[u]);
+            const double v0 = std::max(box.min[v], cut.min[v]), v1 = std::min(box.max[v], cut.max[v]);
+            if (!(u1 > u0 && v1 > v0))
+                continue;
+            Polygon face(4, glm::dvec3(0.0));
+            const double us[] = {u0, u1, u1, u0}, vs[] = {v0, v0, v1, v1};
+            for (int k = 0; k < 4; ++k) {
+                face[static_cast<std::size_t>(k)][axis] = at;
+                face[static_cast<std::size_t>(k)][u] = us[k];
+                face[static_cast<std::size_t>(k)][v] = vs[k];
+            }
+            faces.push_back(face);
+        }
+    return faces;
+}
+
 double extentAlong(const core::Box& box, const glm::dvec3& direction)
 {
     return glm::dot(glm::abs(direction), box.size());

@@ -26,6 +26,11 @@ std::vector<double> centredOffsets(double centre, double spacing, int count);
 // or only touches an edge or corner. Vertices are in counter-clockwise order about `normal`.
 Polygon intersectPlaneWithBox(const core::Box& box, const glm::dvec3& normal, double offset);
 
+// The faces of `box` through which rays from the camera enter it (those facing the eye in
+// perspective; those facing against the viewing direction in ortho), each cut to `cut`, as
+// rectangles. None for an eye inside the box.
+std::vector<Polygon> entryFaces(const core::Box& box, bool ortho, const glm::dvec3& eyeOrForward, const core::Box& cut);
+
 // Extent of the box along a unit direction (the length a view-aligned stack has to cover).
 double extentAlong(const core::Box& box, const glm::dvec3& direction);
 

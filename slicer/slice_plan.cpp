@@ -76,7 +76,12 @@ SlicePlan planSlices(const core::Scene& scene, const core::Camera& camera, const
         }
         cut = core::Box{glm::max(clip.min, reach.min), glm::min(clip.max, reach.max)};
     }
-    for (double offset : centredOffsets(centre, plan.spacing, count)) {
+    const std::vector<double> offsets = centredOffsets(centre, plan.spacing, count);
+    plan.firstOffset = offsets.front();
+    if (scene.classifier.classification == core::Classification::Preintegrated && !cut.empty())
+        plan.entryFaces = entryFaces(clip, camera.projection == core::Projection::Ortho,
+                                     camera.projection == core::Projection::Ortho ? camera.forward : camera.eye, cut);
+    for (double offset : offsets) {
         if (cut.empty())
             break;
         Polygon polygon = intersectPlaneWithBox(cut, plan.normal, offset);

@@ -35,6 +35,10 @@ struct SlicePlan {
     bool intermediate = false; // axis2d planes that fall between voxel layers
     int planned = 0;           // the planes the settings ask for
     std::vector<Polygon> polygons;  // front to back: those that meet the visible part of the box
+    // Pre-integration: the clip box's entry faces (cut as the planes are), drawn before the planes;
+    // their fragments own the stretch from where a ray enters the box to the first plane.
+    std::vector<Polygon> entryFaces;
+    double firstOffset = 0.0;  // of the first plane along the normal (world units)
 
     int count() const { return planned; }
     double step() const { return spacing / referenceDistance; }  // voxels

@@ -59,7 +59,11 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
          .chunks = {"common_window.glsl", "common_classify.glsl", "common_preintegrate.glsl", "common_shade.glsl"},
          .features = features});
 
-    const std::vector<glm::vec3> vertices = triangulate(plan.polygons);
+    // Pre-integrated, the box's entry faces first (the stretch before the first plane), then the planes.
+    std::vector<glm::vec3> vertices = triangulate(plan.entryFaces);
+    const auto entryVertices = static_cast<GLsizei>(vertices.size());
+    const std::vector<glm::vec3> planes = triangulate(plan.polygons);
+    vertices.insert(vertices.end(), planes.begin(), planes.end());
     const core::gl::ScopedRenderState restore;
 
     // Textures: scalar on unit 0, transfer function on 1, gradients on 2. Only what the
@@ -98,6 +102,8 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
         program.set("uPreintegrationSize", static_cast<float>(textures_.preintegrationSize()));
         program.set("uBelowWindow", core::constantSegment(scene.classifier.transferFunction, 0.0));
         program.set("uAboveWindow", core::constantSegment(scene.classifier.transferFunction, 1.0));
+        program.set("uFirstPlane", static_cast<float>(plan.firstOffset));
+        program.set("uPlaneCount", static_cast<float>(plan.count()));
     }
     const core::Box box = scene.worldBox();
     program.set("uViewProjection", glm::mat4(camera.viewProjection()));
@@ -148,7 +154,13 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
         glGenQueries(1, &query);
         glBeginQuery(GL_SAMPLES_PASSED, query);
     }
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size()));
+    if (entryVertices > 0) {
+        program.set("uEntryFaces", 1.0f);
+        glDrawArrays(GL_TRIANGLES, 0, entryVertices);
+    }
+    if (preintegrated)
+        program.set("uEntryFaces", 0.0f);
+    glDrawArrays(GL_TRIANGLES, entryVertices, static_cast<GLsizei>(vertices.size()) - entryVertices);
     if (query) {
         glEndQuery(GL_SAMPLES_PASSED);
         GLuint64 count = 0;

@@ -47,7 +47,7 @@ cornrow_add_test(app/render_options_test.cpp LABELS unit LIBS cornrow_app)
 
 # The OSMesa context back end: what `cornrow` uses.
 cornrow_add_test(core/gl/headless_context_test.cpp LABELS gl LIBS cornrow_context_osmesa)
-cornrow_add_test(slicer/slice_renderer_test.cpp LABELS gl LIBS cornrow_context_osmesa cornrow_slicer cornrow_datasets cornrow_gradients)
+cornrow_add_test(slicer/slice_renderer_test.cpp LABELS gl LIBS cornrow_context_osmesa cornrow_slicer cornrow_raycaster cornrow_datasets cornrow_gradients)
 cornrow_add_test(raycaster/ray_caster_test.cpp LABELS gl LIBS cornrow_context_osmesa cornrow_raycaster cornrow_slicer cornrow_datasets cornrow_gradients)
 cornrow_add_test(slicer/slice_view_test.cpp LABELS gl LIBS cornrow_context_osmesa cornrow_slicer cornrow_datasets)
 if(CORNROW_BUILD_EGL)

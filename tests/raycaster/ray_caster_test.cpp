@@ -1,9 +1,11 @@
 #include "raycaster/ray_caster.h"
 
+#include "core/error.h"
 #include "core/gl/headless_context.h"
 #include "core/gl/reduced_resolution.h"
 #include "datasets/volume_spec.h"
 #include "gradients/gradient_filter.h"
+#include "raycaster/reference_renderer.h"
 #include "slicer/slice_renderer.h"
 #include "support/image_stats.h"
 
@@ -267,9 +269,11 @@ TEST_CASE("empty-space skipping takes fewer samples and leaves the image as samp
     scene.lighting.enabled = true;
     const auto gradients = gradients::computeGradients(sphere);
     scene.gradients = &gradients;
+    for (const auto classification : {core::Classification::Post, core::Classification::Preintegrated})
     for (const auto projection : {core::Projection::Ortho, core::Projection::Perspective})
         for (const bool jitter : {false, true})
             for (const double step : {0.37, 1.0}) {
+                scene.classifier.classification = classification;
                 View v;
                 v.projection = projection;
                 v.azimuth = 33.0;
@@ -292,7 +296,8 @@ TEST_CASE("empty-space skipping takes fewer samples and leaves the image as samp
                 float worst = 0.0f;
                 for (std::size_t i = 0; i < all.pixels().size(); ++i)
                     worst = std::max(worst, glm::length(all.pixels()[i] - skipped.pixels()[i]));
-                INFO("step " << step << " jitter " << jitter << ": largest change " << worst << ", samples "
+                INFO((classification == core::Classification::Post ? "post" : "pre-integrated") << " step " << step
+                     << " jitter " << jitter << ": largest change " << worst << ", samples "
                              << allSamples << " -> " << skippedSamples);
                 CHECK(worst < 1e-4f);
                 CHECK(skippedSamples < 0.5 * allSamples);
@@ -368,4 +373,57 @@ TEST_CASE("the empty space follows the classifier from one draw to the next", "[
     scene.classifier.window = {2.0, 0.5};  // everything below the window: t = 0, opacity 0
     caster.draw(scene, cameraFor(scene, v), {}, target);
     CHECK(test::mean(target.read(), 3) == 0.0);
+}
+
+TEST_CASE("pre-integration is exact on a constant volume and where the scalar is linear along the ray", "[gl][raycaster][preintegration]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    // Constant: 16 voxels deep at opacity 0.3 each, whatever the step (the closed form of opacity
+    // correction, which pre-integration reproduces for any segment length).
+    const auto constant = datasets::loadVolume("synthetic:constant:dims=16x16x16,value=1");
+    auto flat = sceneOf(constant, core::TransferFunction({{0.0, {0.5, 0.7, 0.9, 0.3}}}, "constant"));
+    flat.classifier.classification = core::Classification::Preintegrated;
+    View v;
+    v.size = {16, 16};
+    for (double step : {0.37, 1.0, 2.5}) {
+        const auto image = cast(flat, v, {.step = step, .earlyExit = 1.0});
+        CHECK(image.at(8, 8).a == Approx(1.0 - std::pow(0.7, 16.0)).epsilon(1e-5));
+        CHECK(image.at(8, 8).b == Approx(0.9 * (1.0 - std::pow(0.7, 16.0))).epsilon(1e-5));
+    }
+    // A ramp along z seen along z: the scalar is linear along every ray inside the clip box (which
+    // leaves out the half voxel at each face, where the texture clamps), so pre-integrated segments
+    // of any length are exact up to the table; post-classification is not.
+    const auto ramp = datasets::loadVolume("synthetic:ramp:n=32,axis=z");
+    auto scene = sceneOf(ramp, core::TransferFunction({{0.0, {0.2, 0.1, 0.9, 0.0}}, {0.45, {0.9, 0.5, 0.1, 0.25}},
+                                                       {0.55, {0.9, 0.9, 0.2, 0.02}}, {1.0, {1, 1, 1, 0.1}}}, "bands"));
+    scene.clip = {{0.0, 0.0, 1.0 / 64}, {1.0, 1.0, 63.0 / 64}};
+    v.size = {24, 24};
+    const auto reference = raycaster::renderReference(scene, cameraFor(scene, v), v.size, {1.0 / 16});
+    for (double step : {0.37, 1.0, 2.5}) {
+        scene.classifier.classification = core::Classification::Preintegrated;
+        const double pre = test::rmse(cast(scene, v, {.step = step, .earlyExit = 1.0}), reference);
+        scene.classifier.classification = core::Classification::Post;
+        const double post = test::rmse(cast(scene, v, {.step = step, .earlyExit = 1.0}), reference);
+        INFO("step " << step << ": RMSE pre-integrated " << pre << ", post " << post);
+        CHECK(pre < 2e-4);  // the 256-entry table's interpolation, float32
+        if (step > 1.0)
+            CHECK(pre < post / 10.0);
+    }
+}
+
+TEST_CASE("pre-integration refuses MIP, isosurfaces and uncorrected opacity", "[gl][raycaster][preintegration]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto sphere = datasets::loadVolume("synthetic:sphere:n=16");
+    auto scene = sceneOf(sphere, faintRamp(0.2));
+    scene.classifier.classification = core::Classification::Preintegrated;
+    View v;
+    v.size = {8, 8};
+    scene.compositing = core::Compositing::Mip;
+    CHECK_THROWS_AS(cast(scene, v, {}), core::InputError);
+    scene.compositing = core::Compositing::Iso;
+    CHECK_THROWS_AS(cast(scene, v, {}), core::InputError);
+    scene.compositing = core::Compositing::Dvr;
+    scene.classifier.opacityCorrection = false;
+    CHECK_THROWS_AS(cast(scene, v, {}), core::InputError);
 }

@@ -3,6 +3,7 @@
 #include "core/gl/headless_context.h"
 #include "datasets/volume_spec.h"
 #include "gradients/gradient_filter.h"
+#include "raycaster/reference_renderer.h"
 #include "support/image_stats.h"
 
 #include <catch2/catch.hpp>
@@ -343,8 +344,11 @@ TEST_CASE("empty-space skipping cuts the planes to the visible bricks and leaves
     auto scene = sceneOf(sphere, "");
     scene.classifier.transferFunction =
         core::TransferFunction({{0.0, {1, 1, 1, 0.0}}, {0.2, {1, 1, 1, 0.0}}, {1.0, {1, 1, 1, 0.3}}}, "shell");
+    for (const auto classification : {core::Classification::Post, core::Classification::Preintegrated})
     for (const auto method : {SlicingMethod::Axis2D, SlicingMethod::Axis3D, SlicingMethod::ViewAligned})
         for (const auto projection : {core::Projection::Ortho, core::Projection::Perspective}) {
+            // Pre-integrated planes reach one segment beyond the visible bricks (slice_plan.cpp).
+            scene.classifier.classification = classification;
             core::gl::ProgramCache programs;
             core::gl::SceneTextures textures(sphere);
             slicer::SliceRenderer renderer(programs, textures);
@@ -359,10 +363,51 @@ TEST_CASE("empty-space skipping cuts the planes to the visible bricks and leaves
             settings.skipEmptySpace = true;
             const auto planSkip = renderer.draw(scene, camera, settings, target);
             const auto skipped = target.read();
-            INFO("fragments " << fragmentsAll << " -> " << renderer.lastSampleCount());
+            INFO((classification == core::Classification::Post ? "post" : "pre-integrated") << " fragments "
+                 << fragmentsAll << " -> " << renderer.lastSampleCount());
             CHECK(planSkip.count() == planAll.count());  // the same planes, cut shorter
             CHECK(renderer.lastSampleCount() < fragmentsAll / 2);
             CHECK(test::rmse(all, skipped) < 1e-5);
             CHECK(test::mean(skipped, 3) > 0.02);
+        }
+}
+
+TEST_CASE("pre-integrated slicing is exact on a constant volume and where the scalar is linear along the ray", "[gl][slicer][preintegration]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto constant = datasets::loadVolume("synthetic:constant:dims=16x16x16,value=1");
+    auto flat = sceneOf(constant, "");
+    flat.classifier.transferFunction = core::TransferFunction({{0.0, {0.5, 0.7, 0.9, 0.3}}}, "constant");
+    flat.classifier.classification = core::Classification::Preintegrated;
+    const auto ramp = datasets::loadVolume("synthetic:ramp:n=32,axis=z");
+    auto scene = sceneOf(ramp, "");
+    scene.classifier.transferFunction = core::TransferFunction(
+        {{0.0, {0.2, 0.1, 0.9, 0.0}}, {0.45, {0.9, 0.5, 0.1, 0.25}}, {0.55, {0.9, 0.9, 0.2, 0.02}}, {1.0, {1, 1, 1, 0.1}}},
+        "bands");
+    // The scalar is linear along every ray inside the clip box, which leaves out the half voxel
+    // at each face where the texture clamps: pre-integrated slabs are exact up to the table.
+    scene.clip = {{0.0, 0.0, 1.0 / 64}, {1.0, 1.0, 63.0 / 64}};
+    const glm::ivec2 size{24, 24};
+    const auto camera = core::makeCamera({core::Projection::Ortho, 0.0, 0.0, 1.0}, ramp.extent(), size);
+    const auto reference = raycaster::renderReference(scene, camera, size, {1.0 / 16});
+    for (const auto method : {SlicingMethod::Axis2D, SlicingMethod::Axis3D, SlicingMethod::ViewAligned})
+        for (double step : {0.37, 1.0, 2.5}) {
+            Setup s;
+            s.method = method;
+            s.step = step;
+            s.size = {16, 16};
+            INFO("method " << static_cast<int>(method) << " step " << step);
+            const auto image = render(flat, s);
+            CHECK(image.at(8, 8).a == Approx(1.0 - std::pow(0.7, 16.0)).epsilon(1e-5));
+            s.size = size;
+            scene.classifier.classification = core::Classification::Preintegrated;
+            const double pre = test::rmse(render(scene, s), reference);
+            scene.classifier.classification = core::Classification::Post;
+            const double post = test::rmse(render(scene, s), reference);
+            INFO("RMSE pre-integrated " << pre << ", post " << post);
+            // The 256-entry table's interpolation; axis2d blends two layers of its stack in float32.
+            CHECK(pre < 2e-4);
+            if (step > 1.0)
+                CHECK(pre < post / 10.0);
         }
 }
