@@ -38,7 +38,7 @@ public:
     GLuint classifiedTransferFunction(const TransferFunction& tf, double distanceRatio, bool correct);
     static constexpr int kTransferTableSize = 1024;
     // The pre-integration table for segments of `length` ds0 (core::preintegrationTable); the
-    // last few are kept. Its size and format are kPreintegrationTableSize and RGBA32F unless set
+    // last few are kept. Its size and format are kPreintegrationTableSize and RGBA16F unless set
     // (for measuring them).
     GLuint preintegrationTable(const TransferFunction& tf, double length);
     void setPreintegrationFormat(int size, bool halfFloat);
@@ -104,7 +104,7 @@ private:
     };
     std::vector<PreintegrationTable> preintegration_;  // most recent last
     int preintegrationSize_ = kPreintegrationTableSize;
-    bool preintegrationHalf_ = false;
+    bool preintegrationHalf_ = true;  // RGBA16F: the error and frame time of RGBA32F at half the memory (stiff_test)
     std::size_t bytesUploaded_ = 0;
 };
 

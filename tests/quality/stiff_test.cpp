@@ -4,6 +4,7 @@
 // and pre-integrated classification at steps 2, 1 and 1/2 in every GPU mode, with the observed
 // convergence order; the reference's own error is checked to be far below what is measured. The
 // numbers are printed (WARN).
+#include "core/gl/frame_timer.h"
 #include "core/gl/headless_context.h"
 #include "core/image_metrics.h"
 #include "core/volume_statistics.h"
@@ -13,8 +14,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <map>
+#include <tuple>
 #include <sstream>
 
 using namespace cornrow;
@@ -162,4 +166,53 @@ TEST_CASE("the issue's scene: the MRI with a narrow band, one pixel per voxel co
     CHECK(viewPre >= 40.0);
     CHECK(rayPre > rayPost + 10.0);
     CHECK(viewPre > viewPost + 10.0);
+}
+
+TEST_CASE("the pre-integration table: size and format against error and build time", "[quality][slow]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    std::vector<std::pair<std::string, core::Volume>> subjects;
+    subjects.emplace_back("marschner-lobb", datasets::loadVolume("synthetic:marschner-lobb:n=48"));
+    if (std::filesystem::exists(kMri))
+        subjects.emplace_back("ch2bet", datasets::loadVolume(kMri));
+    for (const auto& [name, volume] : subjects) {
+        const auto stats = core::computeStatistics(volume, 1);
+        core::Scene scene = sceneOf(volume, core::TransferFunction::preset("narrow-band"),
+                                    core::IntensityWindow::fromRange(stats.min, stats.max));
+        scene.classifier.classification = core::Classification::Preintegrated;
+        test::ViewSettings v;
+        v.projection = core::Projection::Perspective;
+        v.azimuth = 30;
+        v.elevation = 20;
+        v.size = {96, 96};
+        const core::Camera camera = test::cameraFor(scene, v);
+        const core::Image reference = raycaster::renderReference(scene, camera, v.size, {1.0 / 16});
+        std::map<std::tuple<int, bool, double>, double> psnr;
+        std::ostringstream report;
+        report << name << ", narrow band, pre-integrated ray caster: PSNR at steps 1 and 1/4 by table size and format";
+        for (int size : {64, 128, 256, 512, 1024})
+            for (bool half : {false, true}) {
+                core::gl::ProgramCache programs;
+                core::gl::SceneTextures textures(volume);
+                textures.setPreintegrationFormat(size, half);
+                raycaster::RayCaster caster(programs, textures);
+                const core::gl::Framebuffer target(v.size, core::gl::ColorFormat::RGBA32F);
+                report << "\n  " << size << "x" << size << (half ? " RGBA16F " : " RGBA32F ")
+                       << size * size * (half ? 8 : 16) / 1024 << " KiB:";
+                for (double step : {1.0, 0.25}) {
+                    caster.draw(scene, camera, {.step = step, .earlyExit = 1.0}, target);
+                    psnr[{size, half, step}] = core::psnr(core::rmse(target.read(), reference));
+                    report << " " << psnr[{size, half, step}] << " dB";
+                }
+                const auto times = core::gl::timeFrames(5, false, [&] { caster.draw(scene, camera, {.step = 1.0}, target); });
+                report << ", " << times.medianMs << " ms a frame at step 1";
+            }
+        WARN(report.str());
+        // At step 1 the linear reconstruction between samples sets the error, not the table. At
+        // 1/4 the table shows; 256 entries are converged to 0.5 dB of 1024; half floats cost
+        // under 0.1 dB.
+        CHECK(psnr[{256, false, 0.25}] > psnr[{1024, false, 0.25}] - 0.5);
+        CHECK(std::abs(psnr[{256, true, 0.25}] - psnr[{256, false, 0.25}]) < 0.1);
+        CHECK(std::abs(psnr[{256, false, 1.0}] - psnr[{1024, false, 1.0}]) < 1.0);
+    }
 }

@@ -5,6 +5,7 @@
 #include "core/classifier.h"
 #include "core/gl/headless_context.h"
 #include "core/image_metrics.h"
+#include "raycaster/reference_renderer.h"
 #include "datasets/volume_spec.h"
 #include "gradients/gradient_filter.h"
 #include "slicer/slice_plan.h"
@@ -51,19 +52,24 @@ void checkSane(const core::Image& image, const std::string& what)
     }
 }
 
-// Renders every mode, checks sanity, and checks each GPU mode against the reference.
-void checkAllModes(const core::Scene& scene, const test::ViewSettings& v, double bound, const std::string& label)
+// Renders every mode, checks sanity, and checks each GPU mode against the reference; returns the
+// largest RMSE.
+double checkAllModes(const core::Scene& scene, const test::ViewSettings& v, double bound, const std::string& label)
 {
     const auto reference = test::renderWith(Mode::Reference, scene, v, test::stepOf(1.0 / 16));
     checkSane(reference, label + " reference");
+    double worst = 0.0;
     for (Mode m : kGpuModes) {
         if (m == Mode::Ray && scene.compositing == core::Compositing::Iso)
             continue;
         const auto image = test::renderWith(m, scene, v);
         checkSane(image, label + " " + test::name(m));
         INFO(label << " " << test::name(m));
-        CHECK(core::rmse(image, reference) < bound);
+        const double e = core::rmse(image, reference);
+        CHECK(e < bound);
+        worst = std::max(worst, e);
     }
+    return worst;
 }
 
 }  // namespace
@@ -252,4 +258,62 @@ TEST_CASE("the reference is deterministic", "[stability]")
     const auto a = test::renderWith(Mode::Reference, scene, v, test::stepOf(1.0 / 8));
     const auto b = test::renderWith(Mode::Reference, scene, v, test::stepOf(1.0 / 8));
     CHECK(a.pixels() == b.pixels());
+}
+
+TEST_CASE("pre-integration: a band narrower than a table texel, an opacity of 1 at one point only", "[stability]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    test::ViewSettings v;
+    v.azimuth = 30;
+    v.elevation = 20;
+    v.size = {48, 48};
+    const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=32");
+    // A fifth of a texel of the 256-entry pre-integration table, off its grid (and below the
+    // 1024-entry post-classification table's texel too).
+    const double centre = 128.3 / 255.0, width = 0.2 / 255.0;
+    const core::TransferFunction thin({{centre - width / 2, {1, 0.9, 0.8, 0}}, {centre, {1, 0.9, 0.8, 0.8}},
+                                       {centre + width / 2, {1, 0.9, 0.8, 0}}}, "thin");
+    // Opacity 1 at t = 0.5 and nowhere else: -ln(1 - a) is infinite there but integrable, so a ray
+    // through it keeps a finite optical depth; a sample that lands on it is opaque.
+    const core::TransferFunction point({{0.4, {0.8, 0.9, 1, 0}}, {0.5, {0.8, 0.9, 1, 1}}, {0.6, {0.8, 0.9, 1, 0}}}, "point");
+    for (const auto& [tf, label] : {std::pair{thin, "band of a fifth of a texel"}, std::pair{point, "opacity 1 at a point"}}) {
+        auto scene = sceneOf(ml, tf, {0.5, 1.0});
+        double worst[2] = {};
+        for (const auto c : {core::Classification::Post, core::Classification::Preintegrated}) {
+            scene.classifier.classification = c;
+            const bool pre = c == core::Classification::Preintegrated;
+            // Measured on llvmpipe 22.3: the thin band 0.016 pre-integrated (smeared over a
+            // texel, its integral kept) against 0.03 post (samples miss it); the point 0.016 and 0.034.
+            worst[pre] = checkAllModes(scene, v, pre ? 0.03 : 0.1, std::string(label) + (pre ? " pre-integrated" : " post"));
+        }
+        WARN(label << ": largest RMSE against the reference over the GPU modes at step 1: post " << worst[0]
+                   << ", pre-integrated " << worst[1]);
+        CHECK(worst[1] < worst[0]);
+    }
+}
+
+TEST_CASE("the reference's own error estimate bounds its error", "[stability]")
+{
+    const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=24");
+    const auto gradients = gradients::computeGradients(ml);
+    test::ViewSettings v;
+    v.projection = core::Projection::Perspective;
+    v.azimuth = 30;
+    v.elevation = 20;
+    v.size = {32, 32};
+    for (const char* preset : {"narrow-band", "step", "mid-band"}) {
+        auto scene = sceneOf(ml, core::TransferFunction::preset(preset), {0.5, 1.0});
+        scene.lighting.enabled = true;
+        scene.gradients = &gradients;
+        const auto camera = test::cameraFor(scene, v);
+        const auto truth = raycaster::renderReference(scene, camera, v.size, {1.0 / 128});
+        for (double step : {1.0 / 4, 1.0 / 16}) {
+            const auto r = raycaster::renderReferenceWithError(scene, camera, v.size, {step});
+            const double actual = core::rmse(r.image, truth);
+            INFO(preset << " at step " << step << ": estimate " << r.error.rmse << ", actual " << actual);
+            CHECK(std::isfinite(r.error.rmse));
+            CHECK(actual <= r.error.rmse * 1.05);  // 5% for the truth's own error at 1/128
+            CHECK(r.error.comparedStep == 2.0 * step);
+        }
+    }
 }
