@@ -405,7 +405,7 @@ TEST_CASE("pre-integration is exact on a constant volume and where the scalar is
         scene.classifier.classification = core::Classification::Post;
         const double post = test::rmse(cast(scene, v, {.step = step, .earlyExit = 1.0}), reference);
         INFO("step " << step << ": RMSE pre-integrated " << pre << ", post " << post);
-        CHECK(pre < 2e-4);  // the 256-entry table's interpolation, float32
+        CHECK(pre < 4e-4);  // the 256-entry RGBA16F table: 2^-11 relative precision, and its interpolation
         if (step > 1.0)
             CHECK(pre < post / 10.0);
     }

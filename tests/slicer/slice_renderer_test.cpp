@@ -405,8 +405,8 @@ TEST_CASE("pre-integrated slicing is exact on a constant volume and where the sc
             scene.classifier.classification = core::Classification::Post;
             const double post = test::rmse(render(scene, s), reference);
             INFO("RMSE pre-integrated " << pre << ", post " << post);
-            // The 256-entry table's interpolation; axis2d blends two layers of its stack in float32.
-            CHECK(pre < 2e-4);
+            // The 256-entry RGBA16F table: 2^-11 relative precision, and its interpolation.
+            CHECK(pre < 4e-4);
             if (step > 1.0)
                 CHECK(pre < post / 10.0);
         }
