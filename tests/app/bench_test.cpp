@@ -96,6 +96,33 @@ TEST_CASE("bench renders each configuration at every render scale asked", "[app]
     CHECK(report.find("step 1.000, scale auto") != std::string::npos);
 }
 
+TEST_CASE("bench compares classifications and marks what the reference cannot back", "[app][bench]")
+{
+    test::TempDir dir;
+    const auto out = (dir / "bench").string();
+    REQUIRE(run("bench --volume synthetic:marschner-lobb:n=16 --modes view,ray --classifications post,preintegrated "
+                "--tf narrow-band --lighting off --size 24x24 --steps 1,0.25 --azimuths 30 --frames 1 --reference-step 1/4 --out " + out,
+                dir) == 0);
+    const auto json = nlohmann::json::parse(slurp(dir / "bench" / "results.json"));
+    CHECK(json["rows"].size() == 2 * 2 * 2);  // modes x classifications x steps
+    std::map<std::string, int> byClassification;
+    for (const auto& r : json["rows"]) {
+        ++byClassification[r["classification"].get<std::string>()];
+        const double measured = r["rmse"].get<double>(), reference = r["reference_rmse"].get<double>();
+        CHECK(r["psnr_backed"].get<bool>() == (reference <= measured / 3.0));
+        if (!r["psnr_backed"].get<bool>())
+            CHECK(r["psnr_claimed"].get<double>() < r["psnr"].get<double>());
+    }
+    CHECK(byClassification["post"] == 4);
+    CHECK(byClassification["preintegrated"] == 4);
+    const auto& own = json["meta"]["reference_error"]["synthetic:marschner-lobb:n=16"];
+    REQUIRE(own.size() == 1);
+    CHECK(own[0]["compared_step"] == Approx(0.5));
+    const std::string report = slurp(dir / "bench" / "REPORT.md");
+    CHECK(report.find("The reference's own error") != std::string::npos);
+    CHECK(report.find("ray pre") != std::string::npos);
+}
+
 TEST_CASE("bench refuses bad flags with exit 2", "[app][bench]")
 {
     test::TempDir dir;
@@ -105,6 +132,8 @@ TEST_CASE("bench refuses bad flags with exit 2", "[app][bench]")
     CHECK(slurp(dir / "stderr").find("--render-scales") != std::string::npos);
     CHECK(run("bench --window 10 --out x", dir) == 2);
     CHECK(run("bench --early-exit 0 --out x", dir) == 2);
+    CHECK(run("bench --classifications post,exact --out x", dir) == 2);
+    CHECK(slurp(dir / "stderr").find("--classifications") != std::string::npos);
     CHECK(run("bench --volume synthetic:sphere", dir) == 2);  // no --out
     CHECK(slurp(dir / "stderr").find("--out") != std::string::npos);
 }

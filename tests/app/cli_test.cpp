@@ -260,6 +260,43 @@ TEST_CASE("every bad input is exit 2 with one line naming it", "[app]")
     checkBadInput("render --mode ray --slices 10", "--slices");
     checkBadInput("render --mode view --compositing iso --iso 0.5", "--compositing iso");
     checkBadInput("render --mode view --lighting --gradients onthefly", "onthefly");
+    checkBadInput("render --classification pre", "--classification");
+    checkBadInput("render --mode ray --classification preintegrated --compositing mip", "--compositing dvr");
+    checkBadInput("render --mode view --classification preintegrated --opacity-correction off", "--opacity-correction off");
+}
+
+TEST_CASE("pre-integrated classification renders in every GPU mode; the reference reports its own error", "[app]")
+{
+    test::TempDir dir;
+    const auto stats = (dir / "a.json").string(), tif = (dir / "a.tif").string();
+    for (const char* mode : {"axis2d", "axis3d", "view", "ray"}) {
+        INFO(mode);
+        const Result r = runCornrow(std::string("render --mode ") + mode + " --classification preintegrated --tf narrow-band "
+                                    "--lighting --size 32x32 --volume synthetic:marschner-lobb:n=16 --out-float " + tif +
+                                    " --stats " + stats);
+        INFO(r.err);
+        REQUIRE(r.exitCode == 0);
+        const auto json = nlohmann::json::parse(slurp(stats));
+        CHECK(json["classification"] == "preintegrated");
+        CHECK(json["reference_error"].is_null());
+        const auto image = cornrow::core::readImage(tif);
+        CHECK(image.at(16, 16).a > 0.0f);
+    }
+    const Result r = runCornrow("render --mode reference --tf narrow-band --size 24x24 --volume synthetic:marschner-lobb:n=16 "
+                                "--stats " + stats);
+    INFO(r.err);
+    REQUIRE(r.exitCode == 0);
+    CHECK(r.out.find("own error") != std::string::npos);
+    const auto json = nlohmann::json::parse(slurp(stats));
+    CHECK(json["classification"].is_null());
+    CHECK(json["reference_error"]["compared_step"] == Approx(0.125));
+    CHECK(json["reference_error"]["rmse"].get<double>() >= 0.0);
+    CHECK(json["reference_error"]["rmse"].get<double>() < 0.01);
+    // The reference integrates exactly whatever the classification: the flag has no effect there.
+    const Result warned = runCornrow("render --mode reference --classification preintegrated --size 8x8 "
+                                     "--volume synthetic:sphere:n=8");
+    CHECK(warned.exitCode == 0);
+    CHECK(warned.err.find("ignores --classification") != std::string::npos);
 }
 
 TEST_CASE("a failing render leaves no output file behind", "[app]")

@@ -57,6 +57,9 @@ TEST_CASE("the whole flag set of CLI.md parses", "[app]")
     CHECK(*o.outFloat == "a.tif");
     CHECK(*o.stats == "a.json");
     CHECK(parseRenderOptions({"--slices", "256"}).slices == 256);
+    CHECK(parseRenderOptions({}).classification == cornrow::core::Classification::Post);
+    CHECK(parseRenderOptions({"--classification", "preintegrated"}).classification ==
+          cornrow::core::Classification::Preintegrated);
 }
 
 TEST_CASE("malformed or unknown flags are named in the error", "[app]")
