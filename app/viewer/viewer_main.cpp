@@ -3,6 +3,8 @@
 // Mouse: left-drag orbits, wheel zooms, right-drag adjusts the window (horizontal: width,
 // vertical: centre), middle-drag pans. Keys: 1-4 axis2d, axis3d, view, ray; M cycles DVR, MIP,
 // isosurface; L lighting; G gradient colour; + and - the step; J jitter; O opacity correction;
+// P post-classification or pre-integrated classification (DVR; the table is rebuilt as the
+// transfer function is edited, and its build time shown);
 // R resets the view; S writes a numbered screenshot (never overwriting); H help; Esc quits.
 // D splits the window: the current mode, a second mode, and their difference as a heat map.
 // A Dear ImGui panel shows and sets the same state, the frame time (median of the last 30), a
@@ -18,6 +20,7 @@
 #include "core/gl/program_cache.h"
 #include "core/gl/scene_textures.h"
 #include "core/image_io.h"
+#include "core/preintegration.h"
 #include "core/volume_statistics.h"
 #include "datasets/volume_spec.h"
 #include "gradients/gradient_filter.h"
@@ -57,6 +60,7 @@ struct ViewerState {
     ViewMode mode = ViewMode::View;
     core::Compositing compositing = core::Compositing::Dvr;
     bool lighting = true, showGradients = false, jitter = false, opacityCorrection = true, help = false;
+    bool preintegrated = false;  // pre-integrated classification (DVR with opacity correction)
     double step = 1.0;  // voxels
     double azimuth = 30.0, elevation = 20.0, zoom = 1.0;
     glm::dvec2 pan{0.0};  // in normalised device coordinates
@@ -88,6 +92,7 @@ struct Viewer {
     std::vector<float> histogram;  // log counts, for the transfer-function editor
     std::future<double> psnr;      // the PSNR against the reference, when asked for
     std::optional<double> lastPsnr;
+    std::optional<double> preintegrationMs;  // the last pre-integration table build
 };
 
 Viewer* viewerOf(GLFWwindow* window) { return static_cast<Viewer*>(glfwGetWindowUserPointer(window)); }
@@ -121,6 +126,7 @@ void onKey(GLFWwindow* window, int key, int, int action, int)
     case GLFW_KEY_G: s.showGradients = !s.showGradients; break;
     case GLFW_KEY_J: s.jitter = !s.jitter; break;
     case GLFW_KEY_O: s.opacityCorrection = !s.opacityCorrection; break;
+    case GLFW_KEY_P: s.preintegrated = !s.preintegrated; break;
     case GLFW_KEY_H: s.help = !s.help; break;
     case GLFW_KEY_D: s.split = !s.split; break;
     case GLFW_KEY_R: {
@@ -281,6 +287,12 @@ bool panel(Viewer& v, double medianMs)
     }
     changed |= ImGui::Checkbox("gradient colour (G)", &s.showGradients);
     changed |= ImGui::Checkbox("opacity correction (O)", &s.opacityCorrection);
+    changed |= ImGui::Checkbox("pre-integrated classification (P)", &s.preintegrated);
+    if (s.preintegrated && (s.compositing != core::Compositing::Dvr || !s.opacityCorrection))
+        ImGui::TextUnformatted("  (DVR with opacity correction only: post now)");
+    else if (s.preintegrated && v.preintegrationMs)
+        ImGui::Text("  table %dx%d, last built in %.1f ms", core::kPreintegrationTableSize, core::kPreintegrationTableSize,
+                    *v.preintegrationMs);
     changed |= ImGui::Checkbox("jitter (J)", &s.jitter);
     changed |= ImGui::Checkbox("split view with difference (D)", &s.split);
     if (s.split) {
@@ -298,7 +310,7 @@ bool panel(Viewer& v, double medianMs)
             ImGui::Text("PSNR %.2f dB (for the view when asked)", *v.lastPsnr);
     }
     if (s.help)
-        ImGui::TextUnformatted("1-4 mode  M compositing  L light  G gradients\n+/- step  J jitter  O opacity corr.\n"
+        ImGui::TextUnformatted("1-4 mode  M compositing  L light  G gradients\n+/- step  J jitter  O opacity corr.  P pre-integration\n"
                                "R reset  S screenshot  H help  Esc quit\nleft: orbit  wheel: zoom  right: window  middle: pan");
     else
         ImGui::TextUnformatted("H: help");
@@ -435,6 +447,9 @@ int run(int argc, char** argv)
             std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) { return a.t < b.t; });
             scene.classifier.transferFunction = core::TransferFunction(points, "viewer");
             scene.classifier.opacityCorrection = s.opacityCorrection;
+            // Pre-integration classifies DVR segments over their real length; elsewhere post.
+            const bool preintegrated = s.preintegrated && s.compositing == core::Compositing::Dvr && s.opacityCorrection;
+            scene.classifier.classification = preintegrated ? core::Classification::Preintegrated : core::Classification::Post;
             const glm::dvec3 spacing = volume.spacing();
             scene.classifier.referenceDistance = std::min({spacing.x, spacing.y, spacing.z});
             scene.compositing = s.compositing;
@@ -470,9 +485,10 @@ int run(int argc, char** argv)
                 v.frameMs.pop_front();
             medianMs = core::gl::percentile({v.frameMs.begin(), v.frameMs.end()}, 0.5);
             char title[512];
-            std::snprintf(title, sizeof title, "cornrow-view - %s - %s %s%s - %.1f ms", volume.name().c_str(),
+            std::snprintf(title, sizeof title, "cornrow-view - %s - %s %s%s%s - %.1f ms", volume.name().c_str(),
                           kModeNames[static_cast<int>(s.mode)], kCompositingNames[static_cast<int>(s.compositing)],
-                          s.split ? " (split)" : "", ms);
+                          preintegrated ? " pre-integrated" : "", s.split ? " (split)" : "", ms);
+            v.preintegrationMs = textures.lastPreintegrationBuildMs();
             glfwSetWindowTitle(v.window, title);
             s.dirty = false;
         }

@@ -4,6 +4,8 @@
 #include "core/gl/texture_upload.h"
 #include "core/texture_data.h"
 
+#include <chrono>
+
 namespace cornrow::core::gl {
 
 namespace {
@@ -156,9 +158,11 @@ GLuint SceneTextures::preintegrationTable(const TransferFunction& tf, double len
     constexpr std::size_t kKept = 8;
     if (preintegration_.size() == kKept)
         preintegration_.erase(preintegration_.begin());
+    const auto start = std::chrono::steady_clock::now();
     preintegration_.push_back({tf.points(), length,
                                uploadTable2D(core::preintegrationTable(tf, preintegrationSize_, length), preintegrationSize_,
                                              preintegrationHalf_ ? GL_RGBA16F : GL_RGBA32F)});
+    preintegrationBuildMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return preintegration_.back().texture.name();
 }
 

@@ -43,6 +43,8 @@ public:
     GLuint preintegrationTable(const TransferFunction& tf, double length);
     void setPreintegrationFormat(int size, bool halfFloat);
     int preintegrationSize() const { return preintegrationSize_; }
+    // How long the last table took to build and upload (ms), for the viewer's edits.
+    std::optional<double> lastPreintegrationBuildMs() const { return preintegrationBuildMs_; }
     // For a window (centre, width > 0) in texture units: (x, y) such that a texture value v reads
     // its classified entry at v * x + y (the window's t, mapped onto the table's texel centres).
     static glm::vec2 classifiedTableMap(glm::vec2 textureWindow)
@@ -104,6 +106,7 @@ private:
     };
     std::vector<PreintegrationTable> preintegration_;  // most recent last
     int preintegrationSize_ = kPreintegrationTableSize;
+    std::optional<double> preintegrationBuildMs_;
     bool preintegrationHalf_ = true;  // RGBA16F: the error and frame time of RGBA32F at half the memory (stiff_test)
     std::size_t bytesUploaded_ = 0;
 };

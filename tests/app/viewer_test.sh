@@ -42,9 +42,11 @@ press 1 "axis2d"; shoot
 press 2 "axis3d"; shoot
 press 3 " view "; shoot
 press 4 " ray "; shoot
-press m "MIP"; shoot
+press p "pre-integrated"; shoot
+press m "MIP"; shoot  # pre-integration is for DVR: MIP falls back to post
+case "$(xdotool getwindowname "$window")" in *pre-integrated*) echo "viewer test: MIP shown pre-integrated"; exit 1 ;; esac
 press d "(split)"  # the split view with the difference heat map renders without failing
-[ "$(ls "$work"/cornrow-view-*.png | wc -l)" -eq 5 ] || { echo "viewer test: expected 5 screenshots"; exit 1; }
+[ "$(ls "$work"/cornrow-view-*.png | wc -l)" -eq 6 ] || { echo "viewer test: expected 6 screenshots"; exit 1; }
 xdotool key --window "$window" Escape
 for _ in $(seq 100); do kill -0 $app 2>/dev/null || break; sleep 0.1; done
 wait $app; status=$?
@@ -53,13 +55,13 @@ wait $app; status=$?
 cornrow="$(dirname "$viewer")/cornrow"
 "$cornrow" render --mode slice --window 1e30,0 --size 320x240 --out "$work/black.png" >/dev/null || exit 1
 rmse() { "$cornrow" compare "$1" "$2" --json | sed 's/.*"rmse":\([^,}]*\).*/\1/'; }
-for i in 1 2 3 4 5; do
+for i in 1 2 3 4 5 6; do
   shot=$(printf '%s/cornrow-view-%04d.png' "$work" $i)
   awk -v e="$(rmse "$shot" "$work/black.png")" -v i=$i 'BEGIN { if (e < 0.02) { print "viewer test: screenshot " i " shows nothing (rmse to black " e ")"; exit 1 } }' || exit 1
 done
-for pair in "1 4" "4 5"; do
+for pair in "1 4" "4 5" "5 6"; do
   set -- $pair
   a=$(printf '%s/cornrow-view-%04d.png' "$work" $1); b=$(printf '%s/cornrow-view-%04d.png' "$work" $2)
   awk -v e="$(rmse "$a" "$b")" -v p="$pair" 'BEGIN { if (e < 1e-4) { print "viewer test: screenshots " p " should differ (rmse " e ")"; exit 1 } }' || exit 1
 done
-echo "viewer test: 5 modes drawn and different, a new screenshot each time, Esc exit 0"
+echo "viewer test: 6 modes drawn and different (ray post and pre-integrated too), a new screenshot each time, Esc exit 0"
