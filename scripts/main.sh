@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # The main job: set up and build, describe the built-in default scene's volume, render it headless
 # (out/default.png, .tif, .json), and run the default bench: Marschner-Lobb 64^3 and, when
-# mricron-data is installed, the Colin27 MRI, every mode, steps 2 to 1/4 voxel, azimuths 0, 22.5
-# and 45, against the reference. Prints the Pareto tables; writes out/bench/REPORT.md,
-# results.csv, results.json and error_vs_time.png.
+# mricron-data is installed, the Colin27 MRI, every mode, post-classified and pre-integrated,
+# steps 2 to 1/4 voxel, azimuths 0, 22.5 and 45, against the reference (out/bench); then the stiff
+# bench: the brain-extracted MRI with the narrow-band transfer function, seen along z and at 30
+# degrees, one pixel per voxel column (out/bench-stiff). Prints the Pareto tables; each folder
+# gets REPORT.md, results.csv, results.json and error_vs_time.png.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -16,4 +18,11 @@ volumes=(--volume synthetic:marschner-lobb:n=64)
 mri=/usr/share/mricron/templates/ch2.nii.gz
 [ -f "$mri" ] && volumes+=(--volume "$mri")
 "$build/app/cornrow" bench "${volumes[@]}" --modes axis2d,axis3d,view,ray --steps 2,1,0.5,0.25 \
-  --azimuths 0,22.5,45 --frames 3 --size 256x256 --out out/bench
+  --classifications post,preintegrated --azimuths 0,22.5,45 --frames 3 --size 256x256 --out out/bench
+stiff=/usr/share/mricron/templates/ch2bet.nii.gz
+[ -f "$stiff" ] || stiff=synthetic:marschner-lobb:n=64
+size=181x217
+[ "$stiff" = "${stiff#synthetic:}" ] || size=64x64
+"$build/app/cornrow" bench --volume "$stiff" --modes axis2d,axis3d,view,ray --steps 2,1,0.5,0.25 \
+  --classifications post,preintegrated --tf narrow-band --lighting off --projection ortho --elevation 0 \
+  --azimuths 0,30 --frames 3 --size "$size" --out out/bench-stiff
