@@ -8,7 +8,8 @@
 // shading are the slicer's GLSL chunks, unchanged.
 // Supports: DVR front to back with early ray termination, MIP, isosurfaces (first crossing
 // refined by bisection, shaded), steps from 1/16 to 4 voxels (any positive step works), jitter,
-// precomputed (RGB8, RGB16F) or on-the-fly gradients. Leaves out: pre-integration.
+// precomputed (RGB8, RGB16F) or on-the-fly gradients, post-classification or pre-integration (DVR:
+// segments between the samples, shaders/common_preintegrate.glsl).
 
 #include "core/camera.h"
 #include "core/gl/framebuffer.h"

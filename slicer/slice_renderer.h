@@ -7,7 +7,9 @@
 // opacity correction for the real distance between planes along each ray, MIP (max blending of
 // the windowed value), Blinn-Phong lighting and gradient display from precomputed gradient
 // textures (RGB8 or RGB16F), any clip box, empty-space skipping for DVR (the planes are cut to the
-// bounds of the bricks the classifier can show). Leaves out: isosurfaces (the ray caster's),
+// bounds of the bricks the classifier can show), pre-integrated classification (DVR: a fragment
+// classifies the segment to the next plane; the clip box's entry faces own the stretch to the
+// first plane). Leaves out: isosurfaces (the ray caster's),
 // on-the-fly gradients, pre-integration.
 
 #include "core/camera.h"
