@@ -10,7 +10,7 @@
 // bounds of the bricks the classifier can show), pre-integrated classification (DVR: a fragment
 // classifies the segment to the next plane; the clip box's entry faces own the stretch to the
 // first plane). Leaves out: isosurfaces (the ray caster's),
-// on-the-fly gradients, pre-integration.
+// on-the-fly gradients.
 
 #include "core/camera.h"
 #include "core/gl/framebuffer.h"
