@@ -239,13 +239,17 @@ TEST_CASE("the camera inside the volume", "[stability]")
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=24");
-    const auto scene = sceneOf(ml, core::TransferFunction({{0, {0, 0, 0, 0}}, {1, {1, 1, 1, 0.1}}}, "faint"), {0.5, 1.0});
+    auto scene = sceneOf(ml, core::TransferFunction({{0, {0, 0, 0, 0}}, {1, {1, 1, 1, 0.1}}}, "faint"), {0.5, 1.0});
     test::ViewSettings v;
     v.projection = core::Projection::Perspective;
     v.zoom = 20;
     v.azimuth = 10;
     v.size = {32, 32};
     checkAllModes(scene, v, 0.01, "inside");
+    // Pre-integrated slicers draw no entry faces with the eye inside the box: the stretch from the
+    // eye to the first plane is left out (0.0014 RMSE on llvmpipe 22.3).
+    scene.classifier.classification = core::Classification::Preintegrated;
+    checkAllModes(scene, v, 0.01, "inside, pre-integrated");
 }
 
 TEST_CASE("the reference is deterministic", "[stability]")
