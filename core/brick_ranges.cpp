@@ -68,7 +68,7 @@ BrickRanges computeBrickRanges(const NormalisedVoxels& voxels, glm::ivec3 dims, 
 std::vector<bool> visibleBricks(const BrickRanges& ranges, const Classifier& classifier)
 {
     return visibleBricks(ranges, classifier,
-                         classifier.classification == Classification::Preintegrated ? kPreintegrationMargin
+                         classifier.classification == Classification::Preintegrated ? preintegrationMargin()
                                                                                      : kPostClassificationMargin);
 }
 

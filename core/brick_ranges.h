@@ -33,7 +33,7 @@ BrickRanges computeBrickRanges(const NormalisedVoxels& voxels, glm::ivec3 dims, 
 // Per brick: can the classifier give any value of its range an opacity above 0? The range's t
 // span is widened by `margin`, how far the GPU's interpolated table reaches beyond a feature: by
 // default the post-classification table's two texels, or for pre-integration
-// core::kPreintegrationMargin (a segment reads the 2D table between its two ends).
+// core::preintegrationMargin (a segment reads the 2D table between its two ends).
 std::vector<bool> visibleBricks(const BrickRanges& ranges, const Classifier& classifier, double margin);
 std::vector<bool> visibleBricks(const BrickRanges& ranges, const Classifier& classifier);
 inline constexpr double kPostClassificationMargin = 1.0 / 512;

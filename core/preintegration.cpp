@@ -120,35 +120,25 @@ SegmentIntegrator::SegmentIntegrator(const TransferFunction& tf)
     pieces_.push_back({points.back().t, kInfinity, points.back().rgba, points.back().rgba});
 }
 
-bool SegmentIntegrator::transparent(double t0, double t1) const
+namespace {
+
+Shade shadeAt(const SegmentShading& s, double u)
 {
-    const double lo = std::min(t0, t1), hi = std::max(t0, t1);
-    for (const Piece& p : pieces_)
-        if (p.t1 >= lo && p.t0 <= hi) {
-            const auto at = [&](double t) {
-                if (!std::isfinite(p.t0) || !std::isfinite(p.t1))
-                    return p.rgba0.a;
-                return p.rgba0.a + (p.rgba1.a - p.rgba0.a) * (t - p.t0) / (p.t1 - p.t0);
-            };
-            if (at(std::max(lo, p.t0 == -kInfinity ? lo : p.t0)) > 0.0 ||
-                at(std::min(hi, p.t1 == kInfinity ? hi : p.t1)) > 0.0)
-                return false;
-        }
-    return true;
+    return {s.front.diffuse + (s.back.diffuse - s.front.diffuse) * u,
+            s.front.specular + (s.back.specular - s.front.specular) * u};
 }
+
+}  // namespace
 
 SegmentShading SegmentShading::part(double u0, double u1) const
 {
-    const auto at = [](double a, double b, double u) { return a + (b - a) * u; };
-    return {at(frontDiffuse, backDiffuse, u0), at(frontSpecular, backSpecular, u0), at(frontDiffuse, backDiffuse, u1),
-            at(frontSpecular, backSpecular, u1)};
+    return {shadeAt(*this, u0), shadeAt(*this, u1)};
 }
 
 glm::dvec4 SegmentShading::lit(const glm::dvec4& rgba, double u) const
 {
-    const double diffuse = frontDiffuse + (backDiffuse - frontDiffuse) * u;
-    const double specular = frontSpecular + (backSpecular - frontSpecular) * u;
-    return glm::dvec4(glm::dvec3(rgba) * diffuse + specular, rgba.a);
+    const Shade s = shadeAt(*this, u);
+    return glm::dvec4(glm::dvec3(rgba) * s.diffuse + s.specular, rgba.a);
 }
 
 glm::dvec4 SegmentIntegrator::integrate(double t0, double t1, double length, const SegmentShading& shading) const

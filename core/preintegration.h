@@ -13,8 +13,8 @@
 //     C = integral_0^L c(x) tau(x) T(x) dx,   T(x) = exp(-integral_0^x tau),   alpha = 1 - T(L).
 // Within one piece of the transfer function a and c are linear in x. The optical depth of such a
 // piece has a closed form; the colour follows by parts, C = c0 alpha + c' integral_0^L (T(x) - T(L)) dx,
-// whose integrand is smooth and bounded, by Gauss-Legendre quadrature on sub-intervals of optical
-// depth at most 1/2 (relative error below 1e-7). An opacity of 1 over a stretch makes the segment
+// whose integrand is smooth and bounded, by 8-point Gauss-Legendre quadrature on parts graded
+// towards the pole of -ln(1 - a) and of optical depth at most 1 (error below 1e-7 against brute force). An opacity of 1 over a stretch makes the segment
 // opaque there; an opacity of 1 at one point only has finite optical depth (-ln is integrable).
 
 #include "core/intensity_window.h"
@@ -26,15 +26,19 @@
 
 namespace cornrow::core {
 
-// Blinn-Phong along a segment: at a point the straight colour c becomes c * diffuse + specular
-// (diffuse includes the ambient term). The two terms are given at the segment's front and back and
-// taken as linear between them, so a thin surface anywhere inside is lit as at its own position,
-// to second order. Unlit: (1, 0) at both ends.
-struct SegmentShading {
-    double frontDiffuse = 1.0, frontSpecular = 0.0;
-    double backDiffuse = 1.0, backSpecular = 0.0;
+// Blinn-Phong at a point: the straight colour c becomes c * diffuse + specular (diffuse includes
+// the ambient term). Unlit: (1, 0).
+struct Shade {
+    double diffuse = 1.0;
+    double specular = 0.0;
+};
 
-    static SegmentShading constant(double diffuse, double specular) { return {diffuse, specular, diffuse, specular}; }
+// Shading along a segment: given at its front and back and taken as linear between them, so a
+// thin surface anywhere inside is lit as at its own position, to second order.
+struct SegmentShading {
+    Shade front, back;
+
+    static SegmentShading constant(const Shade& shade) { return {shade, shade}; }
     // The shading over the part [u0, u1] (fractions of the segment).
     SegmentShading part(double u0, double u1) const;
     glm::dvec4 lit(const glm::dvec4& rgba, double u) const;  // straight colour at fraction u
@@ -52,9 +56,6 @@ public:
     // linear along the segment, and a zero width a step at the centre; both are integrated exactly.
     glm::dvec4 integrateValues(const IntensityWindow& window, double v0, double v1, double length,
                                const SegmentShading& shading = {}) const;
-
-    // Whether every t in [t0, t1] has opacity 0 (then any segment within it is transparent).
-    bool transparent(double t0, double t1) const;
 
 private:
     // One stretch of the function between consecutive points, or a constant end (t0 or t1
@@ -90,9 +91,10 @@ std::vector<glm::vec4> preintegrationTable(const TransferFunction& tf, int size,
 // straight colour and the extinction per ds0 at `t`.
 glm::vec4 constantSegment(const TransferFunction& tf, double t);
 
-// The table's resolution in the GPU modes, and how far (in t) its interpolation and its texel-wide
-// diagonal reach beyond a feature: what empty-space skipping must widen a brick's range by.
+// The table's resolution in the GPU modes, and how far (in t) a table of `size` entries reaches
+// beyond a feature through its interpolation and texel-wide diagonal: what empty-space skipping
+// must widen a brick's range by.
 inline constexpr int kPreintegrationTableSize = 256;
-inline constexpr double kPreintegrationMargin = 2.0 / (kPreintegrationTableSize - 1);
+inline double preintegrationMargin(int size = kPreintegrationTableSize) { return 2.0 / (size - 1); }
 
 }  // namespace cornrow::core

@@ -5,6 +5,7 @@
 
 #include "core/box.h"
 #include "core/classifier.h"
+#include "core/error.h"
 #include "core/gradient_volume.h"
 #include "core/lighting.h"
 #include "core/volume.h"
@@ -30,6 +31,19 @@ struct Scene {
     Box clip{glm::dvec3(0.0), glm::dvec3(1.0)};
 
     bool needsGradients() const { return lighting.enabled || showGradients; }
+    // Pre-integration classifies the segments of DVR over their real length: MIP and isosurfaces
+    // take samples, and opacity correction cannot be off. Throws InputError otherwise.
+    void checkClassification() const
+    {
+        if (classifier.classification != Classification::Preintegrated)
+            return;
+        if (compositing != Compositing::Dvr)
+            throw InputError("--classification preintegrated: pre-integration classifies the segments of DVR; "
+                             "MIP and isosurfaces take samples (use --classification post)");
+        if (!classifier.opacityCorrection)
+            throw InputError("--opacity-correction off: pre-integration integrates each segment over its real "
+                             "length, so its opacity is always corrected (use --classification post)");
+    }
     Box worldBox() const { return Box::centred(volume->extent()); }
     Box worldClipBox() const
     {

@@ -25,13 +25,8 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     const bool lit = scene.lighting.enabled && !mip;
     if (lit && !s.onTheFlyGradients && !scene.gradients)
         throw core::InternalError("the scene is lit but has no gradients");
+    scene.checkClassification();
     const bool preintegrated = scene.classifier.classification == core::Classification::Preintegrated;
-    if (preintegrated && (mip || iso))
-        throw core::InputError("--classification preintegrated: pre-integration classifies the segments of DVR; "
-                               "MIP and isosurfaces take samples (use --classification post)");
-    if (preintegrated && !scene.classifier.opacityCorrection)
-        throw core::InputError("--opacity-correction off: pre-integration integrates each segment over its real "
-                               "length, so its opacity is always corrected (use --classification post)");
     const glm::ivec2 size = target.size();
     core::ShaderFeatures features;
     features.enable(iso ? "COMPOSITE_ISO" : mip ? "COMPOSITE_MIP" : "COMPOSITE_DVR");

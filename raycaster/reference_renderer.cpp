@@ -140,8 +140,7 @@ bool clipRay(const Ray& ray, const core::Box& box, double& t0, double& t1)
 
 // Blinn-Phong with a headlight (the twin of blinnPhong in shaders/common_shade.glsl): the straight
 // colour c becomes c * diffuse + specular; below the magnitude threshold a sample stays unlit.
-core::SegmentShading shading(const core::Lighting& l, const glm::dvec3& gradient, const glm::dvec3& toEye,
-                             double threshold)
+core::Shade shading(const core::Lighting& l, const glm::dvec3& gradient, const glm::dvec3& toEye, double threshold)
 {
     const double magnitude = glm::length(gradient);
     if (!(magnitude > threshold))
@@ -150,14 +149,14 @@ core::SegmentShading shading(const core::Lighting& l, const glm::dvec3& gradient
     if (glm::dot(n, toEye) < 0.0)
         n = -n;
     const double cosine = std::max(glm::dot(n, toEye), 0.0);
-    return core::SegmentShading::constant(l.ambient + l.diffuse * cosine, l.specular * std::pow(cosine, l.shininess));
+    return {l.ambient + l.diffuse * cosine, l.specular * std::pow(cosine, l.shininess)};
 }
 
 glm::dvec3 shade(const core::Lighting& l, const glm::dvec3& colour, const glm::dvec3& gradient,
                  const glm::dvec3& toEye, double threshold)
 {
-    const core::SegmentShading s = shading(l, gradient, toEye, threshold);
-    return colour * s.frontDiffuse + glm::dvec3(s.frontSpecular);
+    const core::Shade s = shading(l, gradient, toEye, threshold);
+    return colour * s.diffuse + glm::dvec3(s.specular);
 }
 
 }  // namespace
@@ -232,7 +231,7 @@ core::Image renderReference(const core::Scene& scene, const core::Camera& camera
                     return shading(scene.lighting, gradient(at(a)), -ray.direction, threshold);
                 };
                 double a0 = 0.0, front = value(at(0.0));
-                std::optional<core::SegmentShading> frontShading;  // at a0, once a lit sub-interval needed it
+                std::optional<core::Shade> frontShading;  // at a0, once a lit sub-interval needed it
                 for (int k = 0; a0 < length && sum.a < 1.0;) {
                     const double grid = std::min((k + 1) * ds, length);
                     const double a1 = std::min(grid, crossings.next(a0, 1e-9 * ds));
@@ -240,15 +239,14 @@ core::Image renderReference(const core::Scene& scene, const core::Camera& camera
                         ++k;
                     const double back = value(at(a1));
                     const double f = classifier.window.apply(front), b = classifier.window.apply(back);
-                    std::optional<core::SegmentShading> backShading;
-                    if (!integrator.transparent(std::min(f, b), std::max(f, b))) {
+                    std::optional<core::Shade> backShading;
+                    if (classifier.transferFunction.maxOpacity(std::min(f, b), std::max(f, b)) > 0.0) {
                         core::SegmentShading light;
                         if (lit) {
                             if (!frontShading)
                                 frontShading = shadingAt(a0);
                             backShading = shadingAt(a1);
-                            light = {frontShading->frontDiffuse, frontShading->frontSpecular, backShading->frontDiffuse,
-                                     backShading->frontSpecular};
+                            light = {*frontShading, *backShading};
                         }
                         const glm::dvec4 segment =
                             integrator.integrateValues(classifier.window, front, back, (a1 - a0) / ds0, light);

@@ -14,13 +14,8 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
         throw core::InputError("--compositing iso: the slicers composite DVR and MIP; isosurfaces need --mode ray");
     if (scene.needsGradients() && !scene.gradients)
         throw core::InternalError("the scene needs gradients but has none");
+    scene.checkClassification();
     const bool preintegrated = scene.classifier.classification == core::Classification::Preintegrated;
-    if (preintegrated && scene.compositing == core::Compositing::Mip)
-        throw core::InputError("--classification preintegrated: pre-integration classifies the segments of DVR; "
-                               "MIP takes samples (use --classification post)");
-    if (preintegrated && !scene.classifier.opacityCorrection)
-        throw core::InputError("--opacity-correction off: pre-integration integrates each segment over its real "
-                               "length, so its opacity is always corrected (use --classification post)");
     // DVR skips empty space: planes are cut to the bounds of the bricks the classifier can show.
     std::optional<core::Box> visible;
     if (scene.compositing == core::Compositing::Dvr && settings.skipEmptySpace)
@@ -79,11 +74,11 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
         glBindTexture(GL_TEXTURE_1D, textures_.transferFunction(scene.classifier.transferFunction));
     }
     if (preintegrated) {
-        // Exact for the central ray's distance between planes; every other length reads the
-        // same table (core::preintegrationTable).
+        // Exact for the planes' spacing (a ray along their normal); every other length reads the
+        // same table (core::preintegrationTable). Keyed on the spacing, not on a view-dependent
+        // distance, so orbiting the camera never rebuilds it.
         glActiveTexture(GL_TEXTURE3);
-        glBindTexture(GL_TEXTURE_2D, textures_.preintegrationTable(scene.classifier.transferFunction,
-                                                                   plan.sampleDistance(camera.forward)));
+        glBindTexture(GL_TEXTURE_2D, textures_.preintegrationTable(scene.classifier.transferFunction, plan.step()));
     }
     if (gradients) {
         glActiveTexture(GL_TEXTURE2);

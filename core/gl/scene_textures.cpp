@@ -54,7 +54,7 @@ const EmptySpace& SceneTextures::emptySpace(const Classifier& classifier, const 
         const Box box = Box::centred(volume_.extent());
         const bool preintegrated = classifier.classification == Classification::Preintegrated;
         emptySpace_.visible = visibleBricks(ranges, classifier,
-                                            preintegrated ? 2.0 / (preintegrationSize_ - 1) : kPostClassificationMargin);
+                                            preintegrated ? preintegrationMargin(preintegrationSize_) : kPostClassificationMargin);
         emptySpace_.bounds = visibleBounds(ranges, emptySpace_.visible, box, volume_.spacing(), clip);
         emptySpace_.fillsBounds = fillsBounds(ranges, emptySpace_.visible, box, volume_.spacing(), emptySpace_.bounds);
         ++emptySpace_.generation;

@@ -102,15 +102,13 @@ TEST_CASE("segments across breakpoints, both directions, against brute force", "
             CHECK(largestDifference(exact, brute) < 2e-7);
         }
     }
-    CHECK(integrator.transparent(0.1, 0.39));
-    CHECK_FALSE(integrator.transparent(0.1, 0.41));
     CHECK(integrator.integrate(0.1, 0.39, 2.0) == glm::dvec4(0.0));
 }
 
 TEST_CASE("lighting is the shaded straight colour along the segment", "[preintegration]")
 {
     const core::SegmentIntegrator integrator(kBand);
-    const core::SegmentShading light = core::SegmentShading::constant(0.6, 0.25);
+    const core::SegmentShading light = core::SegmentShading::constant({0.6, 0.25});
     const glm::dvec4 lit = integrator.integrate(0.38, 0.46, 1.0, light);
     const glm::dvec4 brute = bruteForce(
         [&](double u) {
@@ -124,7 +122,7 @@ TEST_CASE("lighting is the shaded straight colour along the segment", "[preinteg
 TEST_CASE("shading linear along the segment lights a thin band where it lies", "[preintegration]")
 {
     const core::SegmentIntegrator integrator(kBand);
-    const core::SegmentShading light{0.2, 0.0, 1.0, 0.4};  // front: dark, back: bright with a highlight
+    const core::SegmentShading light{{0.2, 0.0}, {1.0, 0.4}};  // front: dark, back: bright with a highlight
     const glm::dvec4 lit = integrator.integrate(0.30, 0.50, 1.0, light);
     const glm::dvec4 brute = bruteForce(
         [&](double u) {
