@@ -61,19 +61,23 @@ std::vector<double> blur(const std::vector<double>& in, int width, int height, d
 
 }  // namespace
 
-double rmse(const Image& a, const Image& b, const std::vector<bool>& mask)
+double rmse(const Image& a, const Image& b, const std::vector<bool>& mask) { return rmse(a, b, Channels::Rgb, mask); }
+
+double rmse(const Image& a, const Image& b, Channels channels, const std::vector<bool>& mask)
 {
     checkSizes(a, b);
+    const int first = channels == Channels::Alpha ? 3 : 0;
+    const int last = channels == Channels::Rgb ? 3 : channels == Channels::Rgba || channels == Channels::Alpha ? 4 : 1;
     double sum = 0.0;
     std::size_t n = 0;
     for (std::size_t i = 0; i < a.pixels().size(); ++i) {
         if (!counts(mask, i))
             continue;
-        for (int c = 0; c < 3; ++c) {
+        for (int c = first; c < last; ++c) {
             const double d = static_cast<double>(a.pixels()[i][c]) - b.pixels()[i][c];
             sum += d * d;
         }
-        n += 3;
+        n += static_cast<std::size_t>(last - first);
     }
     return n ? std::sqrt(sum / static_cast<double>(n)) : 0.0;
 }

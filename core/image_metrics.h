@@ -28,7 +28,12 @@ struct ImageComparison {
 // pixels that count; empty means all.
 ImageComparison compareImages(const Image& a, const Image& reference, const std::vector<bool>& mask = {});
 
+// The channels a measure counts: the picture over black (RGB, the default of every measure),
+// with the coverage too (RGBA, for images that must match exactly), or one channel.
+enum class Channels { Rgb, Rgba, Red, Alpha };
+
 double rmse(const Image& a, const Image& reference, const std::vector<bool>& mask = {});
+double rmse(const Image& a, const Image& reference, Channels channels, const std::vector<bool>& mask = {});
 double psnr(double rmse);
 // Mean SSIM of the luminance (Wang et al. 2004: 11x11 Gaussian window, sigma 1.5, K1 0.01,
 // K2 0.03, dynamic range 1).

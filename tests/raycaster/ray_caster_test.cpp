@@ -1,5 +1,6 @@
 #include "raycaster/ray_caster.h"
 
+#include "core/image_metrics.h"
 #include "core/error.h"
 #include "core/gl/headless_context.h"
 #include "core/gl/reduced_resolution.h"
@@ -106,7 +107,7 @@ TEST_CASE("halving the step changes the DVR image by shrinking amounts", "[gl][r
         images.push_back(cast(scene, v, {.step = step, .jitter = false, .earlyExit = 1.0}));
     std::vector<double> change;
     for (std::size_t k = 0; k + 1 < images.size(); ++k)
-        change.push_back(test::rmse(images[k], images[k + 1]));
+        change.push_back(core::rmse(images[k], images[k + 1], core::Channels::Rgba));
     std::string orders;
     for (std::size_t k = 0; k + 1 < change.size(); ++k) {
         CHECK(change[k + 1] < change[k]);
@@ -123,7 +124,7 @@ TEST_CASE("ray caster and view-aligned slicer at matched spacing evaluate nearly
     const auto scene = sceneOf(ml, faintRamp(0.1));
     // Azimuth 0, ortho: both take the midpoints of the same unit intervals along every ray.
     View v;
-    const double same = test::rmse(cast(scene, v, {.step = 1.0, .jitter = false, .earlyExit = 1.0}), slice(scene, v, 1.0));
+    const double same = core::rmse(cast(scene, v, {.step = 1.0, .jitter = false, .earlyExit = 1.0}), slice(scene, v, 1.0), core::Channels::Rgba);
     CHECK(same < 1e-5);
     // Oblique: inside the box both are midpoint sums with the same ds at another phase, which
     // moves each by about the step-refinement change. At the box boundary they differ by up to one
@@ -136,10 +137,10 @@ TEST_CASE("ray caster and view-aligned slicer at matched spacing evaluate nearly
     double worst = 0;
     for (std::size_t i = 0; i < ray1.pixels().size(); ++i)
         worst = std::max(worst, static_cast<double>(std::abs(ray1.pixels()[i].a - view1.pixels()[i].a)));
-    const double oblique = test::rmse(ray1, view1);
+    const double oblique = core::rmse(ray1, view1, core::Channels::Rgba);
     // Refined, both converge to the same integral.
-    const double refined = test::rmse(cast(scene, v, {.step = 1.0 / 16, .jitter = false, .earlyExit = 1.0}),
-                                      slice(scene, v, 1.0 / 8));
+    const double refined = core::rmse(cast(scene, v, {.step = 1.0 / 16, .jitter = false, .earlyExit = 1.0}),
+                                      slice(scene, v, 1.0 / 8), core::Channels::Rgba);
     WARN("ray against view-aligned at matched spacing 1: azimuth 0 RMSE " << same << "; azimuth 30 RMSE " << oblique
          << ", largest alpha difference " << worst << "; ray 1/16 against view 1/8: " << refined);
     CHECK(worst <= 0.1);
@@ -232,14 +233,14 @@ TEST_CASE("gradients: precomputed against on-the-fly; jitter is deterministic", 
     scene.gradientPacking = core::GradientPacking::Rgb8;
     const auto rgb8 = cast(scene, v, {});
     const auto live = cast(scene, v, {.step = 1.0, .jitter = false, .earlyExit = 0.99, .onTheFlyGradients = true});
-    const double e8 = test::rmse(rgb8, rgb16f, 0), eLive = test::rmse(live, rgb16f, 0);
+    const double e8 = core::rmse(rgb8, rgb16f, core::Channels::Red), eLive = core::rmse(live, rgb16f, core::Channels::Red);
     WARN("lit ray cast, red RMSE against RGB16F gradients: RGB8 " << e8 << ", on the fly " << eLive);
     CHECK(e8 < 0.02);
     CHECK(eLive < 0.02);  // the same central differences, at samples instead of voxels
     const auto jitterA = cast(scene, v, {.step = 1.0, .jitter = true, .earlyExit = 0.99});
     const auto jitterB = cast(scene, v, {.step = 1.0, .jitter = true, .earlyExit = 0.99});
     CHECK(jitterA.pixels() == jitterB.pixels());
-    CHECK(test::rmse(jitterA, rgb8) > 0.0);
+    CHECK(core::rmse(jitterA, rgb8, core::Channels::Rgba) > 0.0);
 }
 
 TEST_CASE("the ray caster honours the clip box and leaves no GL state behind", "[gl][raycaster]")
@@ -320,7 +321,7 @@ TEST_CASE("empty-space skipping: nothing visible renders nothing; a camera insid
     const auto inside = cast(scene, v, {});
     raycaster::RayCastSettings all;
     all.skipEmptySpace = false;
-    CHECK(test::rmse(inside, cast(scene, v, all)) == 0.0);
+    CHECK(core::rmse(inside, cast(scene, v, all), core::Channels::Rgba) == 0.0);
     CHECK(test::mean(inside, 3) > 0.01);
 }
 
@@ -348,7 +349,7 @@ TEST_CASE("render scale: a constant volume upsampled from half resolution is the
     const double alpha = 1.0 - std::pow(0.95, 16.0);
     CHECK(half.at(0, 0).a == Approx(alpha).epsilon(1e-4));
     CHECK(half.at(63, 63).a == Approx(alpha).epsilon(1e-4));
-    CHECK(test::rmse(full, half) < 1e-5);
+    CHECK(core::rmse(full, half, core::Channels::Rgba) < 1e-5);
     CHECK_THROWS(reduced.render(target, 0.0, [](const auto&) {}));
 }
 
@@ -401,9 +402,9 @@ TEST_CASE("pre-integration is exact on a constant volume and where the scalar is
     const auto reference = raycaster::renderReference(scene, cameraFor(scene, v), v.size, {1.0 / 16});
     for (double step : {0.37, 1.0, 2.5}) {
         scene.classifier.classification = core::Classification::Preintegrated;
-        const double pre = test::rmse(cast(scene, v, {.step = step, .earlyExit = 1.0}), reference);
+        const double pre = core::rmse(cast(scene, v, {.step = step, .earlyExit = 1.0}), reference, core::Channels::Rgba);
         scene.classifier.classification = core::Classification::Post;
-        const double post = test::rmse(cast(scene, v, {.step = step, .earlyExit = 1.0}), reference);
+        const double post = core::rmse(cast(scene, v, {.step = step, .earlyExit = 1.0}), reference, core::Channels::Rgba);
         INFO("step " << step << ": RMSE pre-integrated " << pre << ", post " << post);
         CHECK(pre < 4e-4);  // the 256-entry RGBA16F table: 2^-11 relative precision, and its interpolation
         if (step > 1.0)

@@ -1,5 +1,6 @@
 #include "slicer/slice_renderer.h"
 
+#include "core/image_metrics.h"
 #include "core/gl/headless_context.h"
 #include "datasets/volume_spec.h"
 #include "gradients/gradient_filter.h"
@@ -80,10 +81,10 @@ TEST_CASE("axis3d and view agree at azimuth 0, where they cut the same planes", 
         s.method = SlicingMethod::Axis2D;
         const auto stacks = render(scene, s);
         // Same planes, same samples: only rasterisation order may differ (llvmpipe 22.3: exact).
-        CHECK(test::rmse(axis, view) < 1e-5);
+        CHECK(core::rmse(axis, view, core::Channels::Rgba) < 1e-5);
         // 2D stacks sample voxel layers bilinearly where the 3D texture is trilinear on the same
         // planes: the same values at the layer centres.
-        CHECK(test::rmse(axis, stacks) < 1e-4);
+        CHECK(core::rmse(axis, stacks, core::Channels::Rgba) < 1e-4);
         CHECK(test::mean(view, 3) > 0.1);  // not empty
     }
 }
@@ -103,17 +104,17 @@ TEST_CASE("at azimuth 45 the axis-aligned modes differ from view-aligned slicing
     const auto axis3d = render(scene, s);
     s.method = SlicingMethod::Axis2D;
     const auto axis2d = render(scene, s);
-    const double e3 = test::rmse(axis3d, view), e2 = test::rmse(axis2d, view);
+    const double e3 = core::rmse(axis3d, view, core::Channels::Rgba), e2 = core::rmse(axis2d, view, core::Channels::Rgba);
     WARN("rmse against view at azimuth 45: axis3d " << e3 << ", axis2d " << e2);
     CHECK(e3 > 1e-3);
     CHECK(e2 > 1e-3);
     // On voxel layers, bilinear within a 2D slice is trilinear in 3D: the two axis modes agree.
-    CHECK(test::rmse(axis2d, axis3d) < 1e-4);
+    CHECK(core::rmse(axis2d, axis3d, core::Channels::Rgba) < 1e-4);
     // So do blended intermediate slices (linear between two bilinear layers, Rezk-Salama et al.).
     s.slices = 45;
     const auto blended = render(scene, s);
     s.method = SlicingMethod::Axis3D;
-    CHECK(test::rmse(blended, render(scene, s)) < 1e-4);
+    CHECK(core::rmse(blended, render(scene, s), core::Channels::Rgba) < 1e-4);
 }
 
 TEST_CASE("opacity correction keeps the image when the slice count doubles", "[gl][slicer]")
@@ -329,7 +330,7 @@ TEST_CASE("8-bit against 16-bit-float gradient textures: the lighting error of e
     const auto rgb8 = render(scene, s);
     scene.gradients = &sobel;
     const auto sobel8 = render(scene, s);
-    const double packingError = test::rmse(rgb8, rgb16f, 0), filterError = test::rmse(sobel8, rgb8, 0);
+    const double packingError = core::rmse(rgb8, rgb16f, core::Channels::Red), filterError = core::rmse(sobel8, rgb8, core::Channels::Red);
     WARN("lit Marschner-Lobb, red channel RMSE: rgb8 against rgb16f " << packingError
          << "; Sobel against central differences (both rgb8) " << filterError);
     CHECK(packingError > 0.0);      // 8 bits do change the shading...
@@ -367,7 +368,7 @@ TEST_CASE("empty-space skipping cuts the planes to the visible bricks and leaves
                  << fragmentsAll << " -> " << renderer.lastSampleCount());
             CHECK(planSkip.count() == planAll.count());  // the same planes, cut shorter
             CHECK(renderer.lastSampleCount() < fragmentsAll / 2);
-            CHECK(test::rmse(all, skipped) < 1e-5);
+            CHECK(core::rmse(all, skipped, core::Channels::Rgba) < 1e-5);
             CHECK(test::mean(skipped, 3) > 0.02);
         }
 }
@@ -401,9 +402,9 @@ TEST_CASE("pre-integrated slicing is exact on a constant volume and where the sc
             CHECK(image.at(8, 8).a == Approx(1.0 - std::pow(0.7, 16.0)).epsilon(1e-5));
             s.size = size;
             scene.classifier.classification = core::Classification::Preintegrated;
-            const double pre = test::rmse(render(scene, s), reference);
+            const double pre = core::rmse(render(scene, s), reference, core::Channels::Rgba);
             scene.classifier.classification = core::Classification::Post;
-            const double post = test::rmse(render(scene, s), reference);
+            const double post = core::rmse(render(scene, s), reference, core::Channels::Rgba);
             INFO("RMSE pre-integrated " << pre << ", post " << post);
             // The 256-entry RGBA16F table: 2^-11 relative precision, and its interpolation.
             CHECK(pre < 4e-4);

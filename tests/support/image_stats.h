@@ -1,25 +1,19 @@
 #pragma once
-// Small image measures for the renderer tests (the project's metrics proper live in core/ once the
-// image-quality work lands).
+// Small image facts for the renderer tests; the measures (RMSE, PSNR, SSIM) are core/image_metrics.h.
 
 #include "core/image.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace cornrow::test {
 
-inline double rmse(const core::Image& a, const core::Image& b, int channel = -1)
+inline float maxValue(const core::Image& image)
 {
-    double sum = 0.0;
-    std::size_t n = 0;
-    for (std::size_t i = 0; i < a.pixels().size(); ++i)
-        for (int c = 0; c < 4; ++c)
-            if (channel < 0 || channel == c) {
-                const double d = static_cast<double>(a.pixels()[i][c]) - b.pixels()[i][c];
-                sum += d * d;
-                ++n;
-            }
-    return std::sqrt(sum / static_cast<double>(n));
+    float m = 0.0f;
+    for (const auto& p : image.pixels())
+        m = std::max({m, p.r, p.g, p.b, p.a});
+    return m;
 }
 
 inline double mean(const core::Image& image, int channel)
