@@ -50,6 +50,8 @@ add_subdirectory(datasets)
 add_subdirectory(gradients)
 add_subdirectory(slicer)
 add_subdirectory(raycaster)
+add_subdirectory(reference)
+add_subdirectory(renderer)
 add_subdirectory(app)
 
 if(CORNROW_BUILD_TESTS)

@@ -1,9 +1,12 @@
 # The command-line program, built twice from the same sources: `cornrow` on OSMesa and
 # `cornrow-egl` on EGL. One process holds one GL provider, so the choice is made at link time.
-add_library(cornrow_app STATIC bench_command.cpp compare_command.cpp info_command.cpp number_text.cpp render_command.cpp
-  render_options.cpp)
-target_link_libraries(cornrow_app PUBLIC cornrow_datasets cornrow_gradients cornrow_slicer cornrow_raycaster cornrow_gl
+add_library(cornrow_app STATIC
+  options.cpp number_text.cpp
+  render_command.cpp compare_command.cpp info_command.cpp
+  bench/bench_command.cpp bench/bench_report.cpp bench/reference_cache.cpp)
+target_link_libraries(cornrow_app PUBLIC cornrow_datasets cornrow_renderer cornrow_gl
   PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(cornrow_app PRIVATE CORNROW_VERSION="${PROJECT_VERSION}")
 
 add_executable(cornrow main.cpp)
 target_link_libraries(cornrow PRIVATE cornrow_context_osmesa cornrow_app)

@@ -20,8 +20,11 @@ inline constexpr double kDefaultEarlyExit = 1.0 - 1.0 / 510.0;
 
 struct Scene {
     const Volume* volume = nullptr;
-    const GradientVolume* gradients = nullptr;  // set when lighting or gradient display needs it
+    // The gradient volume, set when the scene shades or shows gradients from textures
+    // (needsGradientVolume); the ray caster can instead differentiate the scalar texture.
+    const GradientVolume* gradients = nullptr;
     GradientPacking gradientPacking = GradientPacking::Rgb16F;
+    bool gradientsOnTheFly = false;
     Classifier classifier;
     Lighting lighting;
     Compositing compositing = Compositing::Dvr;
@@ -30,19 +33,26 @@ struct Scene {
     // In normalised box coordinates [0,1]^3; the whole box by default.
     Box clip{glm::dvec3(0.0), glm::dvec3(1.0)};
 
-    bool needsGradients() const { return lighting.enabled || showGradients; }
+    // The one definition of what a scene uses. MIP takes the largest windowed value: it is
+    // neither lit nor coloured by gradients, whatever the lighting says.
+    bool lit() const { return lighting.enabled && compositing != Compositing::Mip; }
+    bool showsGradients() const { return showGradients && compositing != Compositing::Mip; }
+    bool needsGradients() const { return lit() || showsGradients(); }
+    bool needsGradientVolume() const { return needsGradients() && !gradientsOnTheFly; }
     // Pre-integration classifies the segments of DVR over their real length: MIP and isosurfaces
-    // take samples, and opacity correction cannot be off. Throws InputError otherwise.
+    // take samples, and opacity correction cannot be off. Throws SceneError otherwise.
     void checkClassification() const
     {
         if (classifier.classification != Classification::Preintegrated)
             return;
         if (compositing != Compositing::Dvr)
-            throw InputError("--classification preintegrated: pre-integration classifies the segments of DVR; "
-                             "MIP and isosurfaces take samples (use --classification post)");
+            throw SceneError({Setting::Classification, Setting::Compositing},
+                             "pre-integration classifies the segments of DVR; MIP and isosurfaces take samples "
+                             "(post-classification)");
         if (!classifier.opacityCorrection)
-            throw InputError("--opacity-correction off: pre-integration integrates each segment over its real "
-                             "length, so its opacity is always corrected (use --classification post)");
+            throw SceneError({Setting::Classification, Setting::OpacityCorrection},
+                             "pre-integration integrates each segment over its real length, so its opacity is "
+                             "always corrected");
     }
     Box worldBox() const { return Box::centred(volume->extent()); }
     Box worldClipBox() const

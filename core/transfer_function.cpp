@@ -94,7 +94,7 @@ TransferFunction TransferFunction::preset(std::string_view name)
         std::string known;
         for (const auto& n : presetNames())
             known += (known.empty() ? "" : ", ") + n;
-        throw InputError("--tf " + std::string(name) + ": unknown preset (known: " + known +
+        throw InputError("'" + std::string(name) + "': unknown transfer-function preset (known: " + known +
                          "; or a .json file)");
     }
     return TransferFunction(std::move(points), std::string(name));

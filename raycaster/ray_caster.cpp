@@ -18,12 +18,14 @@ namespace {
 void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const RayCastSettings& s,
                      const core::gl::Framebuffer& target)
 {
-    if (scene.showGradients)
-        throw core::InputError("--show-gradients: shown by the slicers; the ray caster shades with them");
+    if (scene.showsGradients())
+        throw core::SceneError({core::Setting::Mode, core::Setting::ShowGradients},
+                               "the slicers show gradients as colours; the ray caster shades with them");
     const bool iso = scene.compositing == core::Compositing::Iso;
     const bool mip = scene.compositing == core::Compositing::Mip;
-    const bool lit = scene.lighting.enabled && !mip;
-    if (lit && !s.onTheFlyGradients && !scene.gradients)
+    const bool lit = scene.lit();
+    const bool onTheFly = scene.gradientsOnTheFly;
+    if (lit && !onTheFly && !scene.gradients)
         throw core::InternalError("the scene is lit but has no gradients");
     scene.checkClassification();
     const bool preintegrated = scene.classifier.classification == core::Classification::Preintegrated;
@@ -36,7 +38,7 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
         features.enable("PREINTEGRATED");
     if (lit) {
         features.enable("LIGHTING");
-        features.enable(s.onTheFlyGradients ? "GRADIENT_ONTHEFLY"
+        features.enable(onTheFly ? "GRADIENT_ONTHEFLY"
                         : scene.gradientPacking == core::GradientPacking::Rgb8 ? "GRADIENT_RGB8"
                                                                                : "GRADIENT_RGB16F");
     }
@@ -159,7 +161,7 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
         glActiveTexture(GL_TEXTURE3);
         glBindTexture(GL_TEXTURE_1D, textures_.transferFunction(scene.classifier.transferFunction));
     }
-    if (lit && !s.onTheFlyGradients) {
+    if (lit && !onTheFly) {
         glActiveTexture(GL_TEXTURE4);
         glBindTexture(GL_TEXTURE_3D, textures_.gradients3D(*scene.gradients, scene.gradientPacking));
     }
@@ -205,7 +207,7 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
         caster.set("uAboveWindow", core::constantSegment(scene.classifier.transferFunction, 1.0));
     }
     if (lit) {
-        const float gradientScale = s.onTheFlyGradients ? 1.0f : textures_.gradientScale(*scene.gradients, scene.gradientPacking);
+        const float gradientScale = onTheFly ? 1.0f : textures_.gradientScale(*scene.gradients, scene.gradientPacking);
         const float maxMagnitude = scene.gradients ? scene.gradients->maxMagnitude : static_cast<float>(scale);
         caster.set("uGradientScale", gradientScale);
         caster.set("uGradientThreshold", static_cast<float>(scene.lighting.gradientThreshold * maxMagnitude));

@@ -25,7 +25,6 @@ struct RayCastSettings {
     double step = 1.0;        // voxels of the smallest spacing
     bool jitter = false;
     double earlyExit = core::kDefaultEarlyExit;  // 1 disables early termination
-    bool onTheFlyGradients = false;
     // DVR: rays sample only the bricks the classifier can make visible, from the first to the
     // last along each ray (core/brick_ranges.h, raycaster/brick_proxy.h).
     bool skipEmptySpace = true;
@@ -39,7 +38,7 @@ public:
     {
     }
 
-    // Clears `target` and casts one ray per pixel into it. Throws InputError for what the ray
+    // Clears `target` and casts one ray per pixel into it. Throws SceneError for what the ray
     // caster cannot show (gradient display).
     void draw(const core::Scene& scene, const core::Camera& camera, const RayCastSettings& settings,
               const core::gl::Framebuffer& target);

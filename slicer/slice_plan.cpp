@@ -59,8 +59,8 @@ SlicePlan planSlices(const core::Scene& scene, const core::Camera& camera, const
         count = std::max(1, static_cast<int>(std::floor(extent / plan.spacing + 1e-9)));
     }
     if (count > kMaxSlices)
-        throw core::InputError("--slices/--step: " + std::to_string(count) + " planes, more than " +
-                               std::to_string(kMaxSlices));
+        throw core::SceneError({core::Setting::Sampling}, std::to_string(count) + " planes, more than the slicers' " +
+                                                              std::to_string(kMaxSlices));
     plan.planned = count;
     const double centre = glm::dot(clip.centre(), plan.normal);
     core::Box cut = clip;

@@ -11,7 +11,12 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
                               const core::gl::Framebuffer& target)
 {
     if (scene.compositing == core::Compositing::Iso)
-        throw core::InputError("--compositing iso: the slicers composite DVR and MIP; isosurfaces need --mode ray");
+        throw core::SceneError({core::Setting::Mode, core::Setting::Compositing},
+                               "the slicers composite DVR and MIP; isosurfaces are found by the ray caster and the reference");
+    if (scene.needsGradients() && scene.gradientsOnTheFly)
+        throw core::SceneError({core::Setting::Mode, core::Setting::GradientSource},
+                               "the slicers shade with precomputed gradient textures (RGB8 or RGB16F); on-the-fly "
+                               "gradients are the ray caster's");
     if (scene.needsGradients() && !scene.gradients)
         throw core::InternalError("the scene needs gradients but has none");
     scene.checkClassification();
@@ -23,7 +28,7 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     const SlicePlan plan = planSlices(scene, camera, settings, visible);
     const bool stacks = settings.method == SlicingMethod::Axis2D;
     const bool mip = scene.compositing == core::Compositing::Mip;
-    const bool gradients = !mip && scene.needsGradients();
+    const bool gradients = scene.needsGradients();
 
     core::ShaderFeatures features;
     if (stacks) {
@@ -40,9 +45,9 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
         features.enable("OPACITY_CORRECTION");
     if (preintegrated)
         features.enable("PREINTEGRATED");
-    if (!mip && scene.lighting.enabled)
+    if (scene.lit())
         features.enable("LIGHTING");
-    if (!mip && scene.showGradients)
+    if (scene.showsGradients())
         features.enable("SHOW_GRADIENTS");
     if (gradients)
         features.enable(scene.gradientPacking == core::GradientPacking::Rgb8 ? "GRADIENT_RGB8" : "GRADIENT_RGB16F");

@@ -28,7 +28,7 @@ public:
     {
     }
 
-    // Clears `target` and composites the slices into it. Throws InputError for settings the
+    // Clears `target` and composites the slices into it. Throws SceneError for settings the
     // slicer cannot render (isosurfaces, too many planes).
     SlicePlan draw(const core::Scene& scene, const core::Camera& camera, const SlicingSettings& settings,
                    const core::gl::Framebuffer& target);

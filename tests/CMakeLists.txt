@@ -43,7 +43,7 @@ cornrow_add_test(raycaster/brick_proxy_test.cpp LABELS unit LIBS cornrow_raycast
 cornrow_add_test(gradients/gradient_filter_test.cpp LABELS unit LIBS cornrow_gradients cornrow_datasets)
 cornrow_add_test(slicer/slice_geometry_test.cpp LABELS unit LIBS cornrow_slicer)
 cornrow_add_test(slicer/slice_plan_test.cpp LABELS unit LIBS cornrow_slicer cornrow_datasets)
-cornrow_add_test(app/render_options_test.cpp LABELS unit LIBS cornrow_app)
+cornrow_add_test(app/options_test.cpp LABELS unit LIBS cornrow_app)
 
 # The OSMesa context back end: what `cornrow` uses.
 cornrow_add_test(core/gl/headless_context_test.cpp LABELS gl LIBS cornrow_context_osmesa)

@@ -36,7 +36,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/image_metrics.h"
-#include "raycaster/reference_renderer.h"
+#include "reference/reference_renderer.h"
 
 #include <chrono>
 #include <future>
@@ -503,7 +503,7 @@ int run(int argc, char** argv)
         if (v.lastPsnr && *v.lastPsnr < 0.0 && !v.psnr.valid() && target) {
             const core::Image shown = target->read();
             v.psnr = std::async(std::launch::async, [scene, camera, shown] {
-                const core::Image reference = raycaster::renderReference(scene, camera, {shown.width(), shown.height()}, {});
+                const core::Image reference = reference::renderReference(scene, camera, {shown.width(), shown.height()}, {});
                 return core::psnr(core::rmse(shown, reference));
             });
         }

@@ -18,11 +18,13 @@ double percentile(std::vector<double> values, double p)
     return values[lo] + (values[hi] - values[lo]) * (position - static_cast<double>(lo));
 }
 
-FrameTimes timeFrames(int frames, bool useGpuTimer, const std::function<void()>& drawFrame)
+FrameTimes timeFrames(int frames, bool useGpuTimer, const std::function<void()>& drawFrame, WarmUp warmUp)
 {
     frames = std::max(frames, 1);
-    drawFrame();
-    glFinish();
+    if (warmUp == WarmUp::Once) {
+        drawFrame();
+        glFinish();
+    }
     FrameTimes times;
     std::vector<double> gpuMs;
     GLuint query = 0;

@@ -18,7 +18,12 @@ struct FrameTimes {
 // Percentile by linear interpolation between order statistics (p in [0,1]).
 double percentile(std::vector<double> values, double p);
 
-// Runs drawFrame once untimed (shader compilation, uploads), then `frames` times timed.
-FrameTimes timeFrames(int frames, bool useGpuTimer, const std::function<void()>& drawFrame);
+// The untimed first frame that compiles shaders and uploads textures; the CPU reference, which
+// has neither, and the viewer, which times the frames it shows, go without.
+enum class WarmUp { Once, None };
+
+// Runs drawFrame once untimed (unless WarmUp::None), then `frames` times timed.
+FrameTimes timeFrames(int frames, bool useGpuTimer, const std::function<void()>& drawFrame,
+                      WarmUp warmUp = WarmUp::Once);
 
 }  // namespace cornrow::core::gl

@@ -15,8 +15,8 @@ Framebuffer::Framebuffer(glm::ivec2 size, ColorFormat format, DepthBuffer depth)
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxRenderbuffer);
     const int limit = std::min(maxTexture, maxRenderbuffer);
     if (size.x < 1 || size.y < 1 || size.x > limit || size.y > limit)
-        throw InputError("--size " + std::to_string(size.x) + "x" + std::to_string(size.y) +
-                         ": outside what this OpenGL can render (1.." + std::to_string(limit) + ")");
+        throw SceneError({Setting::Size}, "an image of " + std::to_string(size.x) + "x" + std::to_string(size.y) +
+                                              " is outside what this OpenGL can render (1.." + std::to_string(limit) + ")");
     const GLenum internalFormat = format == ColorFormat::RGBA8     ? GL_RGBA8
                                   : format == ColorFormat::RGBA16F ? GL_RGBA16F
                                                                    : GL_RGBA32F;

@@ -69,7 +69,7 @@ test::Sampling liveGradients(double step)
 test::Sampling analyticAt(double step)
 {
     auto s = test::stepOf(step);
-    s.source = raycaster::ReferenceSource::Analytic;
+    s.source = reference::ReferenceSource::Analytic;
     return s;
 }
 

@@ -74,7 +74,7 @@ double psnrOf(Mode mode, core::Scene scene, core::Classification c, const test::
 // The reference with its own error; every accuracy claimed below is at least 10 dB under it.
 core::Image checkedReference(const core::Scene& scene, const test::ViewSettings& v, double& ownPsnr)
 {
-    const auto r = raycaster::renderReferenceWithError(scene, test::cameraFor(scene, v), v.size, {1.0 / 16});
+    const auto r = reference::renderReferenceWithError(scene, test::cameraFor(scene, v), v.size, {1.0 / 16});
     ownPsnr = r.error.psnr();
     return r.image;
 }
@@ -186,7 +186,7 @@ TEST_CASE("the pre-integration table: size and format against error and build ti
         v.elevation = 20;
         v.size = {96, 96};
         const core::Camera camera = test::cameraFor(scene, v);
-        const core::Image reference = raycaster::renderReference(scene, camera, v.size, {1.0 / 16});
+        const core::Image reference = reference::renderReference(scene, camera, v.size, {1.0 / 16});
         std::map<std::tuple<int, bool, double>, double> psnr;
         std::ostringstream report;
         report << name << ", narrow band, pre-integrated ray caster: PSNR at steps 1 and 1/4 by table size and format";

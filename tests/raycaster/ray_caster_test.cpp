@@ -6,7 +6,7 @@
 #include "core/gl/reduced_resolution.h"
 #include "datasets/volume_spec.h"
 #include "gradients/gradient_filter.h"
-#include "raycaster/reference_renderer.h"
+#include "reference/reference_renderer.h"
 #include "slicer/slice_renderer.h"
 #include "support/image_stats.h"
 
@@ -399,7 +399,7 @@ TEST_CASE("pre-integration is exact on a constant volume and where the scalar is
                                                        {0.55, {0.9, 0.9, 0.2, 0.02}}, {1.0, {1, 1, 1, 0.1}}}, "bands"));
     scene.clip = {{0.0, 0.0, 1.0 / 64}, {1.0, 1.0, 63.0 / 64}};
     v.size = {24, 24};
-    const auto reference = raycaster::renderReference(scene, cameraFor(scene, v), v.size, {1.0 / 16});
+    const auto reference = reference::renderReference(scene, cameraFor(scene, v), v.size, {1.0 / 16});
     for (double step : {0.37, 1.0, 2.5}) {
         scene.classifier.classification = core::Classification::Preintegrated;
         const double pre = core::rmse(cast(scene, v, {.step = step, .earlyExit = 1.0}), reference, core::Channels::Rgba);

@@ -4,7 +4,7 @@
 #include "core/gl/headless_context.h"
 #include "datasets/volume_spec.h"
 #include "gradients/gradient_filter.h"
-#include "raycaster/reference_renderer.h"
+#include "reference/reference_renderer.h"
 #include "support/image_stats.h"
 
 #include <catch2/catch.hpp>
@@ -390,7 +390,7 @@ TEST_CASE("pre-integrated slicing is exact on a constant volume and where the sc
     scene.clip = {{0.0, 0.0, 1.0 / 64}, {1.0, 1.0, 63.0 / 64}};
     const glm::ivec2 size{24, 24};
     const auto camera = core::makeCamera({core::Projection::Ortho, 0.0, 0.0, 1.0}, ramp.extent(), size);
-    const auto reference = raycaster::renderReference(scene, camera, size, {1.0 / 16});
+    const auto reference = reference::renderReference(scene, camera, size, {1.0 / 16});
     for (const auto method : {SlicingMethod::Axis2D, SlicingMethod::Axis3D, SlicingMethod::ViewAligned})
         for (double step : {0.37, 1.0, 2.5}) {
             Setup s;

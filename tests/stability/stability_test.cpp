@@ -5,7 +5,7 @@
 #include "core/classifier.h"
 #include "core/gl/headless_context.h"
 #include "core/image_metrics.h"
-#include "raycaster/reference_renderer.h"
+#include "reference/reference_renderer.h"
 #include "datasets/volume_spec.h"
 #include "gradients/gradient_filter.h"
 #include "slicer/slice_plan.h"
@@ -310,9 +310,9 @@ TEST_CASE("the reference's own error estimate bounds its error", "[stability]")
         scene.lighting.enabled = true;
         scene.gradients = &gradients;
         const auto camera = test::cameraFor(scene, v);
-        const auto truth = raycaster::renderReference(scene, camera, v.size, {1.0 / 128});
+        const auto truth = reference::renderReference(scene, camera, v.size, {1.0 / 128});
         for (double step : {1.0 / 4, 1.0 / 16}) {
-            const auto r = raycaster::renderReferenceWithError(scene, camera, v.size, {step});
+            const auto r = reference::renderReferenceWithError(scene, camera, v.size, {step});
             const double actual = core::rmse(r.image, truth);
             INFO(preset << " at step " << step << ": estimate " << r.error.rmse << ", actual " << actual);
             CHECK(std::isfinite(r.error.rmse));

@@ -7,7 +7,7 @@
 #include "core/gl/program_cache.h"
 #include "core/gl/scene_textures.h"
 #include "raycaster/ray_caster.h"
-#include "raycaster/reference_renderer.h"
+#include "reference/reference_renderer.h"
 #include "slicer/slice_renderer.h"
 
 #include <string>
@@ -33,7 +33,7 @@ struct Sampling {
     std::optional<int> slices;    // the slicers: a plane count instead
     double earlyExit = 1.0;
     bool onTheFlyGradients = false;
-    raycaster::ReferenceSource source = raycaster::ReferenceSource::Grid;
+    reference::ReferenceSource source = reference::ReferenceSource::Grid;
     core::gl::ColorFormat target = core::gl::ColorFormat::RGBA32F;
 };
 
@@ -53,7 +53,7 @@ inline core::Image renderWith(Mode mode, const core::Scene& scene, const ViewSet
 {
     const core::Camera camera = cameraFor(scene, v);
     if (mode == Mode::Reference)
-        return raycaster::renderReference(scene, camera, v.size, {s.step, s.source});
+        return reference::renderReference(scene, camera, v.size, {s.step, s.source});
     core::gl::ProgramCache programs;
     core::gl::SceneTextures textures(*scene.volume);
     const core::gl::Framebuffer target(v.size, s.target);

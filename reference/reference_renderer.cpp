@@ -1,4 +1,4 @@
-#include "raycaster/reference_renderer.h"
+#include "reference/reference_renderer.h"
 
 #include "core/error.h"
 #include "core/image_metrics.h"
@@ -11,7 +11,7 @@
 #include <limits>
 #include <optional>
 
-namespace cornrow::raycaster {
+namespace cornrow::reference {
 
 namespace {
 
@@ -167,10 +167,11 @@ core::Image renderReference(const core::Scene& scene, const core::Camera& camera
     const core::Volume& volume = *scene.volume;
     const bool analytic = settings.source == ReferenceSource::Analytic;
     if (analytic && !volume.analytic())
-        throw core::InputError(volume.name() + ": --reference-source analytic needs a synthetic volume");
+        throw core::SceneError({core::Setting::ReferenceSource},
+                               volume.name() + ": the analytic source needs a synthetic volume with a known function");
     const bool mip = scene.compositing == core::Compositing::Mip;
     const bool iso = scene.compositing == core::Compositing::Iso;
-    const bool lit = scene.lighting.enabled && !mip;
+    const bool lit = scene.lit();
     if (lit && !scene.gradients)
         throw core::InternalError("the reference of a lit scene needs its gradient volume");
     const GridField grid(volume, lit ? scene.gradients : nullptr);
@@ -336,4 +337,4 @@ ReferenceImage renderReferenceWithError(const core::Scene& scene, const core::Ca
     return result;
 }
 
-}  // namespace cornrow::raycaster
+}  // namespace cornrow::reference

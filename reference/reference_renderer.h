@@ -19,7 +19,7 @@
 #include "core/image.h"
 #include "core/scene.h"
 
-namespace cornrow::raycaster {
+namespace cornrow::reference {
 
 enum class ReferenceSource { Grid, Analytic };
 
@@ -56,4 +56,4 @@ ReferenceError estimateReferenceError(const core::Scene& scene, const core::Came
 ReferenceImage renderReferenceWithError(const core::Scene& scene, const core::Camera& camera, glm::ivec2 size,
                                         const ReferenceSettings& settings);
 
-}  // namespace cornrow::raycaster
+}  // namespace cornrow::reference

@@ -1,0 +1,34 @@
+#pragma once
+// How a mode samples the volume, as every front end describes it: the planes or the step, the
+// ray caster's levers, the render scale, the reference's source, and the single slice's plane.
+// A lever a mode does not use is ignored by it (app/ warns). GL-free.
+
+#include "core/render_scale.h"
+#include "core/scene.h"
+#include "reference/reference_renderer.h"
+#include "renderer/mode.h"
+
+#include <optional>
+
+namespace cornrow::renderer {
+
+struct Sampling {
+    std::optional<int> slices;    // the slicers: planes across the clip box (instead of a step)
+    std::optional<double> step;   // voxels of the smallest spacing; default stepFor(mode)
+    bool jitter = false;          // ray: offset each ray's first sample by a per-pixel hash
+    double earlyExit = core::kDefaultEarlyExit;  // ray: stop at this opacity (1: never)
+    bool skipEmptySpace = true;   // GPU modes, DVR: sample only the bricks the classifier can show
+    core::RenderScale renderScale;  // GPU modes: draw at this fraction of the image and upsample
+    reference::ReferenceSource referenceSource = reference::ReferenceSource::Grid;
+    int sliceAxis = 2;            // Mode::Slice: 0 x, 1 y, 2 z
+    double slicePosition = 0.5;   // Mode::Slice: along that axis, in [0, 1]
+
+    static constexpr double kDefaultStep = 1.0;
+    static constexpr double kDefaultReferenceStep = 1.0 / 16;
+    double stepFor(Mode mode) const
+    {
+        return step.value_or(mode == Mode::Reference ? kDefaultReferenceStep : kDefaultStep);
+    }
+};
+
+}  // namespace cornrow::renderer

@@ -1,0 +1,63 @@
+#pragma once
+// The one way from a volume and the settings a user gives to a scene a mode can render: the
+// default window (the data's range), the reference distance (one voxel of the smallest spacing),
+// the transfer function, and gradients exactly when the mode, the compositing and the lighting
+// need them. Every combination a mode cannot render is refused here, before any GL work, with a
+// core::SceneError that names the settings in conflict. GL-free.
+
+#include "core/box.h"
+#include "core/gradient_volume.h"
+#include "core/intensity_window.h"
+#include "core/lighting.h"
+#include "core/scene.h"
+#include "core/transfer_function.h"
+#include "core/volume.h"
+#include "gradients/gradient_filter.h"
+#include "renderer/mode.h"
+#include "renderer/sampling.h"
+
+#include <map>
+#include <optional>
+
+namespace cornrow::renderer {
+
+enum class GradientSource { Rgb8, Rgb16F, OnTheFly };
+
+// What the frame shows, as the user sets it.
+struct SceneSettings {
+    std::optional<core::IntensityWindow> window;  // data units; default: the data's min..max
+    core::TransferFunction transferFunction = core::TransferFunction::preset("ramp");
+    core::Classification classification = core::Classification::Post;
+    bool opacityCorrection = true;
+    core::Lighting lighting;  // off unless enabled
+    GradientSource gradientSource = GradientSource::Rgb16F;
+    gradients::GradientMethod gradientFilter = gradients::GradientMethod::CentralDifference;
+    bool showGradients = false;
+    core::Compositing compositing = core::Compositing::Dvr;
+    std::optional<double> iso;  // data units; default: the window's centre
+    core::Box clip{glm::dvec3(0.0), glm::dvec3(1.0)};  // normalised box coordinates
+};
+
+// What the scenes of one volume derive from it, computed on first use and kept: its value range
+// and its gradient volume for each filter (the largest CPU object a scene holds). The volume
+// must outlive this object; the gradient volumes stay where they are while it lives.
+class SceneData {
+public:
+    explicit SceneData(const core::Volume& volume) : volume_(volume) {}
+    const core::Volume& volume() const { return volume_; }
+    const core::IntensityWindow& dataRange();
+    const core::GradientVolume& gradients(gradients::GradientMethod filter);
+
+private:
+    const core::Volume& volume_;
+    std::optional<core::IntensityWindow> range_;
+    std::map<gradients::GradientMethod, core::GradientVolume> gradients_;
+};
+
+// Throws core::SceneError where `mode` cannot render these settings and sampling.
+void checkCombination(Mode mode, const SceneSettings& settings, const Sampling& sampling);
+
+// The scene `mode` renders. Checks the combination first.
+core::Scene buildScene(SceneData& data, Mode mode, const SceneSettings& settings, const Sampling& sampling);
+
+}  // namespace cornrow::renderer
