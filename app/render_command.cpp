@@ -115,12 +115,6 @@ int runRender(const std::vector<std::string>& args)
             if (!folder.empty() && !std::filesystem::is_directory(folder, ec))
                 throw core::InputError(*path + ": folder '" + folder.string() + "' does not exist");
         }
-    if (const auto unused = flagsWithoutEffect(parsed, o.mode); !unused.empty()) {
-        std::string list;
-        for (const auto& flag : unused)
-            list += (list.empty() ? "" : ", ") + flag;
-        std::cerr << "cornrow render: warning: --mode " << renderer::toString(o.mode) << " ignores " << list << "\n";
-    }
 
     const core::Volume volume = datasets::loadVolume(o.volume);
     renderer::SceneData data(volume);
@@ -130,6 +124,12 @@ int runRender(const std::vector<std::string>& args)
     try {
         // Refused combinations end here, before any GL work.
         const core::Scene scene = renderer::buildScene(data, o.mode, o.scene, o.sampling);
+        if (const auto unused = flagsWithoutEffect(parsed, o.mode); !unused.empty()) {
+            std::string list;
+            for (const auto& flag : unused)
+                list += (list.empty() ? "" : ", ") + flag;
+            std::cerr << "cornrow render: warning: --mode " << renderer::toString(o.mode) << " ignores " << list << "\n";
+        }
         const core::Camera camera = o.makeCamera(volume.extent());
         context = core::gl::HeadlessContext::create();
         renderer::Renderer renderer(volume);

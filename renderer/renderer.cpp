@@ -15,9 +15,21 @@ slicer::SlicingMethod slicingMethod(Mode mode)
     }
 }
 
-Renderer::Renderer(const core::Volume& volume)
-    : textures_(volume), slicer_(programs_, textures_), caster_(programs_, textures_), sliceView_(programs_)
+Renderer::Gpu::Gpu(const core::Volume& volume)
+    : textures(volume), slicer(programs, textures), caster(programs, textures), sliceView(programs)
 {
+}
+
+Renderer::Renderer(const core::Volume& volume) : volume_(volume) {}
+
+Renderer::Gpu& Renderer::gpu()
+{
+    if (!gpu_) {
+        gpu_ = std::make_unique<Gpu>(volume_);
+        gpu_->slicer.setCountSamples(countSamples_);
+        gpu_->caster.setCountSamples(countSamples_);
+    }
+    return *gpu_;
 }
 
 FrameFacts Renderer::draw(Mode mode, const core::Scene& scene, const core::Camera& camera, const Sampling& s,
@@ -26,8 +38,9 @@ FrameFacts Renderer::draw(Mode mode, const core::Scene& scene, const core::Camer
     FrameFacts facts;
     if (mode == Mode::Reference)
         throw core::InternalError("the reference renders on the CPU: Renderer::render");
+    Gpu& g = gpu();
     if (mode == Mode::Slice) {
-        sliceView_.draw(textures_.scalar3D(), scene.volume->extent(), {s.sliceAxis, s.slicePosition, scene.classifier.window},
+        g.sliceView.draw(g.textures.scalar3D(), scene.volume->extent(), {s.sliceAxis, s.slicePosition, scene.classifier.window},
                         target);
         facts.slices = 1;
         return facts;
@@ -37,14 +50,14 @@ FrameFacts Renderer::draw(Mode mode, const core::Scene& scene, const core::Camer
     facts.renderSize = core::gl::reducedSize(target.size(), scale);
     if (mode == Mode::Ray) {
         const raycaster::RayCastSettings settings{s.stepFor(mode), s.jitter, s.earlyExit, s.skipEmptySpace};
-        reduced_.render(target, scale, [&](const auto& into) { caster_.draw(scene, camera, settings, into); });
+        g.reduced.render(target, scale, [&](const auto& into) { g.caster.draw(scene, camera, settings, into); });
         facts.step = facts.sampleDistance = settings.step;
     } else {
         const slicer::SlicingSettings settings{slicingMethod(mode), s.slices,
                                                s.slices ? std::nullopt : std::optional<double>(s.stepFor(mode)),
                                                s.skipEmptySpace};
         slicer::SlicePlan plan;
-        reduced_.render(target, scale, [&](const auto& into) { plan = slicer_.draw(scene, camera, settings, into); });
+        g.reduced.render(target, scale, [&](const auto& into) { plan = g.slicer.draw(scene, camera, settings, into); });
         facts.slices = plan.count();
         facts.step = plan.step();
         facts.sampleDistance = plan.sampleDistance(camera.forward);
@@ -66,20 +79,22 @@ core::Image Renderer::render(Mode mode, const core::Scene& scene, const core::Ca
 void Renderer::setCountSamples(bool count)
 {
     countSamples_ = count;
-    slicer_.setCountSamples(count);
-    caster_.setCountSamples(count);
+    if (gpu_) {
+        gpu_->slicer.setCountSamples(count);
+        gpu_->caster.setCountSamples(count);
+    }
 }
 
 double Renderer::lastSampleCount() const
 {
-    if (!counted_)
+    if (!counted_ || !gpu_)
         return 0.0;
-    return *counted_ == Mode::Ray ? caster_.totalSamples() : static_cast<double>(slicer_.lastSampleCount());
+    return *counted_ == Mode::Ray ? gpu_->caster.totalSamples() : static_cast<double>(gpu_->slicer.lastSampleCount());
 }
 
 double Renderer::meanSamplesPerRay() const
 {
-    return counted_ == Mode::Ray ? caster_.meanSamplesPerRay() : 0.0;
+    return counted_ == Mode::Ray && gpu_ ? gpu_->caster.meanSamplesPerRay() : 0.0;
 }
 
 }  // namespace cornrow::renderer

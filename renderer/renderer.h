@@ -1,8 +1,8 @@
 #pragma once
 // Renderer: every mode behind one call, for `render`, `bench`, the viewer and the tests. It owns
 // what the modes share for one volume (the compiled programs, the uploaded textures, the render
-// scale's reduced target), so switching modes uploads nothing again. Needs a current GL context;
-// the reference alone runs on the CPU.
+// scale's reduced target), so switching modes uploads nothing again. The GPU modes need a current
+// GL context, made before their first frame; the reference runs on the CPU without one.
 
 #include "core/camera.h"
 #include "core/gl/framebuffer.h"
@@ -17,6 +17,7 @@
 #include "slicer/slice_renderer.h"
 #include "slicer/slice_view.h"
 
+#include <memory>
 #include <optional>
 
 namespace cornrow::renderer {
@@ -51,16 +52,24 @@ public:
     double lastSampleCount() const;       // all samples of the last counted draw
     double meanSamplesPerRay() const;     // ray: per pixel whose ray took any
 
-    core::gl::SceneTextures& textures() { return textures_; }
-    core::gl::ProgramCache& programs() { return programs_; }
+    // The GPU side (made on first use: it needs the context).
+    core::gl::SceneTextures& textures() { return gpu().textures; }
+    core::gl::ProgramCache& programs() { return gpu().programs; }
 
 private:
-    core::gl::ProgramCache programs_;
-    core::gl::SceneTextures textures_;
-    slicer::SliceRenderer slicer_;
-    raycaster::RayCaster caster_;
-    slicer::SliceView sliceView_;
-    core::gl::ReducedResolution reduced_;
+    struct Gpu {
+        explicit Gpu(const core::Volume& volume);
+        core::gl::ProgramCache programs;
+        core::gl::SceneTextures textures;
+        slicer::SliceRenderer slicer;
+        raycaster::RayCaster caster;
+        slicer::SliceView sliceView;
+        core::gl::ReducedResolution reduced;
+    };
+    Gpu& gpu();
+
+    const core::Volume& volume_;
+    std::unique_ptr<Gpu> gpu_;
     std::optional<Mode> counted_;  // the mode of the last counted draw
     bool countSamples_ = false;
 };

@@ -38,6 +38,8 @@ void checkCombination(Mode mode, const SceneSettings& s, const Sampling& samplin
     const bool shaded = s.lighting.enabled && !mip;
     const bool showsGradients = s.showGradients && !mip;
     if (isSlicer(mode)) {
+        if (sampling.slices && sampling.step)
+            throw SceneError({Setting::Sampling}, "the slicers take a number of planes or a step between them, not both");
         if (s.compositing == core::Compositing::Iso)
             throw SceneError({Setting::Mode, Setting::Compositing},
                              "the slicers composite DVR and MIP; isosurfaces are found by the ray caster and the reference");

@@ -42,13 +42,13 @@ cornrow_add_test(core/brick_ranges_test.cpp LABELS unit LIBS cornrow_datasets)
 cornrow_add_test(raycaster/brick_proxy_test.cpp LABELS unit LIBS cornrow_raycaster)
 cornrow_add_test(gradients/gradient_filter_test.cpp LABELS unit LIBS cornrow_gradients cornrow_datasets)
 cornrow_add_test(slicer/slice_geometry_test.cpp LABELS unit LIBS cornrow_slicer)
-cornrow_add_test(slicer/slice_plan_test.cpp LABELS unit LIBS cornrow_slicer cornrow_datasets)
+cornrow_add_test(slicer/slice_plan_test.cpp LABELS unit LIBS cornrow_renderer cornrow_datasets)
 cornrow_add_test(app/options_test.cpp LABELS unit LIBS cornrow_app)
 
 # The OSMesa context back end: what `cornrow` uses.
 cornrow_add_test(core/gl/headless_context_test.cpp LABELS gl LIBS cornrow_context_osmesa)
-cornrow_add_test(slicer/slice_renderer_test.cpp LABELS gl LIBS cornrow_context_osmesa cornrow_slicer cornrow_raycaster cornrow_datasets cornrow_gradients)
-cornrow_add_test(raycaster/ray_caster_test.cpp LABELS gl LIBS cornrow_context_osmesa cornrow_raycaster cornrow_slicer cornrow_datasets cornrow_gradients)
+cornrow_add_test(slicer/slice_renderer_test.cpp LABELS gl LIBS cornrow_context_osmesa cornrow_renderer cornrow_datasets)
+cornrow_add_test(raycaster/ray_caster_test.cpp LABELS gl LIBS cornrow_context_osmesa cornrow_renderer cornrow_datasets)
 cornrow_add_test(slicer/slice_view_test.cpp LABELS gl LIBS cornrow_context_osmesa cornrow_slicer cornrow_datasets)
 if(CORNROW_BUILD_EGL)
   # The same checks through EGL, linked on their own as `cornrow-egl` is.
@@ -58,9 +58,9 @@ if(CORNROW_BUILD_EGL)
 endif()
 
 # Image quality against the reference, and numerical stability on stiff and extreme cases.
-cornrow_add_test(quality/quality_test.cpp LABELS quality LIBS cornrow_context_osmesa cornrow_raycaster cornrow_slicer cornrow_datasets cornrow_gradients)
-cornrow_add_test(quality/stiff_test.cpp LABELS quality slow LIBS cornrow_context_osmesa cornrow_raycaster cornrow_slicer cornrow_datasets cornrow_gradients)
-cornrow_add_test(stability/stability_test.cpp LABELS stability LIBS cornrow_context_osmesa cornrow_raycaster cornrow_slicer cornrow_datasets cornrow_gradients)
+cornrow_add_test(quality/quality_test.cpp LABELS quality LIBS cornrow_context_osmesa cornrow_renderer cornrow_datasets)
+cornrow_add_test(quality/stiff_test.cpp LABELS quality slow LIBS cornrow_context_osmesa cornrow_renderer cornrow_datasets)
+cornrow_add_test(stability/stability_test.cpp LABELS stability LIBS cornrow_context_osmesa cornrow_renderer cornrow_datasets)
 
 # The command line as users and scripts meet it: exit codes, messages, output files.
 cornrow_add_test(app/cli_test.cpp LABELS app LIBS cornrow_core)

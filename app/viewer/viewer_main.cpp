@@ -12,6 +12,7 @@
 // view's PSNR against the CPU reference, computed in the background without freezing the window.
 // While the mouse drags, frames render at half resolution; when nothing changes, nothing renders.
 
+#include "app/options.h"
 #include "core/camera.h"
 #include "core/error.h"
 #include "core/gl/framebuffer.h"
@@ -23,9 +24,8 @@
 #include "core/preintegration.h"
 #include "core/volume_statistics.h"
 #include "datasets/volume_spec.h"
-#include "gradients/gradient_filter.h"
-#include "raycaster/ray_caster.h"
-#include "slicer/slice_renderer.h"
+#include "renderer/renderer.h"
+#include "renderer/scene_builder.h"
 
 #include <GL/glew.h>
 #include <GLFW/glfw3.h>
@@ -51,27 +51,28 @@ namespace {
 
 using namespace cornrow;
 
-enum class ViewMode { Axis2D, Axis3D, View, Ray };
+using renderer::Mode;
+// The modes the viewer shows (keys 1-4), in the order of renderer::Mode.
 const char* kModeNames[] = {"axis2d", "axis3d", "view", "ray"};
 const char* kCompositingNames[] = {"DVR", "MIP", "isosurface"};
 
 // Everything the user can change, in one place; `dirty` says the picture must be rendered again.
 struct ViewerState {
-    ViewMode mode = ViewMode::View;
-    core::Compositing compositing = core::Compositing::Dvr;
-    bool lighting = true, showGradients = false, jitter = false, opacityCorrection = true, help = false;
-    bool preintegrated = false;  // pre-integrated classification (DVR with opacity correction)
-    double step = 1.0;  // voxels
-    double azimuth = 30.0, elevation = 20.0, zoom = 1.0;
+    // The frame, in the vocabulary of `cornrow render` (app/options.h): mode, scene, sampling,
+    // camera. The step and the window are always set here.
+    app::FrameOptions frame;
+    bool help = false;
+    bool preintegrated = false;  // asked for; used where it applies (DVR with opacity correction)
     glm::dvec2 pan{0.0};  // in normalised device coordinates
-    core::IntensityWindow window;
-    int transferPreset = 1;  // index into TransferFunction::presetNames()
-    std::vector<core::TransferPoint> transferPoints = core::TransferFunction::preset("mid-band").points();
-    core::Lighting light;  // ambient, diffuse, specular, shininess (enabled is `lighting`)
+    int transferPreset = 0;  // index into TransferFunction::presetNames(), -1 for a file's
+    std::vector<core::TransferPoint> transferPoints;
     bool split = false;
-    ViewMode second = ViewMode::Ray;  // the split view's other mode
+    Mode second = Mode::Ray;  // the split view's other mode
     bool dirty = true;
     bool dragging = false;
+
+    double step() const { return *frame.sampling.step; }
+    core::IntensityWindow& window() { return *frame.scene.window; }
 };
 
 struct Input {
@@ -117,15 +118,15 @@ void onKey(GLFWwindow* window, int key, int, int action, int)
     ViewerState& s = v.state;
     switch (key) {
     case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(window, GLFW_TRUE); return;
-    case GLFW_KEY_1: s.mode = ViewMode::Axis2D; break;
-    case GLFW_KEY_2: s.mode = ViewMode::Axis3D; break;
-    case GLFW_KEY_3: s.mode = ViewMode::View; break;
-    case GLFW_KEY_4: s.mode = ViewMode::Ray; break;
-    case GLFW_KEY_M: s.compositing = static_cast<core::Compositing>((static_cast<int>(s.compositing) + 1) % 3); break;
-    case GLFW_KEY_L: s.lighting = !s.lighting; break;
-    case GLFW_KEY_G: s.showGradients = !s.showGradients; break;
-    case GLFW_KEY_J: s.jitter = !s.jitter; break;
-    case GLFW_KEY_O: s.opacityCorrection = !s.opacityCorrection; break;
+    case GLFW_KEY_1: s.frame.mode = Mode::Axis2D; break;
+    case GLFW_KEY_2: s.frame.mode = Mode::Axis3D; break;
+    case GLFW_KEY_3: s.frame.mode = Mode::View; break;
+    case GLFW_KEY_4: s.frame.mode = Mode::Ray; break;
+    case GLFW_KEY_M: s.frame.scene.compositing = static_cast<core::Compositing>((static_cast<int>(s.frame.scene.compositing) + 1) % 3); break;
+    case GLFW_KEY_L: s.frame.scene.lighting.enabled = !s.frame.scene.lighting.enabled; break;
+    case GLFW_KEY_G: s.frame.scene.showGradients = !s.frame.scene.showGradients; break;
+    case GLFW_KEY_J: s.frame.sampling.jitter = !s.frame.sampling.jitter; break;
+    case GLFW_KEY_O: s.frame.scene.opacityCorrection = !s.frame.scene.opacityCorrection; break;
     case GLFW_KEY_P: s.preintegrated = !s.preintegrated; break;
     case GLFW_KEY_H: s.help = !s.help; break;
     case GLFW_KEY_D: s.split = !s.split; break;
@@ -136,9 +137,9 @@ void onKey(GLFWwindow* window, int key, int, int action, int)
         break;
     }
     case GLFW_KEY_EQUAL:
-    case GLFW_KEY_KP_ADD: s.step = std::max(s.step / 2.0, 1.0 / 16); break;  // + : finer
+    case GLFW_KEY_KP_ADD: s.frame.sampling.step = std::max(s.step() / 2.0, 1.0 / 16); break;  // + : finer
     case GLFW_KEY_MINUS:
-    case GLFW_KEY_KP_SUBTRACT: s.step = std::min(s.step * 2.0, 4.0); break;
+    case GLFW_KEY_KP_SUBTRACT: s.frame.sampling.step = std::min(s.step() * 2.0, 4.0); break;
     case GLFW_KEY_S: v.screenshotRequested = true; return;
     default: return;
     }
@@ -173,13 +174,13 @@ void onCursor(GLFWwindow* window, double x, double y)
     int width = 1, height = 1;
     glfwGetWindowSize(window, &width, &height);
     if (v.input.button == GLFW_MOUSE_BUTTON_LEFT) {
-        s.azimuth -= dx * 0.4;
-        s.elevation = std::clamp(s.elevation + dy * 0.4, -89.0, 89.0);
+        s.frame.camera.azimuth -= dx * 0.4;
+        s.frame.camera.elevation = std::clamp(s.frame.camera.elevation + dy * 0.4, -89.0, 89.0);
     } else if (v.input.button == GLFW_MOUSE_BUTTON_RIGHT) {
         // As radiology viewers do: horizontal is the width, vertical the centre.
         const double span = std::max(v.dataRange.width, 1e-12);
-        s.window.width = std::max(0.0, s.window.width + dx / width * span);
-        s.window.centre -= dy / height * span;
+        s.window().width = std::max(0.0, s.window().width + dx / width * span);
+        s.window().centre -= dy / height * span;
     } else if (v.input.button == GLFW_MOUSE_BUTTON_MIDDLE) {
         s.pan += glm::dvec2(2.0 * dx / width, -2.0 * dy / height);
     }
@@ -191,7 +192,7 @@ void onScroll(GLFWwindow* window, double, double dy)
     if (ImGui::GetIO().WantCaptureMouse)
         return;
     Viewer& v = *viewerOf(window);
-    v.state.zoom = std::clamp(v.state.zoom * std::pow(1.15, dy), 0.1, 100.0);
+    v.state.frame.camera.zoom = std::clamp(v.state.frame.camera.zoom * std::pow(1.15, dy), 0.1, 100.0);
     v.state.dirty = true;
 }
 
@@ -202,29 +203,30 @@ bool panel(Viewer& v, double medianMs)
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowBgAlpha(0.55f);  // the volume stays visible behind the panel
     ImGui::Begin("cornrow");
-    int mode = static_cast<int>(s.mode);
+    int mode = static_cast<int>(s.frame.mode);
     changed |= ImGui::Combo("mode", &mode, kModeNames, 4);
-    s.mode = static_cast<ViewMode>(mode);
-    int compositing = static_cast<int>(s.compositing);
+    s.frame.mode = static_cast<Mode>(mode);
+    int compositing = static_cast<int>(s.frame.scene.compositing);
     changed |= ImGui::Combo("compositing", &compositing, kCompositingNames, 3);
-    s.compositing = static_cast<core::Compositing>(compositing);
-    float step = static_cast<float>(s.step);
+    s.frame.scene.compositing = static_cast<core::Compositing>(compositing);
+    float step = static_cast<float>(s.step());
     if (ImGui::SliderFloat("step (voxels)", &step, 1.0f / 16, 4.0f, "%.3f", ImGuiSliderFlags_Logarithmic)) {
-        s.step = step;
+        s.frame.sampling.step = step;
         changed = true;
     }
-    float centre = static_cast<float>(s.window.centre), width = static_cast<float>(s.window.width);
+    float centre = static_cast<float>(s.window().centre), width = static_cast<float>(s.window().width);
     const float lo = static_cast<float>(v.dataRange.lower()), hi = static_cast<float>(v.dataRange.upper());
     if (ImGui::SliderFloat("window centre", &centre, lo, hi)) {
-        s.window.centre = centre;
+        s.window().centre = centre;
         changed = true;
     }
     if (ImGui::SliderFloat("window width", &width, 0.0f, hi - lo)) {
-        s.window.width = width;
+        s.window().width = width;
         changed = true;
     }
     static const auto presets = core::TransferFunction::presetNames();
-    if (ImGui::BeginCombo("transfer function", presets[static_cast<std::size_t>(s.transferPreset)].c_str())) {
+    if (ImGui::BeginCombo("transfer function",
+                          s.transferPreset >= 0 ? presets[static_cast<std::size_t>(s.transferPreset)].c_str() : "(file)")) {
         for (int i = 0; i < static_cast<int>(presets.size()); ++i)
             if (ImGui::Selectable(presets[static_cast<std::size_t>(i)].c_str(), i == s.transferPreset)) {
                 s.transferPreset = i;
@@ -271,34 +273,35 @@ bool panel(Viewer& v, double medianMs)
         }
         ImGui::TreePop();
     }
-    changed |= ImGui::Checkbox("lighting (L)", &s.lighting);
-    if (s.lighting && ImGui::TreeNode("lighting parameters")) {
-        float terms[4] = {static_cast<float>(s.light.ambient), static_cast<float>(s.light.diffuse),
-                          static_cast<float>(s.light.specular), static_cast<float>(s.light.shininess)};
+    core::Lighting& light = s.frame.scene.lighting;
+    changed |= ImGui::Checkbox("lighting (L)", &light.enabled);
+    if (light.enabled && ImGui::TreeNode("lighting parameters")) {
+        float terms[4] = {static_cast<float>(light.ambient), static_cast<float>(light.diffuse),
+                          static_cast<float>(light.specular), static_cast<float>(light.shininess)};
         changed |= ImGui::SliderFloat("ambient", &terms[0], 0.0f, 1.0f);
         changed |= ImGui::SliderFloat("diffuse", &terms[1], 0.0f, 1.0f);
         changed |= ImGui::SliderFloat("specular", &terms[2], 0.0f, 1.0f);
         changed |= ImGui::SliderFloat("shininess", &terms[3], 1.0f, 128.0f, "%.0f", ImGuiSliderFlags_Logarithmic);
-        s.light.ambient = terms[0];
-        s.light.diffuse = terms[1];
-        s.light.specular = terms[2];
-        s.light.shininess = terms[3];
+        light.ambient = terms[0];
+        light.diffuse = terms[1];
+        light.specular = terms[2];
+        light.shininess = terms[3];
         ImGui::TreePop();
     }
-    changed |= ImGui::Checkbox("gradient colour (G)", &s.showGradients);
-    changed |= ImGui::Checkbox("opacity correction (O)", &s.opacityCorrection);
+    changed |= ImGui::Checkbox("gradient colour (G)", &s.frame.scene.showGradients);
+    changed |= ImGui::Checkbox("opacity correction (O)", &s.frame.scene.opacityCorrection);
     changed |= ImGui::Checkbox("pre-integrated classification (P)", &s.preintegrated);
-    if (s.preintegrated && (s.compositing != core::Compositing::Dvr || !s.opacityCorrection))
+    if (s.preintegrated && (s.frame.scene.compositing != core::Compositing::Dvr || !s.frame.scene.opacityCorrection))
         ImGui::TextUnformatted("  (DVR with opacity correction only: post now)");
     else if (s.preintegrated && v.preintegrationMs)
         ImGui::Text("  table %dx%d, last built in %.1f ms", core::kPreintegrationTableSize, core::kPreintegrationTableSize,
                     *v.preintegrationMs);
-    changed |= ImGui::Checkbox("jitter (J)", &s.jitter);
+    changed |= ImGui::Checkbox("jitter (J)", &s.frame.sampling.jitter);
     changed |= ImGui::Checkbox("split view with difference (D)", &s.split);
     if (s.split) {
         int second = static_cast<int>(s.second);
         changed |= ImGui::Combo("second mode", &second, kModeNames, 4);
-        s.second = static_cast<ViewMode>(second);
+        s.second = static_cast<Mode>(second);
     }
     ImGui::Text("frame %.1f ms (median of %zu)", medianMs, v.frameMs.size());
     if (v.psnr.valid()) {
@@ -320,25 +323,22 @@ bool panel(Viewer& v, double medianMs)
 
 int run(int argc, char** argv)
 {
-    std::string spec = datasets::kDefaultVolumeSpec;
-    std::filesystem::path screenshotDir = ".";
-    glm::ivec2 size{800, 600};
-    for (int i = 1; i < argc; ++i) {
-        const std::string arg = argv[i];
-        if (arg == "--screenshot-dir" && i + 1 < argc) {
-            screenshotDir = argv[++i];
-            if (!std::filesystem::is_directory(screenshotDir))
-                throw core::InputError("--screenshot-dir " + screenshotDir.string() + ": no such folder");
-        } else if (arg == "--size" && i + 1 < argc) {
-            if (std::sscanf(argv[++i], "%dx%d", &size.x, &size.y) != 2 || size.x < 64 || size.y < 64)
-                throw core::InputError(std::string("--size ") + argv[i] + ": expected WxH, at least 64x64");
-        } else if (arg.starts_with("--")) {
-            throw core::InputError(arg + ": unknown flag (cornrow-view [SPEC] [--size WxH] [--screenshot-dir DIR])");
-        } else {
-            spec = arg;
-        }
+    const app::ParsedArgs parsed = app::parseArgs(app::Command::View, {argv + 1, argv + argc});
+    if (parsed.help || parsed.version) {
+        std::cout << (parsed.help ? app::helpText(app::Command::View) : app::versionText());
+        return 0;
     }
-    const core::Volume volume = datasets::loadVolume(spec);
+    if (parsed.positional.size() > 1 || (parsed.positional.size() == 1 && parsed.given.contains("--volume")))
+        throw core::InputError("'" + parsed.positional.back() + "': one volume only (SPEC or --volume SPEC)");
+    app::FrameOptions frame = parsed.options.frame;
+    if (!parsed.positional.empty())
+        frame.volume = parsed.positional.front();
+    if (frame.mode == Mode::Reference || frame.mode == Mode::Slice)
+        throw core::InputError("--mode " + std::string(renderer::toString(frame.mode)) +
+                               ": the viewer shows axis2d, axis3d, view and ray (cornrow render draws the others)");
+    const std::filesystem::path screenshotDir = parsed.options.screenshotDir;
+    const glm::ivec2 size = frame.size;
+    const core::Volume volume = datasets::loadVolume(frame.volume);
     const auto stats = core::computeStatistics(volume, 64);
     if (!glfwInit())
         throw core::InputError("cornrow-view: no display (GLFW could not initialise; is DISPLAY set?)");
@@ -358,7 +358,15 @@ int run(int argc, char** argv)
     v.volume = &volume;
     v.screenshotDir = screenshotDir;
     v.dataRange = core::IntensityWindow::fromRange(stats.min, stats.max);
-    v.state.window = v.dataRange;
+    // The frame as the flags describe it, with the step and the window made explicit for the panel.
+    frame.sampling.step = frame.sampling.stepFor(frame.mode);
+    frame.scene.window = frame.scene.window.value_or(v.dataRange);
+    v.state.frame = frame;
+    v.state.preintegrated = frame.scene.classification == core::Classification::Preintegrated;
+    v.state.transferPoints = frame.scene.transferFunction.points();
+    const auto presets = core::TransferFunction::presetNames();
+    const auto preset = std::find(presets.begin(), presets.end(), frame.scene.transferFunction.name());
+    v.state.transferPreset = preset == presets.end() ? -1 : static_cast<int>(preset - presets.begin());
     v.initial = v.state;
     for (std::size_t count : stats.histogram)
         v.histogram.push_back(std::log1p(static_cast<float>(count)));
@@ -375,27 +383,14 @@ int run(int argc, char** argv)
     ImGui_ImplGlfw_InitForOpenGL(v.window, true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
 
-    core::gl::ProgramCache programs;
-    core::gl::SceneTextures textures(volume);
-    slicer::SliceRenderer slicer(programs, textures);
-    raycaster::RayCaster caster(programs, textures);
-    std::optional<core::GradientVolume> gradients;
+    renderer::SceneData data(volume);
+    renderer::Renderer renderer(volume);
     // The views shown: one, or with D the current mode, the second mode and their difference.
     std::unique_ptr<core::gl::Framebuffer> target, second, difference;
     double medianMs = 0.0;
-    core::Scene scene;
+    core::Scene scene, secondScene, referenceScene;
     core::Camera camera;
 
-    const auto renderMode = [&](ViewMode mode, const core::gl::Framebuffer& into) {
-        if (mode == ViewMode::Ray) {
-            caster.draw(scene, camera, {v.state.step, v.state.jitter, core::kDefaultEarlyExit, false}, into);
-        } else {
-            const auto method = mode == ViewMode::Axis2D   ? slicer::SlicingMethod::Axis2D
-                                : mode == ViewMode::Axis3D ? slicer::SlicingMethod::Axis3D
-                                                           : slicer::SlicingMethod::ViewAligned;
-            slicer.draw(scene, camera, {method, std::nullopt, v.state.step}, into);
-        }
-    };
     // |luminance difference| x 10 as a black-red-yellow-white heat map.
     const auto heatMap = [](const core::Image& a, const core::Image& b) {
         core::Image out(a.width(), a.height());
@@ -440,41 +435,41 @@ int run(int argc, char** argv)
                 second = std::make_unique<core::gl::Framebuffer>(renderSize, core::gl::ColorFormat::RGBA32F);
                 difference = std::make_unique<core::gl::Framebuffer>(renderSize, core::gl::ColorFormat::RGBA32F);
             }
-            scene = core::Scene{};
-            scene.volume = &volume;
-            scene.classifier.window = s.window;
+            // The panel's points, sorted, are the transfer function; pre-integration where it applies.
             std::vector<core::TransferPoint> points = s.transferPoints;
             std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) { return a.t < b.t; });
-            scene.classifier.transferFunction = core::TransferFunction(points, "viewer");
-            scene.classifier.opacityCorrection = s.opacityCorrection;
-            // Pre-integration classifies DVR segments over their real length; elsewhere post.
-            const bool preintegrated = s.preintegrated && s.compositing == core::Compositing::Dvr && s.opacityCorrection;
-            scene.classifier.classification = preintegrated ? core::Classification::Preintegrated : core::Classification::Post;
-            const glm::dvec3 spacing = volume.spacing();
-            scene.classifier.referenceDistance = std::min({spacing.x, spacing.y, spacing.z});
-            scene.compositing = s.compositing;
-            scene.iso = s.window.centre;
-            scene.lighting = s.light;
-            scene.lighting.enabled = s.lighting;
-            if (s.compositing == core::Compositing::Iso && s.mode != ViewMode::Ray)
-                s.mode = ViewMode::Ray;  // isosurfaces are the ray caster's
-            const bool slicersOnly = s.mode != ViewMode::Ray && (!s.split || s.second != ViewMode::Ray);
-            scene.showGradients = s.showGradients && slicersOnly;
-            if (scene.needsGradients()) {
-                if (!gradients)
-                    gradients = gradients::computeGradients(volume);  // once, on first use
-                scene.gradients = &*gradients;
+            app::FrameOptions frame = s.frame;
+            frame.scene.transferFunction = core::TransferFunction(points, "viewer");
+            const bool preintegrated = s.preintegrated && frame.scene.compositing == core::Compositing::Dvr &&
+                                       frame.scene.opacityCorrection;
+            frame.scene.classification = preintegrated ? core::Classification::Preintegrated : core::Classification::Post;
+            frame.scene.iso = frame.scene.iso.value_or(s.window().centre);
+            if (frame.scene.compositing == core::Compositing::Iso && frame.mode != Mode::Ray)
+                s.frame.mode = frame.mode = Mode::Ray;  // isosurfaces are the ray caster's
+            // Gradient colours are the slicers'; the ray caster and on-the-fly gradients shade.
+            const Mode other = frame.scene.compositing == core::Compositing::Iso ? Mode::Ray : s.second;
+            const auto sceneFor = [&](Mode mode) {
+                app::FrameOptions f = frame;
+                f.scene.showGradients = f.scene.showGradients && renderer::isSlicer(mode);
+                if (renderer::isSlicer(mode) && f.scene.gradientSource == renderer::GradientSource::OnTheFly)
+                    f.scene.gradientSource = renderer::GradientSource::Rgb16F;
+                return renderer::buildScene(data, mode, f.scene, f.sampling);
+            };
+            scene = sceneFor(frame.mode);
+            {
+                app::FrameOptions f = frame;
+                f.scene.showGradients = false;  // the reference shades; it shows no gradient colours
+                referenceScene = renderer::buildScene(data, Mode::Reference, f.scene, {});
             }
-            camera = core::makeCamera({core::Projection::Perspective, s.azimuth, s.elevation, s.zoom}, volume.extent(),
-                                      renderSize);
+            camera = core::makeCamera(frame.camera, volume.extent(), renderSize);
             camera.projectionMatrix = glm::translate(glm::dmat4(1.0), glm::dvec3(s.pan, 0.0)) * camera.projectionMatrix;
-            const auto start = std::chrono::steady_clock::now();
-            renderMode(s.mode, *target);
-            glFinish();
-            const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+            const double ms =
+                core::gl::timeFrames(1, false, [&] { renderer.draw(frame.mode, scene, camera, frame.sampling, *target); },
+                                     core::gl::WarmUp::None)
+                    .medianMs;
             if (s.split) {
-                const ViewMode other = s.compositing == core::Compositing::Iso ? ViewMode::Ray : s.second;
-                renderMode(other, *second);
+                secondScene = sceneFor(other);
+                renderer.draw(other, secondScene, camera, frame.sampling, *second);
                 const core::Image map = heatMap(target->read(), second->read());
                 glBindTexture(GL_TEXTURE_2D, difference->colorTexture());
                 glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, renderSize.x, renderSize.y, GL_RGBA, GL_FLOAT, map.pixels().data());
@@ -486,9 +481,9 @@ int run(int argc, char** argv)
             medianMs = core::gl::percentile({v.frameMs.begin(), v.frameMs.end()}, 0.5);
             char title[512];
             std::snprintf(title, sizeof title, "cornrow-view - %s - %s %s%s%s - %.1f ms", volume.name().c_str(),
-                          kModeNames[static_cast<int>(s.mode)], kCompositingNames[static_cast<int>(s.compositing)],
+                          kModeNames[static_cast<int>(s.frame.mode)], kCompositingNames[static_cast<int>(s.frame.scene.compositing)],
                           preintegrated ? " pre-integrated" : "", s.split ? " (split)" : "", ms);
-            v.preintegrationMs = textures.lastPreintegrationBuildMs();
+            v.preintegrationMs = renderer.textures().lastPreintegrationBuildMs();
             glfwSetWindowTitle(v.window, title);
             s.dirty = false;
         }
@@ -502,8 +497,8 @@ int run(int argc, char** argv)
         }
         if (v.lastPsnr && *v.lastPsnr < 0.0 && !v.psnr.valid() && target) {
             const core::Image shown = target->read();
-            v.psnr = std::async(std::launch::async, [scene, camera, shown] {
-                const core::Image reference = reference::renderReference(scene, camera, {shown.width(), shown.height()}, {});
+            v.psnr = std::async(std::launch::async, [referenceScene, camera, shown] {
+                const core::Image reference = reference::renderReference(referenceScene, camera, {shown.width(), shown.height()}, {});
                 return core::psnr(core::rmse(shown, reference));
             });
         }

@@ -261,7 +261,7 @@ TEST_CASE("every bad input is exit 2 with one line naming it", "[app]")
     checkBadInput("render --mode view --compositing iso --iso 0.5", "--compositing iso");
     checkBadInput("render --mode view --lighting --gradients onthefly", "onthefly");
     checkBadInput("render --classification pre", "--classification");
-    checkBadInput("render --mode ray --classification preintegrated --compositing mip", "--compositing dvr");
+    checkBadInput("render --mode ray --classification preintegrated --compositing mip", "--compositing mip");
     checkBadInput("render --mode view --classification preintegrated --opacity-correction off", "--opacity-correction off");
 }
 

@@ -1,4 +1,4 @@
-#include "app/render_options.h"
+#include "app/options.h"
 
 #include "app/number_text.h"
 #include "support/input_error.h"
@@ -11,8 +11,11 @@ namespace {
 
 std::string errorOf(const std::vector<std::string>& args)
 {
-    return cornrow::test::inputErrorText([&] { parseRenderOptions(args); });
+    return cornrow::test::inputErrorText([&] { parseArgs(Command::Render, args); });
 }
+
+FrameOptions parseRenderOptions(const std::vector<std::string>& args) { return parseArgs(Command::Render, args).options.frame; }
+Options outputsOf(const std::vector<std::string>& args) { return parseArgs(Command::Render, args).options; }
 
 }  // namespace
 
@@ -22,9 +25,9 @@ TEST_CASE("defaults: the built-in scene, 512x512, one frame, opacity correction 
     CHECK(o.volume == "synthetic:marschner-lobb:n=64");
     CHECK(o.size == glm::ivec2(512, 512));
     CHECK(o.frames == 1);
-    CHECK(o.opacityCorrection);
-    CHECK(o.earlyExit == cornrow::core::kDefaultEarlyExit);
-    CHECK_FALSE(o.window);
+    CHECK(o.scene.opacityCorrection);
+    CHECK(o.sampling.earlyExit == cornrow::core::kDefaultEarlyExit);
+    CHECK_FALSE(o.scene.window);
 }
 
 TEST_CASE("the whole flag set of CLI.md parses", "[app]")
@@ -36,29 +39,30 @@ TEST_CASE("the whole flag set of CLI.md parses", "[app]")
          "--azimuth", "45", "--elevation=-30", "--zoom", "2.5", "--size", "640x480", "--frames", "10",
          "--out", "a.png", "--out-float", "a.tif", "--stats", "a.json"});
     CHECK(o.mode == Mode::View);
-    CHECK(o.compositing == Compositing::Iso);
-    CHECK(*o.iso == 0.5);
-    CHECK(*o.step == 0.125);
-    CHECK(o.window->centre == 100.0);
-    CHECK(o.window->width == 0.0);
-    CHECK(o.transferFunction == "ct-bone");
-    CHECK(o.lighting);
-    CHECK(o.gradients == GradientSource::Rgb8);
-    CHECK_FALSE(o.opacityCorrection);
-    CHECK(o.jitter);
-    CHECK(o.earlyExit == 1.0);
-    CHECK(o.projection == Projection::Ortho);
-    CHECK(o.azimuth == 45.0);
-    CHECK(o.elevation == -30.0);
-    CHECK(o.zoom == 2.5);
+    CHECK(o.scene.compositing == cornrow::core::Compositing::Iso);
+    CHECK(*o.scene.iso == 0.5);
+    CHECK(*o.sampling.step == 0.125);
+    CHECK(o.scene.window->centre == 100.0);
+    CHECK(o.scene.window->width == 0.0);
+    CHECK(o.scene.transferFunction.name() == "ct-bone");
+    CHECK(o.scene.lighting.enabled);
+    CHECK(o.scene.gradientSource == cornrow::renderer::GradientSource::Rgb8);
+    CHECK_FALSE(o.scene.opacityCorrection);
+    CHECK(o.sampling.jitter);
+    CHECK(o.sampling.earlyExit == 1.0);
+    CHECK(o.camera.projection == cornrow::core::Projection::Ortho);
+    CHECK(o.camera.azimuth == 45.0);
+    CHECK(o.camera.elevation == -30.0);
+    CHECK(o.camera.zoom == 2.5);
     CHECK(o.size == glm::ivec2(640, 480));
     CHECK(o.frames == 10);
-    CHECK(*o.out == "a.png");
-    CHECK(*o.outFloat == "a.tif");
-    CHECK(*o.stats == "a.json");
-    CHECK(parseRenderOptions({"--slices", "256"}).slices == 256);
-    CHECK(parseRenderOptions({}).classification == cornrow::core::Classification::Post);
-    CHECK(parseRenderOptions({"--classification", "preintegrated"}).classification ==
+    const auto outputs = outputsOf({"--out", "a.png", "--out-float", "a.tif", "--stats", "a.json"});
+    CHECK(*outputs.out == "a.png");
+    CHECK(*outputs.outFloat == "a.tif");
+    CHECK(*outputs.stats == "a.json");
+    CHECK(parseRenderOptions({"--slices", "256"}).sampling.slices == 256);
+    CHECK(parseRenderOptions({}).scene.classification == cornrow::core::Classification::Post);
+    CHECK(parseRenderOptions({"--classification", "preintegrated"}).scene.classification ==
           cornrow::core::Classification::Preintegrated);
 }
 
@@ -84,18 +88,17 @@ TEST_CASE("malformed or unknown flags are named in the error", "[app]")
     CHECK_THAT(errorOf({"--tf", "nope"}), Catch::Contains("nope"));
     CHECK_THAT(errorOf({"--lighting=yes"}), Catch::Contains("--lighting"));
     CHECK_THAT(errorOf({"--frames", "2", "--frames", "3"}), Catch::Contains("twice"));
-    CHECK_THAT(errorOf({"--slices", "4", "--step", "1"}), Catch::Contains("--slices and --step"));
-    CHECK_THAT(errorOf({"--compositing", "iso"}), Catch::Contains("--iso"));
+    CHECK(parseRenderOptions({"--compositing", "iso"}).scene.iso == std::nullopt);  // the window's centre
 }
 
 TEST_CASE("flags a mode does not use are reported", "[app]")
 {
-    const auto o = parseRenderOptions({"--mode", "slice", "--lighting", "--size", "8x8"});
-    CHECK(flagsWithoutEffect(o) == std::vector<std::string>{"--lighting"});
-    const auto r = parseRenderOptions({"--mode", "ray", "--jitter"});
-    CHECK(flagsWithoutEffect(r).empty());
-    const auto v = parseRenderOptions({"--mode", "view", "--jitter"});
-    CHECK(flagsWithoutEffect(v) == std::vector<std::string>{"--jitter"});
+    const auto o = parseArgs(Command::Render, {"--mode", "slice", "--lighting", "--size", "8x8"});
+    CHECK(flagsWithoutEffect(o, o.options.frame.mode) == std::vector<std::string>{"--lighting"});
+    const auto r = parseArgs(Command::Render, {"--mode", "ray", "--jitter"});
+    CHECK(flagsWithoutEffect(r, r.options.frame.mode).empty());
+    const auto v = parseArgs(Command::Render, {"--mode", "view", "--jitter"});
+    CHECK(flagsWithoutEffect(v, v.options.frame.mode) == std::vector<std::string>{"--jitter"});
 }
 
 TEST_CASE("the render scale parses auto, decimals and fractions above 0 up to 1", "[unit][render-scale]")
@@ -105,6 +108,6 @@ TEST_CASE("the render scale parses auto, decimals and fractions above 0 up to 1"
     CHECK(cornrow::app::parseRenderScale("--render-scale", "1/3").fixed == Approx(1.0 / 3));
     for (const char* bad : {"0", "-1", "1.5", "x", "0.5x", "nan", "", "1/0"})
         CHECK_THROWS_AS(cornrow::app::parseRenderScale("--render-scale", bad), cornrow::core::InputError);
-    CHECK(parseRenderOptions({"--render-scale", "1/4"}).renderScale.fixed == 0.25);
+    CHECK(parseRenderOptions({"--render-scale", "1/4"}).sampling.renderScale.fixed == 0.25);
     CHECK(errorOf({"--render-scale", "2"}).find("--render-scale") != std::string::npos);
 }

@@ -5,6 +5,7 @@
 #include "core/image_metrics.h"
 #include "datasets/volume_spec.h"
 #include "gradients/gradient_filter.h"
+#include "support/scenes.h"
 #include "support/render_modes.h"
 
 #include <catch2/catch.hpp>
@@ -25,14 +26,7 @@ struct Subject {
     bool isotropic;
 };
 
-core::Scene sceneOf(const Subject& s)
-{
-    core::Scene scene;
-    scene.volume = &s.volume;
-    scene.classifier.window = {0.5, 1.0};
-    scene.classifier.transferFunction = s.tf;
-    return scene;
-}
+core::Scene sceneOf(const Subject& s) { return test::sceneOf(s.volume, s.tf); }
 
 std::vector<Subject> subjects()
 {
@@ -51,7 +45,7 @@ core::Image referenceOf(const core::Scene& scene, const test::ViewSettings& v)
 }
 
 double errorOf(Mode mode, const core::Scene& scene, const test::ViewSettings& v, const core::Image& reference,
-               const test::Sampling& s = {}, double* cornrow = nullptr)
+               const renderer::Sampling& s = test::stepOf(1.0), double* cornrow = nullptr)
 {
     const core::Image image = test::renderWith(mode, scene, v, s);
     if (cornrow)
@@ -59,17 +53,10 @@ double errorOf(Mode mode, const core::Scene& scene, const test::ViewSettings& v,
     return core::rmse(image, reference);
 }
 
-test::Sampling liveGradients(double step)
+renderer::Sampling analyticAt(double step)
 {
     auto s = test::stepOf(step);
-    s.onTheFlyGradients = true;
-    return s;
-}
-
-test::Sampling analyticAt(double step)
-{
-    auto s = test::stepOf(step);
-    s.source = reference::ReferenceSource::Analytic;
+    s.referenceSource = reference::ReferenceSource::Analytic;
     return s;
 }
 
@@ -190,7 +177,9 @@ TEST_CASE("gradients: the lighting error of RGB8, RGB16F and on-the-fly gradient
     const double e16 = errorOf(Mode::Ray, scene, v, reference, test::stepOf(1.0 / 8));
     scene.gradientPacking = core::GradientPacking::Rgb8;
     const double e8 = errorOf(Mode::Ray, scene, v, reference, test::stepOf(1.0 / 8));
-    const double eLive = errorOf(Mode::Ray, scene, v, reference, liveGradients(1.0 / 8));
+    core::Scene live = scene;
+    live.gradientsOnTheFly = true;
+    const double eLive = errorOf(Mode::Ray, live, v, reference, test::stepOf(1.0 / 8));
     WARN("lit ray cast at step 1/8, RMSE against the reference (interpolated central differences): RGB16F " << e16
          << ", RGB8 " << e8 << ", on the fly " << eLive);
     CHECK(e16 < e8);

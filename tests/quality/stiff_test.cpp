@@ -10,6 +10,7 @@
 #include "core/volume_statistics.h"
 #include "datasets/volume_spec.h"
 #include "gradients/gradient_filter.h"
+#include "support/scenes.h"
 #include "support/render_modes.h"
 
 #include <catch2/catch.hpp>
@@ -55,15 +56,6 @@ std::vector<Stiff> stiffFunctions(const core::Volume& volume, const core::Intens
             {"surface band", core::TransferFunction::preset("surface-band")}};
 }
 
-core::Scene sceneOf(const core::Volume& volume, const core::TransferFunction& tf, const core::IntensityWindow& window)
-{
-    core::Scene scene;
-    scene.volume = &volume;
-    scene.classifier.window = window;
-    scene.classifier.transferFunction = tf;
-    return scene;
-}
-
 double psnrOf(Mode mode, core::Scene scene, core::Classification c, const test::ViewSettings& v, double step,
               const core::Image& reference)
 {
@@ -103,7 +95,7 @@ TEST_CASE("stiff transfer functions: pre-integration beats post-classification a
         v.size = {72, 72};
         const core::GradientVolume gradients = gradients::computeGradients(volume);
         for (const Stiff& stiff : stiffFunctions(volume, window)) {
-            core::Scene scene = sceneOf(volume, stiff.tf, window);
+            core::Scene scene = test::sceneOf(volume, stiff.tf, window);
             if (stiff.lit) {
                 scene.lighting.enabled = true;
                 scene.gradients = &gradients;
@@ -150,7 +142,7 @@ TEST_CASE("the issue's scene: the MRI with a narrow band, one pixel per voxel co
     const auto mri = datasets::loadVolume(kMri);
     const auto stats = core::computeStatistics(mri, 1);
     const core::Scene scene =
-        sceneOf(mri, core::TransferFunction::preset("narrow-band"), core::IntensityWindow::fromRange(stats.min, stats.max));
+        test::sceneOf(mri, core::TransferFunction::preset("narrow-band"), core::IntensityWindow::fromRange(stats.min, stats.max));
     test::ViewSettings v;
     v.size = {mri.dims().x, mri.dims().y};
     double own = 0.0;
@@ -177,7 +169,7 @@ TEST_CASE("the pre-integration table: size and format against error and build ti
         subjects.emplace_back("ch2bet", datasets::loadVolume(kMri));
     for (const auto& [name, volume] : subjects) {
         const auto stats = core::computeStatistics(volume, 1);
-        core::Scene scene = sceneOf(volume, core::TransferFunction::preset("narrow-band"),
+        core::Scene scene = test::sceneOf(volume, core::TransferFunction::preset("narrow-band"),
                                     core::IntensityWindow::fromRange(stats.min, stats.max));
         scene.classifier.classification = core::Classification::Preintegrated;
         test::ViewSettings v;

@@ -8,6 +8,7 @@
 #include "gradients/gradient_filter.h"
 #include "reference/reference_renderer.h"
 #include "slicer/slice_renderer.h"
+#include "support/scenes.h"
 #include "support/image_stats.h"
 
 #include <catch2/catch.hpp>
@@ -24,15 +25,6 @@ struct View {
     double azimuth = 0.0, elevation = 0.0, zoom = 1.0;
     glm::ivec2 size{48, 48};
 };
-
-core::Scene sceneOf(const core::Volume& volume, core::TransferFunction tf, core::IntensityWindow window = {0.5, 1.0})
-{
-    core::Scene scene;
-    scene.volume = &volume;
-    scene.classifier.window = window;
-    scene.classifier.transferFunction = std::move(tf);
-    return scene;
-}
 
 core::TransferFunction faintRamp(double maxOpacity)
 {
@@ -74,7 +66,7 @@ TEST_CASE("ray-cast MIP of a constant-value sphere is its value inside the silho
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto sphere = datasets::loadVolume("synthetic:sphere:n=32,value=0.7,radius=0.3");
-    auto scene = sceneOf(sphere, core::TransferFunction::preset("ramp"));
+    auto scene = test::sceneOf(sphere, core::TransferFunction::preset("ramp"));
     scene.compositing = core::Compositing::Mip;
     for (double azimuth : {0.0, 45.0, 90.0}) {
         View v;
@@ -97,7 +89,7 @@ TEST_CASE("halving the step changes the DVR image by shrinking amounts", "[gl][r
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=32");
-    const auto scene = sceneOf(ml, faintRamp(0.1));
+    const auto scene = test::sceneOf(ml, faintRamp(0.1));
     View v;
     v.azimuth = 30;
     v.elevation = 20;
@@ -121,7 +113,7 @@ TEST_CASE("ray caster and view-aligned slicer at matched spacing evaluate nearly
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=32");
-    const auto scene = sceneOf(ml, faintRamp(0.1));
+    const auto scene = test::sceneOf(ml, faintRamp(0.1));
     // Azimuth 0, ortho: both take the midpoints of the same unit intervals along every ray.
     View v;
     const double same = core::rmse(cast(scene, v, {.step = 1.0, .jitter = false, .earlyExit = 1.0}), slice(scene, v, 1.0), core::Channels::Rgba);
@@ -153,7 +145,7 @@ TEST_CASE("the isosurface of a sphere lands at the analytic radius", "[gl][rayca
     const auto context = core::gl::HeadlessContext::create();
     // Value 1 inside radius 0.35 of the box, falling linearly over one voxel: 0.5 on the radius.
     const auto sphere = datasets::loadVolume("synthetic:sphere:n=64,radius=0.35");
-    auto scene = sceneOf(sphere, core::TransferFunction::preset("ramp"));
+    auto scene = test::sceneOf(sphere, core::TransferFunction::preset("ramp"));
     scene.compositing = core::Compositing::Iso;
     scene.iso = 0.5;
     for (double azimuth : {0.0, 30.0}) {
@@ -175,7 +167,7 @@ TEST_CASE("early termination changes alpha by less than 1 - A and saves samples"
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=32");
-    const auto scene = sceneOf(ml, faintRamp(0.5));
+    const auto scene = test::sceneOf(ml, faintRamp(0.5));
     View v;
     v.azimuth = 20;
     double samplesAll = 0, samplesEarly = 0;
@@ -195,7 +187,7 @@ TEST_CASE("a camera inside the volume and rays parallel to faces render sensibly
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=32");
-    const auto scene = sceneOf(ml, faintRamp(0.1));
+    const auto scene = test::sceneOf(ml, faintRamp(0.1));
     View inside;
     inside.projection = core::Projection::Perspective;
     inside.zoom = 20;
@@ -220,7 +212,7 @@ TEST_CASE("gradients: precomputed against on-the-fly; jitter is deterministic", 
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=48");
-    auto scene = sceneOf(ml, core::TransferFunction::preset("mid-band"));
+    auto scene = test::sceneOf(ml, core::TransferFunction::preset("mid-band"));
     scene.lighting.enabled = true;
     const auto gradients = gradients::computeGradients(ml);
     scene.gradients = &gradients;
@@ -232,7 +224,9 @@ TEST_CASE("gradients: precomputed against on-the-fly; jitter is deterministic", 
     const auto rgb16f = cast(scene, v, {});
     scene.gradientPacking = core::GradientPacking::Rgb8;
     const auto rgb8 = cast(scene, v, {});
-    const auto live = cast(scene, v, {.step = 1.0, .jitter = false, .earlyExit = 0.99, .onTheFlyGradients = true});
+    core::Scene onTheFly = scene;
+    onTheFly.gradientsOnTheFly = true;
+    const auto live = cast(onTheFly, v, {.step = 1.0, .jitter = false, .earlyExit = 0.99});
     const double e8 = core::rmse(rgb8, rgb16f, core::Channels::Red), eLive = core::rmse(live, rgb16f, core::Channels::Red);
     WARN("lit ray cast, red RMSE against RGB16F gradients: RGB8 " << e8 << ", on the fly " << eLive);
     CHECK(e8 < 0.02);
@@ -247,7 +241,7 @@ TEST_CASE("the ray caster honours the clip box and leaves no GL state behind", "
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto constant = datasets::loadVolume("synthetic:constant:dims=16x16x8");
-    auto scene = sceneOf(constant, core::TransferFunction({{0.0, {1, 1, 1, 0.2}}}, "constant"));
+    auto scene = test::sceneOf(constant, core::TransferFunction({{0.0, {1, 1, 1, 0.2}}}, "constant"));
     scene.clip = {{0.0, 0.0, 0.0}, {0.5, 1.0, 1.0}};
     View v;
     v.size = {32, 32};
@@ -265,7 +259,7 @@ TEST_CASE("empty-space skipping takes fewer samples and leaves the image as samp
     const auto context = core::gl::HeadlessContext::create();
     // A small soft sphere in a large empty volume: most bricks are empty.
     const auto sphere = datasets::loadVolume("synthetic:sphere:n=64,value=1,radius=0.2,edge=0.05");
-    auto scene = sceneOf(sphere, core::TransferFunction({{0.0, {1, 0.8, 0.6, 0.0}}, {0.2, {1, 0.8, 0.6, 0.0}},
+    auto scene = test::sceneOf(sphere, core::TransferFunction({{0.0, {1, 0.8, 0.6, 0.0}}, {0.2, {1, 0.8, 0.6, 0.0}},
                                                          {1.0, {1, 0.8, 0.6, 0.3}}}, "shell"));
     scene.lighting.enabled = true;
     const auto gradients = gradients::computeGradients(sphere);
@@ -310,7 +304,7 @@ TEST_CASE("empty-space skipping: nothing visible renders nothing; a camera insid
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto sphere = datasets::loadVolume("synthetic:sphere:n=32,value=0.5,radius=0.3");
-    auto scene = sceneOf(sphere, core::TransferFunction({{0.0, {1, 1, 1, 0}}, {0.9, {1, 1, 1, 0}}, {1.0, {1, 1, 1, 1}}}, "above"));
+    auto scene = test::sceneOf(sphere, core::TransferFunction({{0.0, {1, 1, 1, 0}}, {0.9, {1, 1, 1, 0}}, {1.0, {1, 1, 1, 1}}}, "above"));
     View v;
     v.size = {32, 32};
     const auto nothing = cast(scene, v, {});
@@ -329,7 +323,7 @@ TEST_CASE("render scale: a constant volume upsampled from half resolution is the
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto constant = datasets::loadVolume("synthetic:constant:dims=32x32x16,value=1");
-    const auto scene = sceneOf(constant, core::TransferFunction({{0.0, {0.5, 0.7, 0.9, 0.05}}}, "constant"));
+    const auto scene = test::sceneOf(constant, core::TransferFunction({{0.0, {0.5, 0.7, 0.9, 0.05}}}, "constant"));
     View v;
     v.size = {64, 64};
     core::gl::ProgramCache programs;
@@ -357,7 +351,7 @@ TEST_CASE("the empty space follows the classifier from one draw to the next", "[
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto sphere = datasets::loadVolume("synthetic:sphere:n=32,value=0.5,radius=0.3");
-    auto scene = sceneOf(sphere, core::TransferFunction({{0.0, {1, 1, 1, 0}}, {0.9, {1, 1, 1, 0}}, {1.0, {1, 1, 1, 1}}}, "above"));
+    auto scene = test::sceneOf(sphere, core::TransferFunction({{0.0, {1, 1, 1, 0}}, {0.9, {1, 1, 1, 0}}, {1.0, {1, 1, 1, 1}}}, "above"));
     View v;
     v.size = {32, 32};
     core::gl::ProgramCache programs;
@@ -382,7 +376,7 @@ TEST_CASE("pre-integration is exact on a constant volume and where the scalar is
     // Constant: 16 voxels deep at opacity 0.3 each, whatever the step (the closed form of opacity
     // correction, which pre-integration reproduces for any segment length).
     const auto constant = datasets::loadVolume("synthetic:constant:dims=16x16x16,value=1");
-    auto flat = sceneOf(constant, core::TransferFunction({{0.0, {0.5, 0.7, 0.9, 0.3}}}, "constant"));
+    auto flat = test::sceneOf(constant, core::TransferFunction({{0.0, {0.5, 0.7, 0.9, 0.3}}}, "constant"));
     flat.classifier.classification = core::Classification::Preintegrated;
     View v;
     v.size = {16, 16};
@@ -395,7 +389,7 @@ TEST_CASE("pre-integration is exact on a constant volume and where the scalar is
     // leaves out the half voxel at each face, where the texture clamps), so pre-integrated segments
     // of any length are exact up to the table; post-classification is not.
     const auto ramp = datasets::loadVolume("synthetic:ramp:n=32,axis=z");
-    auto scene = sceneOf(ramp, core::TransferFunction({{0.0, {0.2, 0.1, 0.9, 0.0}}, {0.45, {0.9, 0.5, 0.1, 0.25}},
+    auto scene = test::sceneOf(ramp, core::TransferFunction({{0.0, {0.2, 0.1, 0.9, 0.0}}, {0.45, {0.9, 0.5, 0.1, 0.25}},
                                                        {0.55, {0.9, 0.9, 0.2, 0.02}}, {1.0, {1, 1, 1, 0.1}}}, "bands"));
     scene.clip = {{0.0, 0.0, 1.0 / 64}, {1.0, 1.0, 63.0 / 64}};
     v.size = {24, 24};
@@ -416,7 +410,7 @@ TEST_CASE("pre-integration refuses MIP, isosurfaces and uncorrected opacity", "[
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto sphere = datasets::loadVolume("synthetic:sphere:n=16");
-    auto scene = sceneOf(sphere, faintRamp(0.2));
+    auto scene = test::sceneOf(sphere, faintRamp(0.2));
     scene.classifier.classification = core::Classification::Preintegrated;
     View v;
     v.size = {8, 8};

@@ -3,18 +3,13 @@
 #include "core/error.h"
 #include "datasets/volume_spec.h"
 
+#include "support/scenes.h"
+
 #include <catch2/catch.hpp>
 
 using namespace cornrow;
 
 namespace {
-
-core::Scene sceneOf(const core::Volume& v)
-{
-    core::Scene s;
-    s.volume = &v;
-    return s;
-}
 
 core::Camera cameraAt(double azimuth, double elevation = 0.0)
 {
@@ -26,7 +21,7 @@ core::Camera cameraAt(double azimuth, double elevation = 0.0)
 TEST_CASE("axis-aligned defaults: one plane per voxel layer, front to back", "[slicer]")
 {
     const auto volume = datasets::loadVolume("synthetic:constant:dims=8x16x32");
-    const auto scene = sceneOf(volume);
+    const auto scene = test::sceneOf(volume);
     const auto plan = slicer::planSlices(scene, cameraAt(0), {slicer::SlicingMethod::Axis2D, {}, {}});
     CHECK(plan.stackAxis == 2);
     CHECK(plan.count() == 32);
@@ -45,7 +40,7 @@ TEST_CASE("axis-aligned defaults: one plane per voxel layer, front to back", "[s
 TEST_CASE("axis3d and view cut the same planes at azimuth 0", "[slicer]")
 {
     const auto volume = datasets::loadVolume("synthetic:sphere:n=32");
-    const auto scene = sceneOf(volume);
+    const auto scene = test::sceneOf(volume);
     for (const slicer::SlicingSettings s : {slicer::SlicingSettings{slicer::SlicingMethod::Axis3D, {}, {}},
                                              slicer::SlicingSettings{slicer::SlicingMethod::Axis3D, 50, {}},
                                              slicer::SlicingSettings{slicer::SlicingMethod::Axis3D, {}, 0.25}}) {
@@ -62,7 +57,7 @@ TEST_CASE("axis3d and view cut the same planes at azimuth 0", "[slicer]")
 TEST_CASE("the distance between samples grows as 1/cos for axis-aligned planes", "[slicer]")
 {
     const auto volume = datasets::loadVolume("synthetic:sphere:n=32");
-    const auto scene = sceneOf(volume);
+    const auto scene = test::sceneOf(volume);
     const auto camera = cameraAt(45);
     const auto axis = slicer::planSlices(scene, camera, {slicer::SlicingMethod::Axis3D, {}, {}});
     CHECK(axis.sampleDistance(camera.forward) == Approx(std::sqrt(2.0)));
@@ -75,7 +70,7 @@ TEST_CASE("the distance between samples grows as 1/cos for axis-aligned planes",
 TEST_CASE("clip boxes and anisotropic spacing", "[slicer]")
 {
     const auto volume = datasets::loadVolume("synthetic:constant:dims=16x16x16,spacing=1,1,4");
-    auto scene = sceneOf(volume);
+    auto scene = test::sceneOf(volume);
     const auto camera = core::makeCamera({core::Projection::Ortho, 0, 0, 1}, volume.extent(), {64, 64});
     const auto plan = slicer::planSlices(scene, camera, {slicer::SlicingMethod::Axis3D, {}, {}});
     CHECK(plan.count() == 16);  // one per layer, 4 mm apart

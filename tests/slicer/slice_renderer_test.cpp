@@ -5,6 +5,7 @@
 #include "datasets/volume_spec.h"
 #include "gradients/gradient_filter.h"
 #include "reference/reference_renderer.h"
+#include "support/scenes.h"
 #include "support/image_stats.h"
 
 #include <catch2/catch.hpp>
@@ -25,16 +26,6 @@ struct Setup {
     glm::ivec2 size{48, 48};
     core::gl::ColorFormat format = core::gl::ColorFormat::RGBA32F;
 };
-
-core::Scene sceneOf(const core::Volume& volume, const std::string& tf, core::IntensityWindow window = {0.5, 1.0})
-{
-    core::Scene scene;
-    scene.volume = &volume;
-    scene.classifier.window = window;
-    scene.classifier.transferFunction =
-        tf.empty() ? core::TransferFunction::preset("ramp") : core::TransferFunction::fromSpec(tf);
-    return scene;
-}
 
 core::TransferFunction constantTf(double opacity)
 {
@@ -69,7 +60,7 @@ TEST_CASE("axis3d and view agree at azimuth 0, where they cut the same planes", 
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=32");
-    auto scene = sceneOf(ml, "");
+    auto scene = test::sceneOf(ml, "");
     scene.classifier.transferFunction = faintRamp(0.1);
     for (auto projection : {core::Projection::Ortho, core::Projection::Perspective}) {
         Setup s;
@@ -93,7 +84,7 @@ TEST_CASE("at azimuth 45 the axis-aligned modes differ from view-aligned slicing
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=32");
-    auto scene = sceneOf(ml, "");
+    auto scene = test::sceneOf(ml, "");
     scene.classifier.transferFunction = faintRamp(0.1);
     Setup s;
     s.azimuth = 45;
@@ -121,7 +112,7 @@ TEST_CASE("opacity correction keeps the image when the slice count doubles", "[g
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=32");
-    auto scene = sceneOf(ml, "");
+    auto scene = test::sceneOf(ml, "");
     // Faint enough that doubling the samples without correction nearly doubles the brightness.
     scene.classifier.transferFunction = faintRamp(0.02);
     for (auto method : {SlicingMethod::Axis2D, SlicingMethod::Axis3D, SlicingMethod::ViewAligned}) {
@@ -150,7 +141,7 @@ TEST_CASE("opacity correction is exact on a constant volume, and grows with the 
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto constant = datasets::loadVolume("synthetic:constant:n=32");
-    auto scene = sceneOf(constant, "");
+    auto scene = test::sceneOf(constant, "");
     scene.classifier.transferFunction = constantTf(0.05);
     for (int slices : {8, 32, 100}) {
         Setup s;
@@ -170,7 +161,7 @@ TEST_CASE("a thousand faint slices: an 8-bit target loses the image, a float tar
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto constant = datasets::loadVolume("synthetic:constant:n=16");
-    auto scene = sceneOf(constant, "");
+    auto scene = test::sceneOf(constant, "");
     scene.classifier.transferFunction = constantTf(0.001);
     scene.classifier.opacityCorrection = false;  // each slice adds exactly 0.001 of what is left
     Setup s;
@@ -192,7 +183,7 @@ TEST_CASE("MIP of a sphere of value v is v inside its silhouette and 0 outside",
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto sphere = datasets::loadVolume("synthetic:sphere:n=32,value=0.7,radius=0.3");
-    auto scene = sceneOf(sphere, "", {0.5, 1.0});  // t = value on [0, 1]
+    auto scene = test::sceneOf(sphere, "", {0.5, 1.0});  // t = value on [0, 1]
     scene.compositing = core::Compositing::Mip;
     for (auto method : {SlicingMethod::Axis2D, SlicingMethod::Axis3D, SlicingMethod::ViewAligned})
         for (double azimuth : {0.0, 45.0}) {
@@ -217,7 +208,7 @@ TEST_CASE("the lit sphere's highlight lies where the headlight puts it", "[gl][s
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto sphere = datasets::loadVolume("synthetic:sphere:n=48,radius=0.35");
-    auto scene = sceneOf(sphere, "");
+    auto scene = test::sceneOf(sphere, "");
     // An opaque shell at the half-value surface.
     scene.classifier.transferFunction = core::TransferFunction({{0.4, {0.8, 0.8, 0.8, 0}}, {0.6, {0.8, 0.8, 0.8, 1}}}, "shell");
     scene.lighting.enabled = true;
@@ -249,7 +240,7 @@ TEST_CASE("window width 0 and NaN voxels give no NaN", "[gl][slicer][stability]"
     const auto context = core::gl::HeadlessContext::create();
     auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=16");
     ml.setValue(ml.index(8, 8, 8), std::nan(""));
-    auto scene = sceneOf(ml, "", {0.5, 0.0});
+    auto scene = test::sceneOf(ml, "", {0.5, 0.0});
     const auto gradients = gradients::computeGradients(ml);
     scene.gradients = &gradients;
     scene.lighting.enabled = true;
@@ -270,7 +261,7 @@ TEST_CASE("clip box, lazy uploads and no leaked GL state", "[gl][slicer]")
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto constant = datasets::loadVolume("synthetic:constant:dims=16x16x8");
-    auto scene = sceneOf(constant, "");
+    auto scene = test::sceneOf(constant, "");
     scene.classifier.transferFunction = constantTf(0.2);
     std::size_t uploaded = 0;
     Setup s;
@@ -296,7 +287,7 @@ TEST_CASE("gradients shown as colour", "[gl][slicer]")
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto ramp = datasets::loadVolume("synthetic:ramp:n=16");
-    auto scene = sceneOf(ramp, "");
+    auto scene = test::sceneOf(ramp, "");
     scene.classifier.transferFunction = constantTf(1.0);
     scene.showGradients = true;
     const auto gradients = gradients::computeGradients(ramp);
@@ -315,7 +306,7 @@ TEST_CASE("8-bit against 16-bit-float gradient textures: the lighting error of e
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=48");
-    auto scene = sceneOf(ml, "mid-band");
+    auto scene = test::sceneOf(ml, "mid-band");
     scene.lighting.enabled = true;
     const auto central = gradients::computeGradients(ml);
     const auto sobel = gradients::computeGradients(ml, gradients::GradientMethod::Sobel);
@@ -342,7 +333,7 @@ TEST_CASE("empty-space skipping cuts the planes to the visible bricks and leaves
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto sphere = datasets::loadVolume("synthetic:sphere:n=64,value=1,radius=0.2,edge=0.05");
-    auto scene = sceneOf(sphere, "");
+    auto scene = test::sceneOf(sphere, "");
     scene.classifier.transferFunction =
         core::TransferFunction({{0.0, {1, 1, 1, 0.0}}, {0.2, {1, 1, 1, 0.0}}, {1.0, {1, 1, 1, 0.3}}}, "shell");
     for (const auto classification : {core::Classification::Post, core::Classification::Preintegrated})
@@ -377,11 +368,11 @@ TEST_CASE("pre-integrated slicing is exact on a constant volume and where the sc
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto constant = datasets::loadVolume("synthetic:constant:dims=16x16x16,value=1");
-    auto flat = sceneOf(constant, "");
+    auto flat = test::sceneOf(constant, "");
     flat.classifier.transferFunction = core::TransferFunction({{0.0, {0.5, 0.7, 0.9, 0.3}}}, "constant");
     flat.classifier.classification = core::Classification::Preintegrated;
     const auto ramp = datasets::loadVolume("synthetic:ramp:n=32,axis=z");
-    auto scene = sceneOf(ramp, "");
+    auto scene = test::sceneOf(ramp, "");
     scene.classifier.transferFunction = core::TransferFunction(
         {{0.0, {0.2, 0.1, 0.9, 0.0}}, {0.45, {0.9, 0.5, 0.1, 0.25}}, {0.55, {0.9, 0.9, 0.2, 0.02}}, {1.0, {1, 1, 1, 0.1}}},
         "bands");

@@ -9,6 +9,7 @@
 #include "datasets/volume_spec.h"
 #include "gradients/gradient_filter.h"
 #include "slicer/slice_plan.h"
+#include "support/scenes.h"
 #include "support/image_stats.h"
 #include "support/render_modes.h"
 
@@ -28,17 +29,6 @@ struct Case {
     core::Scene scene;
     core::GradientVolume gradients;
 };
-
-core::Scene sceneOf(const core::Volume& volume, core::TransferFunction tf, core::IntensityWindow window)
-{
-    core::Scene scene;
-    scene.volume = &volume;
-    scene.classifier.window = window;
-    scene.classifier.transferFunction = std::move(tf);
-    const glm::dvec3 s = volume.spacing();
-    scene.classifier.referenceDistance = std::min({s.x, s.y, s.z});
-    return scene;
-}
 
 void checkSane(const core::Image& image, const std::string& what)
 {
@@ -95,13 +85,13 @@ TEST_CASE("opacity correction at opacity 0 and 1 for ds/ds0 from 1e-4 to 1e3", "
     const auto tall = datasets::loadVolume("synthetic:constant:dims=8x8x4,spacing=1,1,1000");
     for (double opacity : {0.0, 1.0}) {
         const core::TransferFunction tf({{0.0, {1, 1, 1, opacity}}}, "flat");
-        const auto scene = sceneOf(cube, tf, {0.5, 1.0});
+        const auto scene = test::sceneOf(cube, tf, {0.5, 1.0});
         test::ViewSettings v;
         v.size = {16, 16};
         v.azimuth = 20;
         const auto fine = test::renderWith(Mode::Ray, scene, v, test::stepOf(1.0 / 64));
         CHECK(fine.at(8, 8).a == static_cast<float>(opacity));
-        const auto tallScene = sceneOf(tall, tf, {0.5, 1.0});
+        const auto tallScene = test::sceneOf(tall, tf, {0.5, 1.0});
         v.azimuth = 0;
         const auto coarse = test::renderWith(Mode::Axis3D, tallScene, v);
         CHECK(coarse.at(8, 8).a == static_cast<float>(opacity));
@@ -113,18 +103,16 @@ TEST_CASE("thousands of faint slices: float targets hold the image, 8-bit target
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=32");
-    const auto scene = sceneOf(ml, core::TransferFunction({{0, {0, 0, 0, 0}}, {1, {1, 1, 1, 0.05}}}, "faint"), {0.5, 1.0});
+    const auto scene = test::sceneOf(ml, core::TransferFunction({{0, {0, 0, 0, 0}}, {1, {1, 1, 1, 0.05}}}, "faint"), {0.5, 1.0});
     test::ViewSettings v;
     v.azimuth = 30;
     v.size = {32, 32};
     const auto reference = test::renderWith(Mode::Reference, scene, v, test::stepOf(1.0 / 16));
-    auto sampling = test::stepOf(1.0);
+    renderer::Sampling sampling;
     sampling.slices = 4000;  // 1/125 voxel apart: each slice carries about 1e-4 of opacity
     const auto f32 = test::renderWith(Mode::View, scene, v, sampling);
-    sampling.target = core::gl::ColorFormat::RGBA16F;
-    const auto f16 = test::renderWith(Mode::View, scene, v, sampling);
-    sampling.target = core::gl::ColorFormat::RGBA8;
-    const auto u8 = test::renderWith(Mode::View, scene, v, sampling);
+    const auto f16 = test::renderWith(Mode::View, scene, v, sampling, core::gl::ColorFormat::RGBA16F);
+    const auto u8 = test::renderWith(Mode::View, scene, v, sampling, core::gl::ColorFormat::RGBA8);
     const double e32 = core::rmse(f32, reference), e16 = core::rmse(f16, reference), e8 = core::rmse(u8, reference);
     WARN("4000 view-aligned slices, RMSE against the reference: RGBA32F " << e32 << ", RGBA16F " << e16 << ", RGBA8 "
          << e8 << " (mean alpha: reference " << test::mean(reference, 3) << ", 8-bit " << test::mean(u8, 3) << ")");
@@ -144,12 +132,12 @@ TEST_CASE("stiff transfer functions, zero window width, zero gradients", "[stabi
     const core::TransferFunction jump({{0.5, {1, 0.8, 0.6, 0}}, {0.5, {1, 0.8, 0.6, 1}}}, "jump");
     // Stiff: the slicers and the reference disagree by where their samples land on the jump;
     // bounded by the silhouette's share of the picture.
-    checkAllModes(sceneOf(ml, jump, {0.5, 1.0}), v, 0.15, "jump");
+    checkAllModes(test::sceneOf(ml, jump, {0.5, 1.0}), v, 0.15, "jump");
     // Window width 0: a step at the centre, no division by zero.
-    checkAllModes(sceneOf(ml, core::TransferFunction::preset("ramp"), {0.5, 0.0}), v, 0.15, "window 0");
+    checkAllModes(test::sceneOf(ml, core::TransferFunction::preset("ramp"), {0.5, 0.0}), v, 0.15, "window 0");
     // A constant volume, lit: every gradient is zero and every sample stays unlit.
     const auto constant = datasets::loadVolume("synthetic:constant:n=16");
-    Case lit{sceneOf(constant, core::TransferFunction({{0, {0.6, 0.6, 0.6, 0.1}}}, "grey"), {0.5, 1.0}), {}};
+    Case lit{test::sceneOf(constant, core::TransferFunction({{0, {0.6, 0.6, 0.6, 0.1}}}, "grey"), {0.5, 1.0}), {}};
     lit.gradients = gradients::computeGradients(constant);
     lit.scene.gradients = &lit.gradients;
     lit.scene.lighting.enabled = true;
@@ -170,7 +158,7 @@ TEST_CASE("NaN, Inf and values at the type's limits", "[stability]")
         nan.setValue(nan.index(8, i, 8), std::numeric_limits<double>::infinity());
         nan.setValue(nan.index(8, 8, i), -std::numeric_limits<double>::infinity());
     }
-    Case c{sceneOf(nan, core::TransferFunction({{0, {0, 0, 0, 0}}, {1, {1, 1, 1, 0.1}}}, "faint"), {0.5, 1.0}), {}};
+    Case c{test::sceneOf(nan, core::TransferFunction({{0, {0, 0, 0, 0}}, {1, {1, 1, 1, 0.1}}}, "faint"), {0.5, 1.0}), {}};
     c.gradients = gradients::computeGradients(nan);
     c.scene.gradients = &c.gradients;
     c.scene.lighting.enabled = true;
@@ -179,13 +167,13 @@ TEST_CASE("NaN, Inf and values at the type's limits", "[stability]")
     auto limits = datasets::loadVolume("synthetic:ramp:n=16,type=int16");
     limits.setValue(0, -32768);
     limits.setValue(1, 32767);
-    checkAllModes(sceneOf(limits, core::TransferFunction::preset("ramp"), {0.0, 65535.0}), v, 0.02, "int16 limits");
+    checkAllModes(test::sceneOf(limits, core::TransferFunction::preset("ramp"), {0.0, 65535.0}), v, 0.02, "int16 limits");
     auto huge = datasets::loadVolume("synthetic:sphere:n=16");
     for (std::size_t i = 0; i < huge.voxelCount(); ++i)
         huge.setValue(i, huge.value(i) * 3e38);
     // The window keeps the top half of a 16^3 sphere's edge: a thin shell, where axis-aligned
     // planes at 30 degrees show their cornrows (0.04 RMSE on llvmpipe 22.3).
-    checkAllModes(sceneOf(huge, core::TransferFunction::preset("ramp"), {1.5e38, 3e38}), v, 0.06, "float near its maximum");
+    checkAllModes(test::sceneOf(huge, core::TransferFunction::preset("ramp"), {1.5e38, 3e38}), v, 0.06, "float near its maximum");
 }
 
 TEST_CASE("one-voxel-thick and 1x1x1 volumes, 100:1 spacing", "[stability]")
@@ -197,9 +185,9 @@ TEST_CASE("one-voxel-thick and 1x1x1 volumes, 100:1 spacing", "[stability]")
     v.size = {32, 32};
     const core::TransferFunction faint({{0, {0, 0, 0, 0}}, {1, {1, 1, 1, 0.3}}}, "faint");
     const auto slab = datasets::loadVolume("synthetic:ramp:dims=16x16x1");
-    checkAllModes(sceneOf(slab, faint, {0.5, 1.0}), v, 0.02, "one voxel thick");
+    checkAllModes(test::sceneOf(slab, faint, {0.5, 1.0}), v, 0.02, "one voxel thick");
     const auto one = datasets::loadVolume("synthetic:constant:n=1");
-    const auto scene = sceneOf(one, core::TransferFunction({{0, {1, 1, 1, 0.5}}}, "half"), {0.5, 1.0});
+    const auto scene = test::sceneOf(one, core::TransferFunction({{0, {1, 1, 1, 0.5}}}, "half"), {0.5, 1.0});
     // One voxel: a single plane. At an oblique view the rays that cross only the box's side faces
     // meet no plane at all in the axis-aligned modes (0.13 RMSE on llvmpipe 22.3); finite still.
     checkAllModes(scene, v, 0.15, "1x1x1");
@@ -209,14 +197,14 @@ TEST_CASE("one-voxel-thick and 1x1x1 volumes, 100:1 spacing", "[stability]")
     CHECK(test::renderWith(Mode::Ray, scene, axial).at(4, 4).a == Approx(0.5).epsilon(1e-5));
     CHECK(test::renderWith(Mode::View, scene, axial).at(4, 4).a == Approx(0.5).epsilon(1e-5));
     const auto anisotropic = datasets::loadVolume("synthetic:sphere:dims=32x32x8,spacing=1,1,100");
-    checkAllModes(sceneOf(anisotropic, faint, {0.5, 1.0}), v, 0.05, "spacing 100:1");
+    checkAllModes(test::sceneOf(anisotropic, faint, {0.5, 1.0}), v, 0.05, "spacing 100:1");
 }
 
 TEST_CASE("views exactly along an axis and at 45 degrees: the stack choice is stable", "[stability]")
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=24");
-    const auto scene = sceneOf(ml, core::TransferFunction({{0, {0, 0, 0, 0}}, {1, {1, 1, 1, 0.1}}}, "faint"), {0.5, 1.0});
+    const auto scene = test::sceneOf(ml, core::TransferFunction({{0, {0, 0, 0, 0}}, {1, {1, 1, 1, 0.1}}}, "faint"), {0.5, 1.0});
     for (const auto& [az, el] : {std::pair{0.0, 0.0}, std::pair{45.0, 0.0}, std::pair{90.0, 0.0}, std::pair{0.0, 90.0},
                                  std::pair{45.0, 35.264389682754654}, std::pair{-45.0, 0.0}, std::pair{135.0, 0.0}}) {
         test::ViewSettings v;
@@ -239,7 +227,7 @@ TEST_CASE("the camera inside the volume", "[stability]")
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=24");
-    auto scene = sceneOf(ml, core::TransferFunction({{0, {0, 0, 0, 0}}, {1, {1, 1, 1, 0.1}}}, "faint"), {0.5, 1.0});
+    auto scene = test::sceneOf(ml, core::TransferFunction({{0, {0, 0, 0, 0}}, {1, {1, 1, 1, 0.1}}}, "faint"), {0.5, 1.0});
     test::ViewSettings v;
     v.projection = core::Projection::Perspective;
     v.zoom = 20;
@@ -255,7 +243,7 @@ TEST_CASE("the camera inside the volume", "[stability]")
 TEST_CASE("the reference is deterministic", "[stability]")
 {
     const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=24");
-    const auto scene = sceneOf(ml, core::TransferFunction::preset("mid-band"), {0.5, 1.0});
+    const auto scene = test::sceneOf(ml, core::TransferFunction::preset("mid-band"), {0.5, 1.0});
     test::ViewSettings v;
     v.azimuth = 33;
     v.size = {24, 24};
@@ -281,7 +269,7 @@ TEST_CASE("pre-integration: a band narrower than a table texel, an opacity of 1 
     // through it keeps a finite optical depth; a sample that lands on it is opaque.
     const core::TransferFunction point({{0.4, {0.8, 0.9, 1, 0}}, {0.5, {0.8, 0.9, 1, 1}}, {0.6, {0.8, 0.9, 1, 0}}}, "point");
     for (const auto& [tf, label] : {std::pair{thin, "band of a fifth of a texel"}, std::pair{point, "opacity 1 at a point"}}) {
-        auto scene = sceneOf(ml, tf, {0.5, 1.0});
+        auto scene = test::sceneOf(ml, tf, {0.5, 1.0});
         double worst[2] = {};
         for (const auto c : {core::Classification::Post, core::Classification::Preintegrated}) {
             scene.classifier.classification = c;
@@ -306,7 +294,7 @@ TEST_CASE("the reference's own error estimate bounds its error", "[stability]")
     v.elevation = 20;
     v.size = {32, 32};
     for (const char* preset : {"narrow-band", "step", "mid-band"}) {
-        auto scene = sceneOf(ml, core::TransferFunction::preset(preset), {0.5, 1.0});
+        auto scene = test::sceneOf(ml, core::TransferFunction::preset(preset), {0.5, 1.0});
         scene.lighting.enabled = true;
         scene.gradients = &gradients;
         const auto camera = test::cameraFor(scene, v);

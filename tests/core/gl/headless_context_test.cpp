@@ -101,7 +101,7 @@ TEST_CASE("framebuffer sizes beyond the driver's limits are input errors", "[gl]
 {
     const auto context = gl::HeadlessContext::create();
     const int limit = context->info().maxTextureSize;
-    CHECK_THROWS_WITH(gl::Framebuffer({limit + 1, 4}, gl::ColorFormat::RGBA32F), Catch::Contains("--size"));
+    CHECK_THROWS_WITH(gl::Framebuffer({limit + 1, 4}, gl::ColorFormat::RGBA32F), Catch::Contains("outside what this OpenGL can render"));
 }
 
 TEST_CASE("CORNROW_GL_DEBUG=1 routes KHR_debug messages to the log", "[gl]")
