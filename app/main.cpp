@@ -35,6 +35,10 @@ int main(int argc, char** argv)
     const std::string command = all.front();
     const std::vector<std::string> args(all.begin() + 1, all.end());
     try {
+        if (command == "help" && args.size() == 1 && args[0] == "--markdown") {
+            std::cout << cornrow::app::flagTableMarkdown();  // the README's table of flags
+            return 0;
+        }
         if (command == "help" || command == "--help" || command == "-h") {
             std::cout << usage();
             return 0;

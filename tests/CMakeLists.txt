@@ -65,7 +65,7 @@ cornrow_add_test(stability/stability_test.cpp LABELS stability LIBS cornrow_cont
 # The command line as users and scripts meet it: exit codes, messages, output files.
 cornrow_add_test(app/cli_test.cpp LABELS app LIBS cornrow_core)
 target_compile_definitions(test_app_cli PRIVATE
-  CORNROW_EXE="$<TARGET_FILE:cornrow>"
+  CORNROW_EXE="$<TARGET_FILE:cornrow>" CORNROW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CORNROW_EGL_EXE="$<IF:$<BOOL:${CORNROW_BUILD_EGL}>,$<TARGET_FILE_DIR:cornrow>/cornrow-egl,>")
 add_dependencies(test_app_cli cornrow)
 cornrow_add_test(app/bench_test.cpp LABELS app LIBS cornrow_core)

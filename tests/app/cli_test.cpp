@@ -1,6 +1,7 @@
 // The command line as a user meets it: exit codes, one-line messages naming the input, output
 // files that are complete or absent. Runs the built executables.
 #include "core/image_io.h"
+#include "core/image_metrics.h"
 #include "support/temp_dir.h"
 #include "support/volume_writers.h"
 
@@ -307,4 +308,81 @@ TEST_CASE("a failing render leaves no output file behind", "[app]")
     checkBadInput("render --volume synthetic:constant:dims=17000x1x1 --out " + png, "GL_MAX_3D_TEXTURE_SIZE");
     checkBadInput("render --out " + (dir / "no" / "a.png").string(), "does not exist");
     CHECK(std::filesystem::is_empty(dir.path()));
+}
+
+TEST_CASE("every combination of mode, compositing, lighting and gradient source renders or is refused", "[app][product]")
+{
+    // The whole product: a frame either renders (exit 0, an image) or is refused with exit 2 and
+    // one line naming the flags in conflict; never exit 1 (a bug) or a signal.
+    int rendered = 0, refused = 0;
+    test::TempDir dir;
+    for (const char* mode : {"axis2d", "axis3d", "view", "ray", "reference", "slice"})
+        for (const char* compositing : {"dvr", "mip", "iso"})
+            for (const char* lighting : {"off", "on"})
+                for (const char* gradients : {"rgb8", "rgb16f", "onthefly"}) {
+                    const auto tif = (dir / "p.tif").string();
+                    std::filesystem::remove(tif);
+                    const std::string args = std::string("render --volume synthetic:marschner-lobb:n=8 --size 8x8 --step 1/2 --mode ") +
+                                             mode + " --compositing " + compositing + " --lighting " + lighting +
+                                             " --gradients " + gradients + " --out-float " + tif;
+                    INFO("cornrow " << args);
+                    const Result r = runCornrow(args);
+                    INFO("stderr: " << r.err);
+                    CHECK_FALSE(r.signalled);
+                    REQUIRE((r.exitCode == 0 || r.exitCode == 2));
+                    if (r.exitCode == 0) {
+                        ++rendered;
+                        CHECK(std::filesystem::exists(tif));
+                    } else {
+                        ++refused;
+                        CHECK_FALSE(std::filesystem::exists(tif));
+                        CHECK(r.err.find("--mode") != std::string::npos);  // the flags in conflict are named
+                        CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+                    }
+                }
+    // What is refused, by kind: slicers and isosurfaces (3 x 2 x 3), slicers lit on the fly
+    // (3 x dvr), and nothing else.
+    CHECK(refused == 18 + 3);
+    CHECK(rendered == 108 - refused);
+}
+
+TEST_CASE("the same flags give the same image from render and from bench", "[app][bench]")
+{
+    test::TempDir dir;
+    const std::string frame = "--volume synthetic:marschner-lobb:n=16 --size 40x32 --tf mid-band --lighting --elevation 20 "
+                              "--clip 0,0,0,1,0.8,1 --empty-space sample --frames 1";
+    for (const char* mode : {"axis2d", "view", "ray"}) {
+        INFO(mode);
+        const auto benchDir = dir / (std::string("bench-") + mode);
+        const Result b = runCornrow("bench " + frame + " --modes " + mode + " --steps 1/2 --azimuths 30 --images --out " +
+                                    benchDir.string());
+        INFO(b.err);
+        REQUIRE(b.exitCode == 0);
+        const auto json = nlohmann::json::parse(slurp(benchDir / "results.json"));
+        REQUIRE(json["rows"].size() == 1);
+        const auto tif = (dir / (std::string(mode) + ".tif")).string();
+        REQUIRE(runCornrow("render " + frame + " --mode " + mode + " --step 1/2 --azimuth 30 --out-float " + tif).exitCode == 0);
+        const auto fromBench = cornrow::core::readImage(benchDir / json["rows"][0]["image"].get<std::string>());
+        const auto fromRender = cornrow::core::readImage(tif);
+        CHECK(cornrow::core::rmse(fromBench, fromRender, cornrow::core::Channels::Rgba) < 1e-6);
+        CHECK(cornrow::core::rmse(fromRender, cornrow::core::Image(40, 32)) > 0.01);  // a picture, not a blank
+    }
+}
+
+TEST_CASE("help and --version come from the one flag table, and the README holds it", "[app]")
+{
+    const Result render = runCornrow("render --help"), bench = runCornrow("bench --help");
+    REQUIRE(render.exitCode == 0);
+    REQUIRE(bench.exitCode == 0);
+    CHECK(render.out.find("--classification post|preintegrated") != std::string::npos);
+    CHECK(render.out.find("(default ramp)") != std::string::npos);
+    CHECK(bench.out.find("--modes (or --mode)") != std::string::npos);
+    CHECK(bench.out.find("(default 0,22.5,45)") != std::string::npos);
+    CHECK(bench.out.find("--empty-space skip|sample,...") != std::string::npos);
+    CHECK(runCornrow("--version").out.rfind("cornrow ", 0) == 0);
+    // The README's flag table is the table's own Markdown, unchanged.
+    const Result table = runCornrow("help --markdown");
+    REQUIRE(table.exitCode == 0);
+    const std::string readme = slurp(std::string(CORNROW_SOURCE_DIR) + "/README.md");
+    CHECK(readme.find(table.out) != std::string::npos);
 }
