@@ -19,7 +19,13 @@ function(cornrow_add_test source)
   string(REPLACE "/" "_" target "test_${stem}")
   add_executable(${target} ${source} $<TARGET_OBJECTS:cornrow_catch_main>)
   target_link_libraries(${target} PRIVATE ${ARG_LIBS} cornrow_test_support Catch2::Catch2)
-  catch_discover_tests(${target} TEST_PREFIX "${stem}: " PROPERTIES LABELS "${ARG_LABELS}")
+  # Catch's discovery writes a property's list as separate words, so a test carries one label
+  # naming all of its kinds ("quality-slow"): `ctest -L slow` matches it as a regular expression.
+  # Cases tagged [stability] in any file also get "-stability", so `ctest -L stability` finds
+  # every one of them (each case is still discovered once).
+  string(REPLACE ";" "-" labels "${ARG_LABELS}")
+  catch_discover_tests(${target} TEST_SPEC "~[stability]" TEST_PREFIX "${stem}: " PROPERTIES LABELS "${labels}")
+  catch_discover_tests(${target} TEST_SPEC "[stability]" TEST_PREFIX "${stem}: " PROPERTIES LABELS "${labels}-stability")
 endfunction()
 
 cornrow_add_test(core/volume_test.cpp LABELS unit)

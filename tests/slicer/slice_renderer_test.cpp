@@ -357,7 +357,10 @@ TEST_CASE("empty-space skipping cuts the planes to the visible bricks and leaves
             const auto skipped = target.read();
             INFO((classification == core::Classification::Post ? "post" : "pre-integrated") << " fragments "
                  << fragmentsAll << " -> " << renderer.lastSampleCount());
-            CHECK(planSkip.count() == planAll.count());  // the same planes, cut shorter
+            // The same planes where the clip box puts them, fewer and shorter where nothing shows.
+            CHECK(planSkip.spacing == planAll.spacing);
+            CHECK(planSkip.normal == planAll.normal);
+            CHECK(planSkip.polygons.size() < planAll.polygons.size());
             CHECK(renderer.lastSampleCount() < fragmentsAll / 2);
             CHECK(core::rmse(all, skipped, core::Channels::Rgba) < 1e-5);
             CHECK(test::mean(skipped, 3) > 0.02);

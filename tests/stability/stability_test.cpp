@@ -50,8 +50,8 @@ double checkAllModes(const core::Scene& scene, const test::ViewSettings& v, doub
     checkSane(reference, label + " reference");
     double worst = 0.0;
     for (Mode m : kGpuModes) {
-        if (m == Mode::Ray && scene.compositing == core::Compositing::Iso)
-            continue;
+        if (renderer::isSlicer(m) && scene.compositing == core::Compositing::Iso)
+            continue;  // isosurfaces are the ray caster's (and the reference's)
         const auto image = test::renderWith(m, scene, v);
         checkSane(image, label + " " + test::name(m));
         INFO(label << " " << test::name(m));
@@ -212,10 +212,11 @@ TEST_CASE("views exactly along an axis and at 45 degrees: the stack choice is st
         v.elevation = el;
         v.size = {32, 32};
         const auto camera = test::cameraFor(scene, v);
-        const auto first = slicer::planSlices(scene, camera, {slicer::SlicingMethod::Axis2D, {}, {}});
-        for (int frame = 0; frame < 5; ++frame)
-            CHECK(slicer::planSlices(scene, test::cameraFor(scene, v), {slicer::SlicingMethod::Axis2D, {}, {}}).stackAxis ==
-                  first.stackAxis);
+        // The stack is the one most nearly facing the camera (at a tie, either of the tied).
+        const auto plan = slicer::planSlices(scene, camera, {slicer::SlicingMethod::Axis2D, {}, {}});
+        const glm::dvec3 facing = glm::abs(camera.forward);
+        REQUIRE(plan.stackAxis >= 0);
+        CHECK(facing[plan.stackAxis] >= std::max({facing.x, facing.y, facing.z}) - 1e-9);
         const auto a = test::renderWith(Mode::Axis2D, scene, v);
         const auto b = test::renderWith(Mode::Axis2D, scene, v);
         CHECK(a.pixels() == b.pixels());
