@@ -56,6 +56,16 @@ struct Options {
 using Setter = std::function<void(Options&)>;
 
 struct Flag {
+    using Parser = std::function<Setter(const std::string& flag, const std::string& value)>;
+    Flag(std::string name, std::string benchName, std::string syntax, std::string help, std::string defaultText,
+         std::vector<Command> commands, bool picture, bool compound, std::optional<core::Setting> setting,
+         std::function<bool(Mode)> usedBy, Parser parse)
+        : name(std::move(name)), benchName(std::move(benchName)), syntax(std::move(syntax)), help(std::move(help)),
+          defaultText(std::move(defaultText)), commands(std::move(commands)), picture(picture), compound(compound),
+          setting(setting), usedBy(std::move(usedBy)), parse(std::move(parse))
+    {
+    }
+
     std::string name;        // "--step"
     std::string benchName;   // bench's plural spelling where the contract has one ("--steps")
     std::string syntax;      // the value as help shows it; empty for a switch (which also takes on|off)
@@ -68,7 +78,7 @@ struct Flag {
     bool compound = false;   // the value holds commas
     std::optional<core::Setting> setting;  // the concept a refusal names
     std::function<bool(Mode)> usedBy;      // the modes it changes anything for
-    std::function<Setter(const std::string& flag, const std::string& value)> parse;
+    Parser parse;
     bool single = false;     // bench takes one value, not a list (its folder, the reference step, frames)
     std::string benchDefault;  // the sweep bench makes when the flag is not given (else: the default)
 
