@@ -3,6 +3,10 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
+#include <limits>
+#include <utility>
+
 namespace cornrow::core {
 
 struct Box {
@@ -15,5 +19,28 @@ struct Box {
     // The volume's box: dims x spacing, centred at the origin.
     static Box centred(glm::dvec3 extent) { return {-0.5 * extent, 0.5 * extent}; }
 };
+
+// The slab test: the span [t0, t1] (t0 >= 0) of the ray origin + t direction inside the box, false
+// where it misses. Directions parallel to a face give infinities, not NaN. The CPU twin of the
+// shaders' slab tests (raycast.frag's slab, slicer_slices.frag's rayInBox).
+inline bool clipRay(const glm::dvec3& origin, const glm::dvec3& direction, const Box& box, double& t0, double& t1)
+{
+    t0 = 0.0;
+    t1 = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a) {
+        if (direction[a] == 0.0) {
+            if (origin[a] < box.min[a] || origin[a] > box.max[a])
+                return false;
+            continue;
+        }
+        double near = (box.min[a] - origin[a]) / direction[a];
+        double far = (box.max[a] - origin[a]) / direction[a];
+        if (near > far)
+            std::swap(near, far);
+        t0 = std::max(t0, near);
+        t1 = std::min(t1, far);
+    }
+    return t1 > t0;
+}
 
 }  // namespace cornrow::core

@@ -18,6 +18,7 @@
 // opaque there; an opacity of 1 at one point only has finite optical depth (-ln is integrable).
 
 #include "core/intensity_window.h"
+#include "core/lighting.h"
 #include "core/transfer_function.h"
 
 #include <glm/glm.hpp>
@@ -28,11 +29,6 @@ namespace cornrow::core {
 
 // Blinn-Phong at a point: the straight colour c becomes c * diffuse + specular (diffuse includes
 // the ambient term). Unlit: (1, 0).
-struct Shade {
-    double diffuse = 1.0;
-    double specular = 0.0;
-};
-
 // Shading along a segment: given at its front and back and taken as linear between them, so a
 // thin surface anywhere inside is lit as at its own position, to second order.
 struct SegmentShading {

@@ -78,7 +78,7 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     const core::gl::Program& caster = programs_.get(
         {.vertexStage = "common_fullscreen.vert",
          .fragmentStage = "raycast.frag",
-         .chunks = {"common_window.glsl", "common_classify.glsl", "common_preintegrate.glsl", "common_shade.glsl"},
+         .chunks = {"common_box.glsl", "common_window.glsl", "common_classify.glsl", "common_preintegrate.glsl", "common_shade.glsl"},
          .features = features});
 
     const core::gl::ScopedRenderState restore;

@@ -117,45 +117,10 @@ private:
     glm::dvec3 start_{0.0}, perUnit_{0.0}, index_{0.0}, direction_{0.0}, last_{0.0};
 };
 
-// Slab intersection with the box; directions parallel to a face give infinities, not NaN.
-bool clipRay(const Ray& ray, const core::Box& box, double& t0, double& t1)
-{
-    t0 = 0.0;
-    t1 = std::numeric_limits<double>::infinity();
-    for (int a = 0; a < 3; ++a) {
-        if (ray.direction[a] == 0.0) {
-            if (ray.origin[a] < box.min[a] || ray.origin[a] > box.max[a])
-                return false;
-            continue;
-        }
-        double near = (box.min[a] - ray.origin[a]) / ray.direction[a];
-        double far = (box.max[a] - ray.origin[a]) / ray.direction[a];
-        if (near > far)
-            std::swap(near, far);
-        t0 = std::max(t0, near);
-        t1 = std::min(t1, far);
-    }
-    return t1 > t0;
-}
-
-// Blinn-Phong with a headlight (the twin of blinnPhong in shaders/common_shade.glsl): the straight
-// colour c becomes c * diffuse + specular; below the magnitude threshold a sample stays unlit.
-core::Shade shading(const core::Lighting& l, const glm::dvec3& gradient, const glm::dvec3& toEye, double threshold)
-{
-    const double magnitude = glm::length(gradient);
-    if (!(magnitude > threshold))
-        return {};
-    glm::dvec3 n = -gradient / magnitude;
-    if (glm::dot(n, toEye) < 0.0)
-        n = -n;
-    const double cosine = std::max(glm::dot(n, toEye), 0.0);
-    return {l.ambient + l.diffuse * cosine, l.specular * std::pow(cosine, l.shininess)};
-}
-
 glm::dvec3 shade(const core::Lighting& l, const glm::dvec3& colour, const glm::dvec3& gradient,
                  const glm::dvec3& toEye, double threshold)
 {
-    const core::Shade s = shading(l, gradient, toEye, threshold);
+    const core::Shade s = core::blinnPhong(l, gradient, toEye, threshold);
     return colour * s.diffuse + glm::dvec3(s.specular);
 }
 
@@ -212,7 +177,7 @@ core::Image renderReference(const core::Scene& scene, const core::Camera& camera
             glm::dvec4 far = inverse * glm::dvec4(ndc, 1.0, 1.0);
             const Ray ray{glm::dvec3(near) / near.w, glm::normalize(glm::dvec3(far) / far.w - glm::dvec3(near) / near.w)};
             double t0, t1;
-            if (!clipRay(ray, clip, t0, t1))
+            if (!core::clipRay(ray.origin, ray.direction, clip, t0, t1))
                 continue;
             const double length = t1 - t0;
             const int steps = static_cast<int>(std::ceil(length / ds - 1e-4));
@@ -229,7 +194,7 @@ core::Image renderReference(const core::Scene& scene, const core::Camera& camera
                                         ray.direction / boxSize);
                 // Shading: Blinn-Phong from the gradient at each sub-interval's ends, linear between.
                 const auto shadingAt = [&](double a) {
-                    return shading(scene.lighting, gradient(at(a)), -ray.direction, threshold);
+                    return core::blinnPhong(scene.lighting, gradient(at(a)), -ray.direction, threshold);
                 };
                 double a0 = 0.0, front = value(at(0.0));
                 std::optional<core::Shade> frontShading;  // at a0, once a lit sub-interval needed it

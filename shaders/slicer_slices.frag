@@ -26,12 +26,9 @@ uniform vec3 uBoxSize;            // the volume's box, world units (world -> tex
 vec3 rayInBox(vec3 ray)
 {
     float along = uPlaneSpacing / max(abs(dot(ray, uPlaneNormal)), 1e-6);
-    vec3 inverse = 1.0 / ray;  // +-inf for a ray parallel to a face: the slab test still holds
-    vec3 a = (uClipMin - vWorld) * inverse;
-    vec3 b = (uClipMax - vWorld) * inverse;
-    vec3 near = min(a, b), far = max(a, b);
-    float enter = min(max(max(near.x, near.y), near.z), 0.0);
-    float leave = max(min(min(far.x, far.y), far.z), 0.0);
+    vec2 span = slab(vWorld, ray, uClipMin, uClipMax);  // common_box.glsl
+    float enter = min(span.x, 0.0);
+    float leave = max(span.y, 0.0);
     return vec3(enter, leave, along);
 }
 

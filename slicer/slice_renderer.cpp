@@ -56,7 +56,7 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     const core::gl::Program& program = programs_.get(
         {.vertexStage = "slicer_slices.vert",
          .fragmentStage = "slicer_slices.frag",
-         .chunks = {"common_window.glsl", "common_classify.glsl", "common_preintegrate.glsl", "common_shade.glsl"},
+         .chunks = {"common_box.glsl", "common_window.glsl", "common_classify.glsl", "common_preintegrate.glsl", "common_shade.glsl"},
          .features = features});
 
     // Pre-integrated, the box's entry faces first (the stretch before the first plane), then the planes.
