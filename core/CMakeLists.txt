@@ -21,6 +21,7 @@ target_link_libraries(cornrow_core
 # cornrow_gl: thin RAII wrappers over GL 3.3 core, loaded through GLEW. It does not choose a GL
 # provider: link exactly one of the context back ends below into an executable.
 add_library(cornrow_gl STATIC
+  gl/chunk_binders.cpp
   gl/frame_timer.cpp
   gl/framebuffer.cpp
   gl/gl_info.cpp

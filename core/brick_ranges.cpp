@@ -39,8 +39,7 @@ BrickRanges computeBrickRanges(const NormalisedVoxels& voxels, glm::ivec3 dims, 
     r.brickSize = brickSize;
     r.dims = dims;
     r.bricks = (dims + brickSize - 1) / brickSize;
-    r.dataAtZero = voxels.dataAtZero;
-    r.dataAtOne = voxels.dataAtOne;
+    r.mapping = voxels.mapping;
     r.range.assign(static_cast<std::size_t>(r.bricks.x) * r.bricks.y * r.bricks.z,
                    glm::vec2(std::numeric_limits<float>::max(), std::numeric_limits<float>::lowest()));
     // One brick row of z at a time per thread: each writes only its own bricks.
@@ -75,13 +74,13 @@ std::vector<bool> visibleBricks(const BrickRanges& ranges, const Classifier& cla
 std::vector<bool> visibleBricks(const BrickRanges& ranges, const Classifier& classifier, double margin)
 {
     std::vector<bool> visible(ranges.range.size());
-    const double scale = ranges.dataAtOne - ranges.dataAtZero;
+
     for (std::size_t i = 0; i < visible.size(); ++i) {
         // The window is monotonic, so the brick's t range is the window of its ends; widened by
         // the GPU table's spacing, over which it interpolates an opacity that starts at a point.
         const glm::vec2 r = ranges.range[i];
-        const double t0 = classifier.window.apply(ranges.dataAtZero + r.x * scale) - margin;
-        const double t1 = classifier.window.apply(ranges.dataAtZero + r.y * scale) + margin;
+        const double t0 = classifier.window.apply(ranges.mapping.toData(r.x)) - margin;
+        const double t1 = classifier.window.apply(ranges.mapping.toData(r.y)) + margin;
         visible[i] = classifier.transferFunction.maxOpacity(t0, t1) > 0.0;
     }
     return visible;

@@ -20,7 +20,7 @@ struct BrickRanges {
     glm::ivec3 dims{0};           // the volume's voxels
     glm::ivec3 bricks{0};         // ceil(dims / brickSize)
     std::vector<glm::vec2> range;  // (min, max) in texture units per brick, x fastest
-    double dataAtZero = 0.0, dataAtOne = 1.0;  // texture units -> data units, as NormalisedVoxels
+    TextureMapping mapping;  // texture units -> data units, as the voxels'
 
     std::size_t index(glm::ivec3 b) const
     {

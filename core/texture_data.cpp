@@ -32,15 +32,15 @@ NormalisedVoxels normaliseForTexture(const Volume& volume)
     case VoxelType::UInt8: {
         const auto bytes = volume.bytes();
         result.texels.assign(bytes.begin(), bytes.end());
-        result.dataAtZero = data(0.0);
-        result.dataAtOne = data(255.0);
+        result.mapping.dataAtZero = data(0.0);
+        result.mapping.dataAtOne = data(255.0);
         return result;
     }
     case VoxelType::UInt16: {
         const auto bytes = volume.bytes();
         result.texels.assign(bytes.begin(), bytes.end());
-        result.dataAtZero = data(0.0);
-        result.dataAtOne = data(65535.0);
+        result.mapping.dataAtZero = data(0.0);
+        result.mapping.dataAtOne = data(65535.0);
         return result;
     }
     case VoxelType::Int16:
@@ -48,14 +48,14 @@ NormalisedVoxels normaliseForTexture(const Volume& volume)
         result.texels = convert<std::uint16_t>(volume.voxels<std::int16_t>(), [](std::int16_t v) {
             return static_cast<std::uint16_t>(static_cast<int>(v) + 32768);
         });
-        result.dataAtZero = data(-32768.0);
-        result.dataAtOne = data(32767.0);
+        result.mapping.dataAtZero = data(-32768.0);
+        result.mapping.dataAtOne = data(32767.0);
         return result;
     case VoxelType::Float32:
         break;
     }
     const VolumeStatistics stats = computeStatistics(volume, 1);
-    // The mapping is over stored values; rescale is folded into dataAtZero/dataAtOne.
+    // The mapping is over stored values; rescale is folded into the mapping.
     const double storedLo = r.slope != 0.0 ? (stats.min - r.intercept) / r.slope : 0.0;
     const double storedHi = r.slope != 0.0 ? (stats.max - r.intercept) / r.slope : 0.0;
     const double lo = std::min(storedLo, storedHi);
@@ -69,8 +69,8 @@ NormalisedVoxels normaliseForTexture(const Volume& volume)
             return v > 0 ? 1.0f : 0.0f;
         return static_cast<float>((static_cast<double>(v) - lo) * scale);
     });
-    result.dataAtZero = data(lo);
-    result.dataAtOne = data(lo + 1.0 / scale);
+    result.mapping.dataAtZero = data(lo);
+    result.mapping.dataAtOne = data(lo + 1.0 / scale);
     return result;
 }
 

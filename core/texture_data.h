@@ -8,7 +8,10 @@
 // Non-finite float voxels are replaced here, once, so no shader ever sees them: NaN and -Inf
 // become t = 0 (empty), +Inf becomes t = 1.
 
+#include "core/intensity_window.h"
 #include "core/volume.h"
+
+#include <glm/glm.hpp>
 
 #include <cstddef>
 #include <vector>
@@ -28,18 +31,27 @@ constexpr TextureFormat textureFormatFor(VoxelType type)
     return type == VoxelType::UInt8 ? TextureFormat::R8 : type == VoxelType::Float32 ? TextureFormat::R32F : TextureFormat::R16;
 }
 
-struct NormalisedVoxels {
-    TextureFormat format = TextureFormat::R8;
-    std::vector<std::byte> texels;  // x fastest, as the volume
-    // data value = dataAtZero + t * (dataAtOne - dataAtZero)
+// The one mapping between texture values t and data values: data = dataAtZero + t (dataAtOne -
+// dataAtZero). Kept beside the texels, the brick ranges and the GPU textures made from them, so
+// that values and windows given in data units reach the shaders in texture units.
+struct TextureMapping {
     double dataAtZero = 0.0;
     double dataAtOne = 1.0;
 
-    double toData(double t) const { return dataAtZero + t * (dataAtOne - dataAtZero); }
-    double toTexture(double dataValue) const
+    double scale() const { return dataAtOne - dataAtZero; }  // data units per texture unit
+    double toData(double t) const { return dataAtZero + t * scale(); }
+    double toTexture(double dataValue) const { return (dataValue - dataAtZero) / scale(); }
+    // (centre, width) in texture units, as common_window.glsl's uWindow takes it.
+    glm::vec2 window(const IntensityWindow& w) const
     {
-        return (dataValue - dataAtZero) / (dataAtOne - dataAtZero);
+        return {static_cast<float>(toTexture(w.centre)), static_cast<float>(w.width / scale())};
     }
+};
+
+struct NormalisedVoxels {
+    TextureFormat format = TextureFormat::R8;
+    std::vector<std::byte> texels;  // x fastest, as the volume
+    TextureMapping mapping;
 };
 
 NormalisedVoxels normaliseForTexture(const Volume& volume);

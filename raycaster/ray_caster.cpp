@@ -1,6 +1,7 @@
 #include "raycaster/ray_caster.h"
 
 #include "core/error.h"
+#include "core/gl/chunk_binders.h"
 #include "core/gl/scoped_render_state.h"
 #include "raycaster/brick_proxy.h"
 
@@ -23,25 +24,16 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
                                "the slicers show gradients as colours; the ray caster shades with them");
     const bool iso = scene.compositing == core::Compositing::Iso;
     const bool mip = scene.compositing == core::Compositing::Mip;
-    const bool lit = scene.lit();
-    const bool onTheFly = scene.gradientsOnTheFly;
-    if (lit && !onTheFly && !scene.gradients)
-        throw core::InternalError("the scene is lit but has no gradients");
     scene.checkClassification();
-    const bool preintegrated = scene.classifier.classification == core::Classification::Preintegrated;
     const glm::ivec2 size = target.size();
+    // The shared chunks: classification (every step stands for the same distance, so a
+    // preclassified table serves; pre-integrated, the table is exact for a full step), shading.
+    const core::gl::ClassificationBinder classification(scene, textures_, {.preclassifiedRatio = s.step, .segmentLength = s.step});
+    const core::gl::ShadingBinder shading(scene, textures_);
     core::ShaderFeatures features;
     features.enable(iso ? "COMPOSITE_ISO" : mip ? "COMPOSITE_MIP" : "COMPOSITE_DVR");
-    if (!mip && !iso && scene.classifier.opacityCorrection && !preintegrated)
-        features.enable("OPACITY_CORRECTION");
-    if (preintegrated)
-        features.enable("PREINTEGRATED");
-    if (lit) {
-        features.enable("LIGHTING");
-        features.enable(onTheFly ? "GRADIENT_ONTHEFLY"
-                        : scene.gradientPacking == core::GradientPacking::Rgb8 ? "GRADIENT_RGB8"
-                                                                               : "GRADIENT_RGB16F");
-    }
+    classification.enable(features);
+    shading.enable(features);
     if (s.jitter)
         features.enable("JITTER");
     // Where rays sample: the clip box; skipping empty space (DVR), the visible bricks' bounds, or
@@ -70,15 +62,10 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
         features.enable("ENTRY_FROM_PROXY");
     if (countSamples_)
         features.enable("COUNT_SAMPLES");
-    const glm::vec2 textureWindow = textures_.textureWindow(scene.classifier.window);
-    // A zero-width window is a step, which no interpolated table reproduces: classified per sample.
-    const bool preclassified = !mip && !iso && !preintegrated && textureWindow.y > 0.0f;
-    if (preclassified)
-        features.enable("PRECLASSIFIED");
     const core::gl::Program& caster = programs_.get(
         {.vertexStage = "common_fullscreen.vert",
          .fragmentStage = "raycast.frag",
-         .chunks = {"common_box.glsl", "common_window.glsl", "common_classify.glsl", "common_preintegrate.glsl", "common_shade.glsl"},
+         .chunks = core::gl::sharedChunks(),
          .features = features});
 
     const core::gl::ScopedRenderState restore;
@@ -149,29 +136,23 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     glViewport(0, 0, size.x, size.y);
 
     const core::Volume& volume = *scene.volume;
+    // The ray caster's own textures, after the chunks' units: entry and exit points, the scalar.
+    constexpr int entryUnit = core::gl::kFirstRendererUnit, exitUnit = entryUnit + 1, scalarUnit = entryUnit + 2;
     if (useProxy) {
-        glActiveTexture(GL_TEXTURE0);
+        glActiveTexture(GL_TEXTURE0 + entryUnit);
         glBindTexture(GL_TEXTURE_2D, entry_->colorTexture());
-        glActiveTexture(GL_TEXTURE1);
+        glActiveTexture(GL_TEXTURE0 + exitUnit);
         glBindTexture(GL_TEXTURE_2D, exit_->colorTexture());
     }
-    glActiveTexture(GL_TEXTURE2);
+    glActiveTexture(GL_TEXTURE0 + scalarUnit);
     glBindTexture(GL_TEXTURE_3D, textures_.scalar3D().name());
-    if (!mip && !preintegrated) {
-        glActiveTexture(GL_TEXTURE3);
-        glBindTexture(GL_TEXTURE_1D, textures_.transferFunction(scene.classifier.transferFunction));
-    }
-    if (lit && !onTheFly) {
-        glActiveTexture(GL_TEXTURE4);
-        glBindTexture(GL_TEXTURE_3D, textures_.gradients3D(*scene.gradients, scene.gradientPacking));
-    }
     caster.use();
-    caster.set("uEntry", 0);
-    caster.set("uExit", 1);
-    caster.set("uScalar", 2);
-    caster.set("uTransferFunction", 3);
-    caster.set("uGradient", 4);
-    caster.set("uTransferSize", static_cast<float>(core::gl::SceneTextures::kTransferTableSize));
+    caster.set("uEntry", entryUnit);
+    caster.set("uExit", exitUnit);
+    caster.set("uScalar", scalarUnit);
+    core::gl::bindWindow(caster, textures_, scene.classifier);
+    classification.bind(caster);
+    shading.bind(caster);
     const core::Box worldBox = scene.worldBox();
     caster.set("uInverseViewProjection", glm::mat4(glm::inverse(camera.viewProjection())));
     caster.set("uBoxMin", glm::vec3(worldBox.min));
@@ -184,36 +165,11 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     caster.set("uStep", static_cast<float>(s.step * ds0));
     caster.set("uReferenceDistance", static_cast<float>(ds0));
     caster.set("uEarlyExit", static_cast<float>(s.earlyExit));
-    const double zero = textures_.dataAtZero(), scale = textures_.dataAtOne() - zero;
-    caster.set("uIso", static_cast<float>((scene.iso - zero) / scale));
+    const core::TextureMapping& mapping = textures_.textureMapping();
+    caster.set("uIso", static_cast<float>(mapping.toTexture(scene.iso)));
     caster.set("uVoxel", glm::vec3(1.0f) / glm::vec3(volume.dims()));
     caster.set("uSpacing", glm::vec3(volume.spacing()));
-    caster.set("uDataScale", static_cast<float>(scale));
-    caster.set("uWindow", textureWindow);
-    if (preclassified) {
-        glActiveTexture(GL_TEXTURE5);
-        glBindTexture(GL_TEXTURE_1D, textures_.classifiedTransferFunction(scene.classifier.transferFunction, s.step,
-                                                                          scene.classifier.opacityCorrection));
-        caster.set("uClassified", 5);
-        caster.set("uClassifiedMap", core::gl::SceneTextures::classifiedTableMap(textureWindow));
-    }
-    if (preintegrated) {
-        // The table is exact for a full step's length (the interior segments).
-        glActiveTexture(GL_TEXTURE6);
-        glBindTexture(GL_TEXTURE_2D, textures_.preintegrationTable(scene.classifier.transferFunction, s.step));
-        caster.set("uPreintegration", 6);
-        caster.set("uPreintegrationSize", static_cast<float>(textures_.preintegrationSize()));
-        caster.set("uBelowWindow", core::constantSegment(scene.classifier.transferFunction, 0.0));
-        caster.set("uAboveWindow", core::constantSegment(scene.classifier.transferFunction, 1.0));
-    }
-    if (lit) {
-        const float gradientScale = onTheFly ? 1.0f : textures_.gradientScale(*scene.gradients, scene.gradientPacking);
-        const float maxMagnitude = scene.gradients ? scene.gradients->maxMagnitude : static_cast<float>(scale);
-        caster.set("uGradientScale", gradientScale);
-        caster.set("uGradientThreshold", static_cast<float>(scene.lighting.gradientThreshold * maxMagnitude));
-        caster.set("uLightTerms", glm::vec4(scene.lighting.ambient, scene.lighting.diffuse, scene.lighting.specular,
-                                            scene.lighting.shininess));
-    }
+    caster.set("uDataScale", static_cast<float>(mapping.scale()));
     glBindVertexArray(emptyArray_.name());
     glDrawArrays(GL_TRIANGLES, 0, 3);
 

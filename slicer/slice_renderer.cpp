@@ -1,6 +1,7 @@
 #include "slicer/slice_renderer.h"
 
 #include "core/error.h"
+#include "core/gl/chunk_binders.h"
 #include "core/gl/scoped_render_state.h"
 
 #include <glm/gtc/type_ptr.hpp>
@@ -17,8 +18,6 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
         throw core::SceneError({core::Setting::Mode, core::Setting::GradientSource},
                                "the slicers shade with precomputed gradient textures (RGB8 or RGB16F); on-the-fly "
                                "gradients are the ray caster's");
-    if (scene.needsGradients() && !scene.gradients)
-        throw core::InternalError("the scene needs gradients but has none");
     scene.checkClassification();
     const bool preintegrated = scene.classifier.classification == core::Classification::Preintegrated;
     // DVR skips empty space: planes are cut to the bounds of the bricks the classifier can show.
@@ -28,7 +27,13 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     const SlicePlan plan = planSlices(scene, camera, settings, visible);
     const bool stacks = settings.method == SlicingMethod::Axis2D;
     const bool mip = scene.compositing == core::Compositing::Mip;
-    const bool gradients = scene.needsGradients();
+    // The shared chunks. No preclassified table: a fragment's distance along its ray varies. The
+    // pre-integration table is exact for the planes' spacing (a ray along their normal); every
+    // other length reads the same table (core::preintegrationTable). Keyed on the spacing, not on
+    // a view-dependent distance, so orbiting the camera never rebuilds it.
+    const core::gl::ClassificationBinder classification(scene, textures_, {.preclassifiedRatio = std::nullopt,
+                                                                           .segmentLength = plan.step()});
+    const core::gl::ShadingBinder shading(scene, textures_, stacks ? std::optional<int>(plan.stackAxis) : std::nullopt);
 
     core::ShaderFeatures features;
     if (stacks) {
@@ -41,22 +46,16 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     }
     if (mip)
         features.enable("COMPOSITE_MIP");
-    if (!mip && scene.classifier.opacityCorrection && !preintegrated)
-        features.enable("OPACITY_CORRECTION");
-    if (preintegrated)
-        features.enable("PREINTEGRATED");
-    if (scene.lit())
-        features.enable("LIGHTING");
+    classification.enable(features);
+    shading.enable(features);
     if (scene.showsGradients())
         features.enable("SHOW_GRADIENTS");
-    if (gradients)
-        features.enable(scene.gradientPacking == core::GradientPacking::Rgb8 ? "GRADIENT_RGB8" : "GRADIENT_RGB16F");
     if (camera.projection == core::Projection::Ortho)
         features.enable("ORTHO");
     const core::gl::Program& program = programs_.get(
         {.vertexStage = "slicer_slices.vert",
          .fragmentStage = "slicer_slices.frag",
-         .chunks = {"common_box.glsl", "common_window.glsl", "common_classify.glsl", "common_preintegrate.glsl", "common_shade.glsl"},
+         .chunks = core::gl::sharedChunks(),
          .features = features});
 
     // Pre-integrated, the box's entry faces first (the stretch before the first plane), then the planes.
@@ -66,42 +65,21 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     vertices.insert(vertices.end(), planes.begin(), planes.end());
     const core::gl::ScopedRenderState restore;
 
-    // Textures: scalar on unit 0, transfer function on 1, gradients on 2. Only what the
-    // features use is bound (and so uploaded).
+    // The slicer's own texture, the scalar (a stack or the 3D texture), after the chunks' units.
     const core::Volume& volume = *scene.volume;
-    glActiveTexture(GL_TEXTURE0);
+    constexpr int scalarUnit = core::gl::kFirstRendererUnit;
+    glActiveTexture(GL_TEXTURE0 + scalarUnit);
     if (stacks)
         glBindTexture(GL_TEXTURE_2D_ARRAY, textures_.scalarStack(plan.stackAxis));
     else
         glBindTexture(GL_TEXTURE_3D, textures_.scalar3D().name());
-    if (!mip && !preintegrated) {
-        glActiveTexture(GL_TEXTURE1);
-        glBindTexture(GL_TEXTURE_1D, textures_.transferFunction(scene.classifier.transferFunction));
-    }
-    if (preintegrated) {
-        // Exact for the planes' spacing (a ray along their normal); every other length reads the
-        // same table (core::preintegrationTable). Keyed on the spacing, not on a view-dependent
-        // distance, so orbiting the camera never rebuilds it.
-        glActiveTexture(GL_TEXTURE3);
-        glBindTexture(GL_TEXTURE_2D, textures_.preintegrationTable(scene.classifier.transferFunction, plan.step()));
-    }
-    if (gradients) {
-        glActiveTexture(GL_TEXTURE2);
-        if (stacks)
-            glBindTexture(GL_TEXTURE_2D_ARRAY, textures_.gradientStack(*scene.gradients, scene.gradientPacking, plan.stackAxis));
-        else
-            glBindTexture(GL_TEXTURE_3D, textures_.gradients3D(*scene.gradients, scene.gradientPacking));
-    }
 
     program.use();
-    program.set("uScalar", 0);
-    program.set("uTransferFunction", 1);
-    program.set("uGradient", 2);
+    program.set("uScalar", scalarUnit);
+    core::gl::bindWindow(program, textures_, scene.classifier);
+    classification.bind(program);
+    shading.bind(program);
     if (preintegrated) {
-        program.set("uPreintegration", 3);
-        program.set("uPreintegrationSize", static_cast<float>(textures_.preintegrationSize()));
-        program.set("uBelowWindow", core::constantSegment(scene.classifier.transferFunction, 0.0));
-        program.set("uAboveWindow", core::constantSegment(scene.classifier.transferFunction, 1.0));
         program.set("uFirstPlane", static_cast<float>(plan.firstOffset));
         program.set("uPlaneCount", static_cast<float>(plan.count()));
     }
@@ -117,17 +95,8 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     const core::Box clip = scene.worldClipBox();
     program.set("uClipMin", glm::vec3(clip.min));
     program.set("uClipMax", glm::vec3(clip.max));
-    program.set("uTransferSize", static_cast<float>(core::gl::SceneTextures::kTransferTableSize));
     if (stacks)
         program.set("uLayers", static_cast<float>(volume.dims()[plan.stackAxis]));
-    program.set("uWindow", textures_.textureWindow(scene.classifier.window));
-    if (gradients) {
-        const float gradientScale = textures_.gradientScale(*scene.gradients, scene.gradientPacking);
-        program.set("uGradientScale", gradientScale);
-        program.set("uGradientThreshold", static_cast<float>(scene.lighting.gradientThreshold * scene.gradients->maxMagnitude));
-        program.set("uLightTerms", glm::vec4(scene.lighting.ambient, scene.lighting.diffuse, scene.lighting.specular,
-                                             scene.lighting.shininess));
-    }
 
     target.bind();
     glClearColor(0, 0, 0, 0);

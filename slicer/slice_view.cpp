@@ -37,9 +37,7 @@ void SliceView::draw(const core::gl::VolumeTexture& volume, glm::dvec3 extent,
                                                   : glm::dvec2(extent.x, extent.y);
     // The window in texture units; the texture's own position along the axis is texel-centred,
     // so a normalised box position maps to the same texture coordinate.
-    const double scale = volume.dataAtOne() - volume.dataAtZero();
-    const glm::vec2 window(static_cast<float>(volume.toTexture(settings.window.centre)),
-                           static_cast<float>(settings.window.width / scale));
+    const glm::vec2 window = volume.mapping().window(settings.window);
 
     const core::gl::ScopedRenderState restore;
     glActiveTexture(GL_TEXTURE0);

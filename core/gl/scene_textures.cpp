@@ -63,14 +63,6 @@ const EmptySpace& SceneTextures::emptySpace(const Classifier& classifier, const 
     return emptySpace_;
 }
 
-glm::vec2 SceneTextures::textureWindow(const IntensityWindow& window)
-{
-    const double zero = dataAtZero(), scale = dataAtOne() - zero;
-    return {static_cast<float>((window.centre - zero) / scale), static_cast<float>(window.width / scale)};
-}
-
-double SceneTextures::dataAtZero() { return normalised().dataAtZero; }
-double SceneTextures::dataAtOne() { return normalised().dataAtOne; }
 
 const VolumeTexture& SceneTextures::scalar3D()
 {

@@ -54,11 +54,8 @@ public:
         return {static_cast<float>(perValue), static_cast<float>(0.5 / n - low * perValue)};
     }
 
-    // The mapping of the scalar textures back to data units (computed without uploading).
-    double dataAtZero();
-    double dataAtOne();
-    // A window in data units as (centre, width) in texture units, as the shaders take it.
-    glm::vec2 textureWindow(const IntensityWindow& window);
+    // The mapping of the scalar textures to data units (computed without uploading).
+    const TextureMapping& textureMapping() { return normalised().mapping; }
     // The largest gradient magnitude the packed textures are scaled by.
     float gradientScale(const GradientVolume& gradients, GradientPacking packing);
 

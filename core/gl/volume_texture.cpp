@@ -18,8 +18,7 @@ VolumeTexture::VolumeTexture(const Volume& volume) : dims_(volume.dims())
 {
     const NormalisedVoxels voxels = normaliseForTexture(volume);
     format_ = voxels.format;
-    dataAtZero_ = voxels.dataAtZero;
-    dataAtOne_ = voxels.dataAtOne;
+    mapping_ = voxels.mapping;
     byteSize_ = voxels.texels.size();
     texture_ = upload3D(volume.name(), dims_, voxels.texels, scalarLayout(format_));
 }

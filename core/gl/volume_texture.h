@@ -20,21 +20,14 @@ public:
     GLuint name() const { return texture_.name(); }
     glm::ivec3 dims() const { return dims_; }
     TextureFormat format() const { return format_; }
-    // data value = dataAtZero + t * (dataAtOne - dataAtZero)
-    double dataAtZero() const { return dataAtZero_; }
-    double dataAtOne() const { return dataAtOne_; }
-    double toTexture(double dataValue) const
-    {
-        return (dataValue - dataAtZero_) / (dataAtOne_ - dataAtZero_);
-    }
+    const TextureMapping& mapping() const { return mapping_; }
     std::size_t byteSize() const { return byteSize_; }
 
 private:
     TextureName texture_;
     glm::ivec3 dims_;
     TextureFormat format_;
-    double dataAtZero_ = 0.0;
-    double dataAtOne_ = 1.0;
+    TextureMapping mapping_;
     std::size_t byteSize_ = 0;
 };
 

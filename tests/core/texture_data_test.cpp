@@ -28,14 +28,14 @@ TEST_CASE("uint8 and uint16 keep every stored value; the mapping returns data un
     const auto n = normaliseForTexture(v);
     CHECK(n.format == TextureFormat::R8);
     CHECK(texel<std::uint8_t>(n, 1) == 128);
-    CHECK(n.toData(128.0 / 255.0) == Approx(128.0));
+    CHECK(n.mapping.toData(128.0 / 255.0) == Approx(128.0));
 
     Volume u16("u16", {1, 1, 1}, glm::dvec3(1.0), VoxelType::UInt16);
     u16.setRescale({0.5, 10.0});
     const auto n16 = normaliseForTexture(u16);
     CHECK(n16.format == TextureFormat::R16);
-    CHECK(n16.dataAtZero == 10.0);
-    CHECK(n16.dataAtOne == Approx(10.0 + 0.5 * 65535.0));
+    CHECK(n16.mapping.dataAtZero == 10.0);
+    CHECK(n16.mapping.dataAtOne == Approx(10.0 + 0.5 * 65535.0));
 }
 
 TEST_CASE("int16 shifts into unsigned range exactly", "[core]")
@@ -49,7 +49,7 @@ TEST_CASE("int16 shifts into unsigned range exactly", "[core]")
     CHECK(texel<std::uint16_t>(n, 0) == 0);
     CHECK(texel<std::uint16_t>(n, 1) == 32768 - 1024);
     CHECK(texel<std::uint16_t>(n, 2) == 65535);
-    CHECK(n.toData(texel<std::uint16_t>(n, 1) / 65535.0) == Approx(-1024.0));
+    CHECK(n.mapping.toData(texel<std::uint16_t>(n, 1) / 65535.0) == Approx(-1024.0));
 }
 
 TEST_CASE("float32 maps its finite range to [0,1]; NaN and -Inf become 0, +Inf 1", "[core]")
@@ -66,9 +66,9 @@ TEST_CASE("float32 maps its finite range to [0,1]; NaN and -Inf become 0, +Inf 1
     CHECK(texel<float>(n, 2) == 0.0f);
     CHECK(texel<float>(n, 3) == 1.0f);
     CHECK(texel<float>(n, 4) == 0.0f);
-    CHECK(n.dataAtZero == -2.0);
-    CHECK(n.dataAtOne == 6.0);
-    CHECK(n.toTexture(2.0) == Approx(0.5));
+    CHECK(n.mapping.dataAtZero == -2.0);
+    CHECK(n.mapping.dataAtOne == 6.0);
+    CHECK(n.mapping.toTexture(2.0) == Approx(0.5));
 }
 
 TEST_CASE("a constant float volume still has an invertible mapping", "[core]")
@@ -78,8 +78,8 @@ TEST_CASE("a constant float volume still has an invertible mapping", "[core]")
         v.setValue(i, 3.0);
     const auto n = normaliseForTexture(v);
     CHECK(texel<float>(n, 0) == 0.0f);
-    CHECK(n.dataAtOne > n.dataAtZero);
-    CHECK(std::isfinite(n.toTexture(3.0)));
+    CHECK(n.mapping.dataAtOne > n.mapping.dataAtZero);
+    CHECK(std::isfinite(n.mapping.toTexture(3.0)));
 }
 
 TEST_CASE("GPU memory estimate per resource", "[core]")

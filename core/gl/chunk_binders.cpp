@@ -1,0 +1,100 @@
+#include "core/gl/chunk_binders.h"
+
+#include "core/error.h"
+#include "core/preintegration.h"
+
+namespace cornrow::core::gl {
+
+void bindWindow(const Program& program, SceneTextures& textures, const Classifier& classifier)
+{
+    program.set("uWindow", textures.textureMapping().window(classifier.window));
+}
+
+ClassificationBinder::ClassificationBinder(const Scene& scene, SceneTextures& textures, const Options& options)
+    : scene_(scene), textures_(textures), options_(options)
+{
+    const bool dvr = scene.compositing == Compositing::Dvr;
+    preintegrated_ = scene.classifier.classification == Classification::Preintegrated;
+    correction_ = dvr && scene.classifier.opacityCorrection && !preintegrated_;
+    // A zero-width window is a step, which no interpolated table reproduces: classified per sample.
+    preclassified_ = dvr && !preintegrated_ && options.preclassifiedRatio && textures.textureMapping().window(scene.classifier.window).y > 0.0f;
+    transferFunction_ = scene.compositing != Compositing::Mip && !preintegrated_;
+}
+
+void ClassificationBinder::enable(ShaderFeatures& features) const
+{
+    if (correction_)
+        features.enable("OPACITY_CORRECTION");
+    if (preintegrated_)
+        features.enable("PREINTEGRATED");
+    if (preclassified_)
+        features.enable("PRECLASSIFIED");
+}
+
+void ClassificationBinder::bind(const Program& program) const
+{
+    const TransferFunction& tf = scene_.classifier.transferFunction;
+    if (transferFunction_) {
+        glActiveTexture(GL_TEXTURE0 + kTransferFunctionUnit);
+        glBindTexture(GL_TEXTURE_1D, textures_.transferFunction(tf));
+    }
+    program.set("uTransferFunction", kTransferFunctionUnit);
+    program.set("uTransferSize", static_cast<float>(SceneTextures::kTransferTableSize));
+    if (preclassified_) {
+        glActiveTexture(GL_TEXTURE0 + kClassifiedUnit);
+        glBindTexture(GL_TEXTURE_1D, textures_.classifiedTransferFunction(tf, *options_.preclassifiedRatio,
+                                                                          scene_.classifier.opacityCorrection));
+        program.set("uClassified", kClassifiedUnit);
+        program.set("uClassifiedMap", SceneTextures::classifiedTableMap(textures_.textureMapping().window(scene_.classifier.window)));
+    }
+    if (preintegrated_) {
+        glActiveTexture(GL_TEXTURE0 + kPreintegrationUnit);
+        glBindTexture(GL_TEXTURE_2D, textures_.preintegrationTable(tf, options_.segmentLength));
+        program.set("uPreintegration", kPreintegrationUnit);
+        program.set("uPreintegrationSize", static_cast<float>(textures_.preintegrationSize()));
+        program.set("uBelowWindow", constantSegment(tf, 0.0));
+        program.set("uAboveWindow", constantSegment(tf, 1.0));
+    }
+}
+
+ShadingBinder::ShadingBinder(const Scene& scene, SceneTextures& textures, std::optional<int> stackAxis)
+    : scene_(scene), textures_(textures), stackAxis_(stackAxis)
+{
+    if (scene.needsGradientVolume() && !scene.gradients)
+        throw InternalError("the scene needs gradients but has none");
+}
+
+void ShadingBinder::enable(ShaderFeatures& features) const
+{
+    if (scene_.lit())
+        features.enable("LIGHTING");
+    if (scene_.needsGradients())
+        features.enable(scene_.gradientsOnTheFly                                 ? "GRADIENT_ONTHEFLY"
+                        : scene_.gradientPacking == GradientPacking::Rgb8 ? "GRADIENT_RGB8"
+                                                                          : "GRADIENT_RGB16F");
+}
+
+void ShadingBinder::bind(const Program& program) const
+{
+    program.set("uGradient", kGradientUnit);
+    if (!scene_.needsGradients())
+        return;
+    const bool fromTexture = !scene_.gradientsOnTheFly;
+    if (fromTexture) {
+        glActiveTexture(GL_TEXTURE0 + kGradientUnit);
+        if (stackAxis_)
+            glBindTexture(GL_TEXTURE_2D_ARRAY, textures_.gradientStack(*scene_.gradients, scene_.gradientPacking, *stackAxis_));
+        else
+            glBindTexture(GL_TEXTURE_3D, textures_.gradients3D(*scene_.gradients, scene_.gradientPacking));
+    }
+    // On the fly the gradient is in texture units per world unit times the data scale; without a
+    // gradient volume the threshold is relative to the data's scale.
+    const float maxMagnitude = scene_.gradients ? scene_.gradients->maxMagnitude
+                                                : static_cast<float>(textures_.textureMapping().scale());
+    program.set("uGradientScale", fromTexture ? textures_.gradientScale(*scene_.gradients, scene_.gradientPacking) : 1.0f);
+    program.set("uGradientThreshold", static_cast<float>(scene_.lighting.gradientThreshold * maxMagnitude));
+    program.set("uLightTerms", glm::vec4(scene_.lighting.ambient, scene_.lighting.diffuse, scene_.lighting.specular,
+                                         scene_.lighting.shininess));
+}
+
+}  // namespace cornrow::core::gl

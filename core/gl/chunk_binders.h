@@ -1,0 +1,81 @@
+#pragma once
+// Each shared GLSL chunk (shaders/common_*.glsl) with its one C++ binder: the defines it is
+// compiled with, and the uniforms and texture units it reads, set in one place for every GPU
+// renderer. Each chunk's CPU twin, which the reference computes with, is named beside its binder.
+// A binder is made from the scene before the program is chosen (its features are part of the
+// program's key) and binds after the program is in use. The renderers' own textures take the
+// units from kFirstRendererUnit on.
+
+#include "core/gl/program.h"
+#include "core/gl/scene_textures.h"
+#include "core/scene.h"
+#include "core/shader_composer.h"
+
+#include <optional>
+
+namespace cornrow::core::gl {
+
+// The texture units of the chunks; a renderer's own start at kFirstRendererUnit.
+enum TextureUnit : int {
+    kTransferFunctionUnit = 0,  // common_classify.glsl: uTransferFunction
+    kClassifiedUnit = 1,        // common_classify.glsl, PRECLASSIFIED: uClassified
+    kPreintegrationUnit = 2,    // common_preintegrate.glsl: uPreintegration
+    kGradientUnit = 3,          // common_shade.glsl: uGradient (declared by the stage, 3D or 2D array)
+    kFirstRendererUnit = 4,
+};
+
+// The shader chunks every GPU renderer composes, in order.
+inline const std::vector<std::string>& sharedChunks()
+{
+    static const std::vector<std::string> chunks{"common_box.glsl", "common_window.glsl", "common_classify.glsl",
+                                                 "common_preintegrate.glsl", "common_shade.glsl"};
+    return chunks;
+}
+
+// common_window.glsl: uWindow, the window in texture units. CPU twin: IntensityWindow::t
+// (core/intensity_window.h), on data values (core::TextureMapping turns one into the other).
+void bindWindow(const Program& program, SceneTextures& textures, const Classifier& classifier);
+
+// common_classify.glsl and common_preintegrate.glsl: post-classification (OPACITY_CORRECTION for
+// DVR with correction on; PRECLASSIFIED, a table for one fixed sample distance, where the renderer
+// allows it and the window has width) or pre-integration (PREINTEGRATED, the table for segments of
+// `segmentLength` ds0). CPU twins: core::Classifier and classifiedLookupTable (core/classifier.h),
+// core::SegmentIntegrator and preintegrationTable (core/preintegration.h).
+class ClassificationBinder {
+public:
+    struct Options {
+        std::optional<double> preclassifiedRatio;  // ds/ds0 of every sample, where all are equal
+        double segmentLength = 1.0;                // pre-integration: the table's length, ds0
+    };
+    ClassificationBinder(const Scene& scene, SceneTextures& textures, const Options& options);
+    void enable(ShaderFeatures& features) const;
+    void bind(const Program& program) const;
+    bool preintegrated() const { return preintegrated_; }
+
+private:
+    const Scene& scene_;
+    SceneTextures& textures_;
+    Options options_;
+    bool preintegrated_ = false, preclassified_ = false, correction_ = false, transferFunction_ = false;
+};
+
+// common_shade.glsl: LIGHTING for a lit scene, the gradients' source (GRADIENT_RGB8, _RGB16F or
+// _ONTHEFLY) wherever the scene needs gradients; uGradient, uGradientScale, uGradientThreshold,
+// uLightTerms. The gradient texture is the 3D one, or with `stackAxis` the slicer's stack along
+// that axis. CPU twin: core::blinnPhong (core/lighting.h).
+class ShadingBinder {
+public:
+    ShadingBinder(const Scene& scene, SceneTextures& textures, std::optional<int> stackAxis = std::nullopt);
+    void enable(ShaderFeatures& features) const;
+    void bind(const Program& program) const;
+
+private:
+    const Scene& scene_;
+    SceneTextures& textures_;
+    std::optional<int> stackAxis_;
+};
+
+// common_box.glsl: the slab test; no defines, uniforms or textures (the callers pass their box).
+// CPU twin: core::clipRay (core/box.h).
+
+}  // namespace cornrow::core::gl
