@@ -161,10 +161,7 @@ TEST_CASE("gradients: the lighting error of RGB8, RGB16F and on-the-fly gradient
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=48");
-    core::Scene scene;
-    scene.volume = &ml;
-    scene.classifier.window = {0.5, 1.0};
-    scene.classifier.transferFunction = core::TransferFunction::preset("mid-band");
+    auto scene = test::sceneOf(ml, core::TransferFunction::preset("mid-band"));
     scene.lighting.enabled = true;
     const auto gradients = gradients::computeGradients(ml);
     scene.gradients = &gradients;
@@ -208,10 +205,7 @@ TEST_CASE("the reference converges as its own step refines", "[quality]")
     CHECK(errors[2] < errors[1] / 2.5);
     // Closed form: the analytic source and the grid agree where the grid is exact (a ramp).
     const auto ramp = datasets::loadVolume("synthetic:ramp:n=16");
-    core::Scene rampScene;
-    rampScene.volume = &ramp;
-    rampScene.classifier.window = {0.5, 1.0};
-    rampScene.classifier.transferFunction = core::TransferFunction({{0, {0, 0, 0, 0}}, {1, {1, 1, 1, 0.1}}}, "faint");
+    const auto rampScene = test::sceneOf(ramp, core::TransferFunction({{0, {0, 0, 0, 0}}, {1, {1, 1, 1, 0.1}}}, "faint"));
     v.azimuth = 0;
     const auto grid = test::renderWith(Mode::Reference, rampScene, v, test::stepOf(1.0 / 16));
     const auto exact = test::renderWith(Mode::Reference, rampScene, v, analyticAt(1.0 / 16));
