@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: set up and build, describe the built-in default scene's volume, render it headless
 # (out/default.png, .tif, .json), and run the default bench: Marschner-Lobb 64^3 and, when
-# mricron-data is installed, the Colin27 MRI, every mode, post-classified and pre-integrated,
+# mricron-data is installed, the Colin27 MRI, every mode, post-classified and pre-integrated, lit,
+# mid-band, elevation 20,
 # steps 2 to 1/4 voxel, azimuths 0, 22.5 and 45, against the reference (out/bench); then the stiff
 # bench: the brain-extracted MRI with the narrow-band transfer function, seen along z and at 30
 # degrees, one pixel per voxel column (out/bench-stiff). Prints the Pareto tables; each folder
@@ -18,7 +19,8 @@ volumes=(--volume synthetic:marschner-lobb:n=64)
 mri=/usr/share/mricron/templates/ch2.nii.gz
 [ -f "$mri" ] && volumes+=(--volume "$mri")
 "$build/app/cornrow" bench "${volumes[@]}" --modes axis2d,axis3d,view,ray --steps 2,1,0.5,0.25 \
-  --classifications post,preintegrated --azimuths 0,22.5,45 --frames 3 --size 256x256 --out out/bench
+  --classifications post,preintegrated --tf mid-band --lighting on --elevation 20 --azimuths 0,22.5,45 --frames 3 \
+  --size 256x256 --out out/bench
 stiff=/usr/share/mricron/templates/ch2bet.nii.gz
 [ -f "$stiff" ] || stiff=synthetic:marschner-lobb:n=64
 size=181x217
