@@ -365,6 +365,21 @@ std::vector<std::string> listItems(const Flag& flag, const std::string& name, co
     return items;
 }
 
+// `text` in lines of at most `width` columns, each starting with `indent`.
+std::string wrapped(const std::string& text, const std::string& indent, std::size_t width)
+{
+    std::string out, line;
+    std::istringstream words(text);
+    for (std::string word; words >> word;) {
+        if (!line.empty() && indent.size() + line.size() + 1 + word.size() > width) {
+            out += indent + line + "\n";
+            line.clear();
+        }
+        line += (line.empty() ? "" : " ") + word;
+    }
+    return line.empty() ? out : out + indent + line + "\n";
+}
+
 // Markdown table cells: a | is a column break unless escaped.
 std::string escapePipes(std::string text)
 {
@@ -475,13 +490,15 @@ std::string helpText(Command command)
 {
     std::ostringstream s;
     if (command == Command::Render)
-        s << "usage: cornrow render [FLAGS]\n\nRenders one frame headless into PNG, float TIFF and stats JSON.\n";
+        s << "usage: cornrow render [FLAGS]\n\n" << wrapped("Renders one frame headless into PNG, float TIFF and stats JSON.", "", 100);
     else if (command == Command::Bench)
-        s << "usage: cornrow bench --out DIR [FLAGS]\n\nFrame time and error against the CPU reference for every combination "
-             "of the values given. Each lever takes a comma list or is repeated; a value with commas of its own (--window, "
-             "--clip, --volume) is one item, so repeat the flag. Slicers take --slices when given, else --steps.\n";
+        s << "usage: cornrow bench --out DIR [FLAGS]\n\n"
+          << wrapped("Frame time and error against the CPU reference for every combination of the values given. Each lever "
+                     "takes a comma list or is repeated; a value with commas of its own (--window, --clip, --volume) is one "
+                     "item, so repeat the flag. Slicers take --slices when given, else --steps; a combination a mode cannot "
+                     "render is refused and listed.", "", 100);
     else
-        s << "usage: cornrow-view [SPEC] [FLAGS]\n\nThe desktop viewer, opened on the frame the flags describe.\n";
+        s << "usage: cornrow-view [SPEC] [FLAGS]\n\n" << wrapped("The desktop viewer, opened on the frame the flags describe.", "", 100);
     s << "\nflags (switches take no value, or on|off):\n";
     for (const Flag& f : flagTable()) {
         if (!f.takes(command))
@@ -490,13 +507,14 @@ std::string helpText(Command command)
         if (command == Command::Bench && !f.benchName.empty())
             name = f.benchName + " (or " + f.name + ")";
         const bool list = command == Command::Bench && !f.single;
-        const std::string syntax = f.isSwitch() ? (list ? " [on|off,...]" : "") : " " + f.syntax + (list ? ",..." : "");
-        s << "  " << name << syntax << "\n      " << f.help;
+        const std::string more = !list ? "" : f.compound ? " (repeatable)" : ",...";
+        const std::string syntax = f.isSwitch() ? (list ? " [on|off,...]" : "") : " " + f.syntax + more;
+        std::string text = f.help;
         if (command == Command::Bench && !f.benchDefault.empty())
-            s << " (default " << f.benchDefault << ")";
+            text += " (default " + f.benchDefault + ")";
         else if (!f.defaultText.empty())
-            s << " (default " << f.defaultText << ")";
-        s << "\n";
+            text += " (default " + f.defaultText + ")";
+        s << "  " << name << syntax << "\n" << wrapped(text, "      ", 100);
     }
     s << "\nexit codes: 0 success, 2 bad input or usage, 1 internal error\n";
     return s.str();
