@@ -276,7 +276,7 @@ int runBench(const std::vector<std::string>& args)
                         try {
                             scene = renderer::buildScene(data, mode, o.scene, o.sampling);
                         } catch (const core::SceneError& e) {
-                            ++refusals[r.mode + " " + r.variant() + ": " + e.what()];
+                            ++refusals[r.mode + ": " + e.what()];  // one line per mode and reason
                             progress.report(what + ": refused");
                             return;
                         }

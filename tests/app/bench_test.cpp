@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace test = cornrow::test;
@@ -136,4 +137,36 @@ TEST_CASE("bench refuses bad flags with exit 2", "[app][bench]")
     CHECK(slurp(dir / "stderr").find("--classifications") != std::string::npos);
     CHECK(run("bench --volume synthetic:sphere", dir) == 2);  // no --out
     CHECK(slurp(dir / "stderr").find("--out") != std::string::npos);
+}
+
+TEST_CASE("bench takes every render lever as a list and refuses per row what a mode cannot render", "[app][bench]")
+{
+    test::TempDir dir;
+    const auto out = (dir / "bench").string();
+    // Pictures: 2 compositings x 2 clip boxes (each with its reference); rows per picture: 2 modes x
+    // 2 empty-space choices; the slicer's isosurfaces are refused (2 clips x 2 choices).
+    REQUIRE(run("bench --volume synthetic:sphere:n=12 --size 16x16 --modes axis2d,ray --compositing dvr,iso "
+                "--clip 0,0,0,1,1,1 --clip 0,0,0,1,1,0.5 --empty-space skip,sample --steps 1 --azimuths 0 --frames 1 "
+                "--reference-step 1/4 --out " + out, dir) == 0);
+    const auto json = nlohmann::json::parse(slurp(dir / "bench" / "results.json"));
+    CHECK(json["rows"].size() == 2 * 2 * 2 * 2 - 4);
+    std::map<std::string, int> byCompositing;
+    std::set<std::string> scenes, settings;
+    for (const auto& r : json["rows"]) {
+        ++byCompositing[r["compositing"].get<std::string>() + " " + r["mode"].get<std::string>()];
+        scenes.insert(r["scene"].get<std::string>());
+        settings.insert(r["settings"].get<std::string>());
+        CHECK(std::isfinite(r["rmse"].get<double>()));
+    }
+    CHECK(byCompositing["dvr axis2d"] == 4);
+    CHECK(byCompositing["dvr ray"] == 4);
+    CHECK(byCompositing["iso ray"] == 4);
+    CHECK(byCompositing["iso axis2d"] == 0);
+    CHECK(scenes.size() == 4);  // the volume with each compositing and clip box
+    CHECK(settings == std::set<std::string>{"--empty-space skip", "--empty-space sample"});
+    CHECK(json["meta"]["reference_error"].size() == 4);
+    CHECK(slurp(dir / "stderr").find("refused 4 rows") != std::string::npos);
+    // Nothing renderable at all is bad input.
+    CHECK(run("bench --volume synthetic:sphere:n=8 --size 8x8 --modes axis2d --compositing iso --steps 1 --azimuths 0 "
+              "--out " + out, dir) == 2);
 }
