@@ -86,9 +86,10 @@ GLuint SceneTextures::scalarStack(int axis)
 
 const PackedGradients& SceneTextures::packed(const GradientVolume& gradients, GradientPacking packing)
 {
-    auto it = packed_.find(packing);
+    const GradientKey key{&gradients, packing};
+    auto it = packed_.find(key);
     if (it == packed_.end())
-        it = packed_.emplace(packing, packGradients(gradients, packing)).first;
+        it = packed_.emplace(key, packGradients(gradients, packing)).first;
     return it->second;
 }
 
@@ -99,7 +100,7 @@ float SceneTextures::gradientScale(const GradientVolume& gradients, GradientPack
 
 GLuint SceneTextures::gradients3D(const GradientVolume& gradients, GradientPacking packing)
 {
-    TextureName& texture = gradients3D_[packing];
+    TextureName& texture = gradients3D_[{&gradients, packing}];
     if (!texture.name()) {
         const PackedGradients& p = packed(gradients, packing);
         texture = upload3D(volume_.name() + " gradients", p.dims, p.texels, gradientLayout(packing));
@@ -110,7 +111,7 @@ GLuint SceneTextures::gradients3D(const GradientVolume& gradients, GradientPacki
 
 GLuint SceneTextures::gradientStack(const GradientVolume& gradients, GradientPacking packing, int axis)
 {
-    TextureName& texture = gradientStacks_[{packing, axis}];
+    TextureName& texture = gradientStacks_[{{&gradients, packing}, axis}];
     if (!texture.name()) {
         const PackedGradients& p = packed(gradients, packing);
         texture = uploadStack(volume_.name() + " gradients", p.dims, p.texels, gradientLayout(packing), axis);

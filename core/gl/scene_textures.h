@@ -23,7 +23,7 @@ namespace cornrow::core::gl {
 
 class SceneTextures {
 public:
-    // `volume` (and `gradients`, once given) must outlive this object.
+    // `volume` (and every gradient volume given) must outlive this object.
     explicit SceneTextures(const Volume& volume) : volume_(volume) {}
 
     const Volume& volume() const { return volume_; }
@@ -84,9 +84,11 @@ private:
     EmptySpace emptySpace_;
     std::unique_ptr<VolumeTexture> scalar3D_;
     std::array<TextureName, 3> scalarStacks_;
-    std::map<GradientPacking, PackedGradients> packed_;
-    std::map<GradientPacking, TextureName> gradients3D_;
-    std::map<std::pair<GradientPacking, int>, TextureName> gradientStacks_;
+    // Per gradient volume (a bench run can compare filters) and packing; the stacks per axis too.
+    using GradientKey = std::pair<const GradientVolume*, GradientPacking>;
+    std::map<GradientKey, PackedGradients> packed_;
+    std::map<GradientKey, TextureName> gradients3D_;
+    std::map<std::pair<GradientKey, int>, TextureName> gradientStacks_;
     TextureName transferFunction_;
     std::vector<TransferPoint> transferPoints_;
     struct ClassifiedTable {

@@ -386,3 +386,27 @@ TEST_CASE("help and --version come from the one flag table, and the README holds
     const std::string readme = slurp(std::string(CORNROW_SOURCE_DIR) + "/README.md");
     CHECK(readme.find(table.out) != std::string::npos);
 }
+
+TEST_CASE("a bench over gradient filters shades each row with its own filter, as render does", "[app][bench]")
+{
+    test::TempDir dir;
+    const std::string frame = "--volume synthetic:marschner-lobb:n=16 --size 32x32 --tf mid-band --lighting --elevation 20 "
+                              "--frames 1 --step 1/2 --azimuth 30";
+    const auto benchDir = dir / "bench";
+    const Result b = runCornrow("bench " + frame + " --modes view --gradient-filter central,sobel --images --out " + benchDir.string());
+    INFO(b.err);
+    REQUIRE(b.exitCode == 0);
+    const auto json = nlohmann::json::parse(slurp(benchDir / "results.json"));
+    REQUIRE(json["rows"].size() == 2);
+    std::vector<cornrow::core::Image> images;
+    for (const auto& row : json["rows"]) {
+        const std::string filter = row["scene"].get<std::string>().find("sobel") != std::string::npos ? "sobel" : "central";
+        const auto tif = (dir / (filter + ".tif")).string();
+        REQUIRE(runCornrow("render " + frame + " --mode view --gradient-filter " + filter + " --out-float " + tif).exitCode == 0);
+        const auto fromBench = cornrow::core::readImage(benchDir / row["image"].get<std::string>());
+        INFO(filter);
+        CHECK(cornrow::core::rmse(fromBench, cornrow::core::readImage(tif), cornrow::core::Channels::Rgba) < 1e-6);
+        images.push_back(fromBench);
+    }
+    CHECK(cornrow::core::rmse(images[0], images[1]) > 1e-4);  // the filters do shade differently
+}
