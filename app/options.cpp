@@ -230,7 +230,7 @@ std::vector<Flag> makeTable()
                  {R, B}, false, false, Setting::Sampling, slicers,
                  [](auto& f, auto& v) -> S { const int n = integer(f, v, 1, 1 << 16); return [n](Options& o) { o.frame.sampling.slices = n; }; }});
     t.push_back({"--step", "--steps", "S", "voxels of the smallest spacing between planes (slicers) or samples (ray, reference), "
-                 "1/1024..64", "1; the reference 1/16", {R, B, V}, false, false, Setting::Sampling, compositing,
+                 "1/1024..64", "1 (axis2d, axis3d: one plane per voxel layer); the reference 1/16", {R, B, V}, false, false, Setting::Sampling, compositing,
                  [](auto& f, auto& v) -> S {
                      const double s = numberIn(f, v, 1.0 / 1024, 64.0, "a step between 1/1024 and 64 voxels");
                      return [s](Options& o) { o.frame.sampling.step = s; };
@@ -388,6 +388,20 @@ std::string escapePipes(std::string text)
     return text;
 }
 
+// A flag's parser, its errors led by the flag's name (the library's own, such as an unknown
+// preset, name only the value).
+Setter parseNamed(const Flag& flag, const std::string& name, const std::string& value)
+{
+    try {
+        return flag.parse(name, value);
+    } catch (const InputError& e) {
+        const std::string message = e.what();
+        if (message.starts_with(name))
+            throw;
+        throw InputError(name + ": " + message);
+    }
+}
+
 std::string commandName(Command c) { return c == Command::Render ? "render" : c == Command::Bench ? "bench" : "cornrow-view"; }
 
 }  // namespace
@@ -438,8 +452,11 @@ ParsedArgs parseArgs(Command command, const std::vector<std::string>& args)
             throw InputError(name + ": given twice");
         if (!value) {
             if (flag->isSwitch()) {
-                // A switch: bare means on; "on" or "off" may follow.
-                value = i + 1 < args.size() && (args[i + 1] == "on" || args[i + 1] == "off") ? args[++i] : "on";
+                // A switch: bare means on; "on" or "off" may follow (bench: a list of them).
+                static const std::regex onOffList("(on|off)(,(on|off))*");
+                const bool valueFollows = i + 1 < args.size() && (list ? std::regex_match(args[i + 1], onOffList)
+                                                                       : args[i + 1] == "on" || args[i + 1] == "off");
+                value = valueFollows ? args[++i] : "on";
             } else {
                 if (i + 1 >= args.size())
                     throw InputError(name + ": needs a value");
@@ -453,9 +470,9 @@ ParsedArgs parseArgs(Command command, const std::vector<std::string>& args)
                 values = p.lists.end() - 1;
             }
             for (const auto& item : listItems(*flag, name, *value))
-                values->second.push_back({item, flag->parse(name, item)});
+                values->second.push_back({item, parseNamed(*flag, name, item)});
         } else {
-            flag->parse(name, *value)(p.options);  // render, view, and bench's single flags
+            parseNamed(*flag, name, *value)(p.options);  // render, view, and bench's single flags
             p.text[flag->name] = *value;
         }
         p.given.insert(flag->name);

@@ -53,8 +53,9 @@ FrameFacts Renderer::draw(Mode mode, const core::Scene& scene, const core::Camer
         g.reduced.render(target, scale, [&](const auto& into) { g.caster.draw(scene, camera, settings, into); });
         facts.step = facts.sampleDistance = settings.step;
     } else {
-        const slicer::SlicingSettings settings{slicingMethod(mode), s.slices,
-                                               s.slices ? std::nullopt : std::optional<double>(s.stepFor(mode)),
+        // Without a step the plan's own default: one plane per voxel layer along the axis
+        // (axis-aligned), one voxel apart (view-aligned).
+        const slicer::SlicingSettings settings{slicingMethod(mode), s.slices, s.slices ? std::nullopt : s.step,
                                                s.skipEmptySpace};
         slicer::SlicePlan plan;
         g.reduced.render(target, scale, [&](const auto& into) { plan = g.slicer.draw(scene, camera, settings, into); });

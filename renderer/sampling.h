@@ -14,7 +14,9 @@ namespace cornrow::renderer {
 
 struct Sampling {
     std::optional<int> slices;    // the slicers: planes across the clip box (instead of a step)
-    std::optional<double> step;   // voxels of the smallest spacing; default stepFor(mode)
+    // Voxels of the smallest spacing. Default: the ray caster 1, the reference 1/16 (stepFor); the
+    // slicers one plane per voxel layer along the axis (axis-aligned) or one voxel apart (view).
+    std::optional<double> step;
     bool jitter = false;          // ray: offset each ray's first sample by a per-pixel hash
     double earlyExit = core::kDefaultEarlyExit;  // ray: stop at this opacity (1: never)
     bool skipEmptySpace = true;   // GPU modes, DVR: sample only the bricks the classifier can show
@@ -25,6 +27,7 @@ struct Sampling {
 
     static constexpr double kDefaultStep = 1.0;
     static constexpr double kDefaultReferenceStep = 1.0 / 16;
+    // The ray caster's and the reference's step.
     double stepFor(Mode mode) const
     {
         return step.value_or(mode == Mode::Reference ? kDefaultReferenceStep : kDefaultStep);

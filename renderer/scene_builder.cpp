@@ -55,7 +55,8 @@ void checkCombination(Mode mode, const SceneSettings& s, const Sampling& samplin
             throw SceneError({Setting::Mode, Setting::Sampling},
                              "the ray caster and the reference take a step along each ray, not a number of planes");
     }
-    if (s.classification == core::Classification::Preintegrated) {
+    // The reference integrates each sub-interval exactly whatever the classification says.
+    if (s.classification == core::Classification::Preintegrated && mode != Mode::Reference) {
         if (s.compositing != core::Compositing::Dvr)
             throw SceneError({Setting::Classification, Setting::Compositing},
                              "pre-integration classifies the segments of DVR; MIP and isosurfaces take samples "

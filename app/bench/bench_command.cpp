@@ -230,8 +230,6 @@ int runBench(const std::vector<std::string>& args)
                                                                        128, plan.base.frame.frames, gl.timerQueriesTrusted)};
             facts->ray = rooflines[sizeKey].first;
             facts->slicing = rooflines[sizeKey].second;
-            if (!target || target->size() != frame.size || target->format() != frame.target)
-                target = std::make_unique<core::gl::Framebuffer>(frame.size, frame.target);
 
             // The reference of this picture, from the cache when it was rendered before.
             renderer::Sampling referenceSampling;
@@ -272,17 +270,24 @@ int runBench(const std::vector<std::string>& args)
                                           ? ", scale " + o.sampling.renderScale.label()
                                           : "");
                         const std::string what = sceneName + " " + r.variant() + " " + r.sampling + " azimuth " + bench::fixed(r.azimuth, 1);
+                        // The row's own target: its size is the picture's, its format a row lever.
+                        if (!target || target->size() != o.size || target->format() != o.target)
+                            target = std::make_unique<core::gl::Framebuffer>(o.size, o.target);
                         core::Scene scene;
+                        renderer::FrameFacts frameFacts;
                         try {
+                            // Refused here (the combination) or by the first frame (too many planes).
                             scene = renderer::buildScene(data, mode, o.scene, o.sampling);
+                            frameFacts = renderer.draw(mode, scene, camera, o.sampling, *target);
                         } catch (const core::SceneError& e) {
                             ++refusals[r.mode + ": " + e.what()];  // one line per mode and reason
                             progress.report(what + ": refused");
                             return;
                         }
-                        renderer::FrameFacts frameFacts;
+                        // That first frame was the warm-up.
                         r.times = core::gl::timeFrames(o.frames, gl.timerQueriesTrusted,
-                                                       [&] { frameFacts = renderer.draw(mode, scene, camera, o.sampling, *target); });
+                                                       [&] { frameFacts = renderer.draw(mode, scene, camera, o.sampling, *target); },
+                                                       core::gl::WarmUp::None);
                         renderer.setCountSamples(true);
                         renderer.draw(mode, scene, camera, o.sampling, *target);
                         renderer.setCountSamples(false);

@@ -33,12 +33,18 @@ CachedReference cachedReference(const fs::path& cacheDir, const std::string& key
     std::error_code ec;
     CachedReference r;
     if (fs::exists(image, ec) && fs::exists(error, ec)) {
-        r.image = core::readImage(image);
-        const auto e = nlohmann::json::parse(std::ifstream(error));
-        r.error = {e.at("step").get<double>(), e.at("compared_step").get<double>(), e.at("rmse").get<double>(),
-                   e.at("max_abs").get<double>()};
-        r.fromCache = true;
-        return r;
+        // A damaged entry (a truncated file, a hand edit) is rendered again, not trusted.
+        try {
+            r.image = core::readImage(image);
+            const auto e = nlohmann::json::parse(std::ifstream(error));
+            r.error = {e.at("step").get<double>(), e.at("compared_step").get<double>(), e.at("rmse").get<double>(),
+                       e.at("max_abs").get<double>()};
+            if (r.image.width() == size.x && r.image.height() == size.y) {
+                r.fromCache = true;
+                return r;
+            }
+        } catch (const std::exception&) {
+        }
     }
     auto rendered = reference::renderReferenceWithError(scene, camera, size, settings);
     r.image = std::move(rendered.image);

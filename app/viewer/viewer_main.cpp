@@ -94,6 +94,7 @@ struct Viewer {
     std::future<double> psnr;      // the PSNR against the reference, when asked for
     std::optional<double> lastPsnr;
     std::optional<double> preintegrationMs;  // the last pre-integration table build
+    std::optional<std::string> refusal;      // why the current frame cannot be drawn
 };
 
 Viewer* viewerOf(GLFWwindow* window) { return static_cast<Viewer*>(glfwGetWindowUserPointer(window)); }
@@ -303,6 +304,8 @@ bool panel(Viewer& v, double medianMs)
         changed |= ImGui::Combo("second mode", &second, kModeNames, 4);
         s.second = static_cast<Mode>(second);
     }
+    if (v.refusal)
+        ImGui::TextWrapped("cannot draw this frame: %s", v.refusal->c_str());
     ImGui::Text("frame %.1f ms (median of %zu)", medianMs, v.frameMs.size());
     if (v.psnr.valid()) {
         ImGui::TextUnformatted("PSNR against the reference: computing...");
@@ -339,6 +342,8 @@ int run(int argc, char** argv)
     const std::filesystem::path screenshotDir = parsed.options.screenshotDir;
     const glm::ivec2 size = frame.size;
     const core::Volume volume = datasets::loadVolume(frame.volume);
+    // Before the viewer, so it outlives the background PSNR job that reads its gradients.
+    renderer::SceneData data(volume);
     const auto stats = core::computeStatistics(volume, 64);
     if (!glfwInit())
         throw core::InputError("cornrow-view: no display (GLFW could not initialise; is DISPLAY set?)");
@@ -383,7 +388,6 @@ int run(int argc, char** argv)
     ImGui_ImplGlfw_InitForOpenGL(v.window, true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
 
-    renderer::SceneData data(volume);
     renderer::Renderer renderer(volume);
     // The views shown: one, or with D the current mode, the second mode and their difference.
     std::unique_ptr<core::gl::Framebuffer> target, second, difference;
@@ -455,25 +459,31 @@ int run(int argc, char** argv)
                     f.scene.gradientSource = renderer::GradientSource::Rgb16F;
                 return renderer::buildScene(data, mode, f.scene, f.sampling);
             };
-            scene = sceneFor(frame.mode);
-            {
+            camera = core::makeCamera(frame.camera, volume.extent(), renderSize);
+            camera.projectionMatrix = glm::translate(glm::dmat4(1.0), glm::dvec3(s.pan, 0.0)) * camera.projectionMatrix;
+            double ms = 0.0;
+            v.refusal.reset();
+            try {
+                scene = sceneFor(frame.mode);
                 app::FrameOptions f = frame;
                 f.scene.showGradients = false;  // the reference shades; it shows no gradient colours
                 referenceScene = renderer::buildScene(data, Mode::Reference, f.scene, {});
-            }
-            camera = core::makeCamera(frame.camera, volume.extent(), renderSize);
-            camera.projectionMatrix = glm::translate(glm::dmat4(1.0), glm::dvec3(s.pan, 0.0)) * camera.projectionMatrix;
-            const double ms =
-                core::gl::timeFrames(1, false, [&] { renderer.draw(frame.mode, scene, camera, frame.sampling, *target); },
-                                     core::gl::WarmUp::None)
-                    .medianMs;
-            if (s.split) {
-                secondScene = sceneFor(other);
-                renderer.draw(other, secondScene, camera, frame.sampling, *second);
-                const core::Image map = heatMap(target->read(), second->read());
-                glBindTexture(GL_TEXTURE_2D, difference->colorTexture());
-                glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, renderSize.x, renderSize.y, GL_RGBA, GL_FLOAT, map.pixels().data());
-                glBindTexture(GL_TEXTURE_2D, 0);
+                ms = core::gl::timeFrames(1, false, [&] { renderer.draw(frame.mode, scene, camera, frame.sampling, *target); },
+                                          core::gl::WarmUp::None)
+                         .medianMs;
+                if (s.split) {
+                    secondScene = sceneFor(other);
+                    renderer.draw(other, secondScene, camera, frame.sampling, *second);
+                    const core::Image map = heatMap(target->read(), second->read());
+                    glBindTexture(GL_TEXTURE_2D, difference->colorTexture());
+                    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, renderSize.x, renderSize.y, GL_RGBA, GL_FLOAT, map.pixels().data());
+                    glBindTexture(GL_TEXTURE_2D, 0);
+                }
+            } catch (const core::SceneError& e) {
+                // What this frame cannot be drawn with (too many planes): said in the panel, and
+                // the window stays open for the next change.
+                v.refusal = e.what();
+                target->clear(glm::vec4(0.0f));
             }
             v.frameMs.push_back(ms);
             if (v.frameMs.size() > 30)

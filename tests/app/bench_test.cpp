@@ -170,3 +170,29 @@ TEST_CASE("bench takes every render lever as a list and refuses per row what a m
     CHECK(run("bench --volume synthetic:sphere:n=8 --size 8x8 --modes axis2d --compositing iso --steps 1 --azimuths 0 "
               "--out " + out, dir) == 2);
 }
+
+TEST_CASE("bench: switch lists, target formats, a row refused by its first frame, a damaged cache", "[app][bench]")
+{
+    test::TempDir dir;
+    const auto out = (dir / "bench").string();
+    const std::string base = "bench --volume synthetic:sphere:n=64 --size 8x8 --azimuths 45 --elevation 35 --frames 1 "
+                             "--reference-step 1/4 --out " + out;
+    // 1/1024 voxel between view-aligned planes across the diagonal is over 65536 planes: that row
+    // is refused when its first frame plans the planes, and the rest still run.
+    REQUIRE(run(base + " --modes view,ray --steps 1,1/1024 --lighting off,on --target rgba32f,rgba8", dir) == 0);
+    const std::string err = slurp(dir / "stderr");
+    CHECK(err.find("refused 4 rows, view: ") != std::string::npos);  // 2 lightings x 2 targets
+    const auto json = nlohmann::json::parse(slurp(dir / "bench" / "results.json"));
+    CHECK(json["rows"].size() == 2 * 2 * (2 + 1));  // lightings x targets x (ray: 2 steps, view: 1)
+    std::map<std::string, double> rmseByTarget;  // ray step 1, unlit
+    for (const auto& r : json["rows"])
+        if (r["mode"] == "ray" && r["step"] == 1.0 && r["scene"].get<std::string>().find("--lighting off") != std::string::npos)
+            rmseByTarget[r["settings"].get<std::string>()] = r["rmse"].get<double>();
+    REQUIRE(rmseByTarget.size() == 2);
+    CHECK(rmseByTarget["--target rgba8"] != rmseByTarget["--target rgba32f"]);  // the 8-bit target quantises
+    // A damaged cache entry is rendered again, not read as an internal error.
+    for (const auto& entry : std::filesystem::directory_iterator(dir / "bench" / "cache"))
+        if (entry.path().extension() == ".json")
+            std::ofstream(entry.path()) << "{ truncated";
+    CHECK(run(base + " --modes ray --steps 1", dir) == 0);
+}

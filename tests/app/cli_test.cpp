@@ -410,3 +410,19 @@ TEST_CASE("a bench over gradient filters shades each row with its own filter, as
     }
     CHECK(cornrow::core::rmse(images[0], images[1]) > 1e-4);  // the filters do shade differently
 }
+
+TEST_CASE("render: the slicers' default planes, errors that name their flag, what the reference ignores", "[app]")
+{
+    test::TempDir dir;
+    // One plane per voxel layer by default, whatever the spacing (16 layers of 4 mm along z).
+    const auto stats = (dir / "s.json").string();
+    REQUIRE(runCornrow("render --mode axis2d --volume synthetic:constant:dims=16x16x16,spacing=1,1,4 --size 16x16 "
+                       "--stats " + stats).exitCode == 0);
+    CHECK(nlohmann::json::parse(slurp(stats))["slices"] == 16);
+    checkBadInput("render --tf nosuch", "--tf");
+    // The reference integrates exactly whatever the classification: it renders, with a warning.
+    const Result r = runCornrow("render --mode reference --classification preintegrated --compositing mip --size 8x8 "
+                                "--volume synthetic:sphere:n=8");
+    CHECK(r.exitCode == 0);
+    CHECK(r.err.find("ignores --classification") != std::string::npos);
+}
