@@ -20,6 +20,13 @@ int runCompare(const std::vector<std::string>& args)
     std::vector<std::string> paths;
     bool json = false;
     for (const auto& arg : args) {
+        if (arg == "--help" || arg == "-h") {
+            std::cout << "usage: cornrow compare A B [--json]\n\nA against B (the reference), two PNG or float TIFF images of "
+                         "one size: RMSE, PSNR (dB, peak 1), largest absolute error and SSIM over RGB, and the cornrow measure "
+                         "(the high-pass part of the error, where slice artifacts live). --json prints one object with the "
+                         "keys rmse, psnr, max_abs, ssim, cornrow.\n";
+            return 0;
+        }
         if (arg == "--json")
             json = true;
         else if (arg.starts_with("--"))

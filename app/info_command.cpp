@@ -120,6 +120,12 @@ int runInfo(const std::vector<std::string>& args)
     std::string spec = datasets::kDefaultVolumeSpec;
     bool json = false, haveSpec = false;
     for (const auto& arg : args) {
+        if (arg == "--help" || arg == "-h") {
+            std::cout << "usage: cornrow info [SPEC] [--json]\n\nWhat a volume is (dims, type, spacing, orientation, value "
+                         "range, histogram) and the GPU memory its textures take. Without SPEC: the built-in default scene, "
+                         << datasets::kDefaultVolumeSpec << ". SPEC as --volume takes it (cornrow render --help).\n";
+            return 0;
+        }
         if (arg == "--json") {
             json = true;
         } else if (arg.starts_with("--")) {

@@ -369,7 +369,7 @@ TEST_CASE("the same flags give the same image from render and from bench", "[app
     }
 }
 
-TEST_CASE("help and --version come from the one flag table, and the README holds it", "[app]")
+TEST_CASE("help and --version come from the one flag table, and the README and docs/cli.md hold it", "[app]")
 {
     const Result render = runCornrow("render --help"), bench = runCornrow("bench --help");
     REQUIRE(render.exitCode == 0);
@@ -383,8 +383,14 @@ TEST_CASE("help and --version come from the one flag table, and the README holds
     // The README's flag table is the table's own Markdown, unchanged.
     const Result table = runCornrow("help --markdown");
     REQUIRE(table.exitCode == 0);
-    const std::string readme = slurp(std::string(CORNROW_SOURCE_DIR) + "/README.md");
-    CHECK(readme.find(table.out) != std::string::npos);
+    for (const char* doc : {"/README.md", "/docs/cli.md"}) {
+        INFO(doc);
+        CHECK(slurp(std::string(CORNROW_SOURCE_DIR) + doc).find(table.out) != std::string::npos);
+    }
+    for (const char* command : {"info --help", "compare --help", "render --help", "bench --help"}) {
+        INFO(command);
+        CHECK(runCornrow(command).exitCode == 0);
+    }
 }
 
 TEST_CASE("a bench over gradient filters shades each row with its own filter, as render does", "[app][bench]")
