@@ -77,6 +77,13 @@ add_dependencies(test_app_cli cornrow)
 cornrow_add_test(app/bench_test.cpp LABELS app LIBS cornrow_core)
 target_compile_definitions(test_app_bench PRIVATE CORNROW_EXE="$<TARGET_FILE:cornrow>")
 add_dependencies(test_app_bench cornrow)
+cornrow_add_test(app/readme_test.cpp LABELS app LIBS cornrow_core)
+target_compile_definitions(test_app_readme PRIVATE CORNROW_EXE="$<TARGET_FILE:cornrow>" CORNROW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CORNROW_EGL_EXE="$<IF:$<BOOL:${CORNROW_BUILD_EGL}>,$<TARGET_FILE_DIR:cornrow>/cornrow-egl,>")
+add_dependencies(test_app_readme cornrow)
+if(CORNROW_BUILD_EGL)
+  add_dependencies(test_app_readme cornrow-egl)
+endif()
 cornrow_add_test(app/golden_test.cpp LABELS app LIBS cornrow_core)
 target_compile_definitions(test_app_golden PRIVATE CORNROW_EXE="$<TARGET_FILE:cornrow>"
   CORNROW_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
