@@ -86,6 +86,31 @@ nlohmann::json statsJson(const FrameOptions& o, const core::Volume& volume, cons
     return j;
 }
 
+// Why an image came out black, in the user's terms, or empty when it did not.
+std::string emptyImageCause(const core::Image& image, const FrameOptions& o, const core::IntensityWindow& window,
+                            const core::IntensityWindow& dataRange)
+{
+    float brightest = 0.0f;
+    for (const auto& p : image.pixels())
+        brightest = std::max({brightest, p.r, p.g, p.b});
+    if (brightest >= 1.0f / 255.0f)
+        return "";  // some pixel shows in the PNG
+    const auto range = "the data's range [" + std::to_string(dataRange.lower()) + ", " + std::to_string(dataRange.upper()) + "]";
+    if (window.lower() > dataRange.upper() || (window.width == 0.0 && window.centre >= dataRange.upper()))
+        return "the window (--window) lies above " + range + ", so every value is below it";
+    if (o.mode != Mode::Slice && o.scene.compositing == core::Compositing::Iso) {
+        const double iso = o.scene.iso.value_or(window.centre);
+        if (iso < dataRange.lower() || iso > dataRange.upper())
+            return "the isosurface value (--iso " + std::to_string(iso) + ") lies outside " + range;
+    }
+    if (o.mode != Mode::Slice && o.scene.transferFunction.maxOpacity(0.0, 1.0) <= 0.0)
+        return "the transfer function (--tf) has no opacity anywhere";
+    if (o.mode != Mode::Slice && o.scene.clip.size().x * o.scene.clip.size().y * o.scene.clip.size().z < 1e-3)
+        return "the clip box (--clip) keeps almost nothing";
+    return "the transfer function (--tf) gives the values in view almost no colour or opacity, or the camera looks past "
+           "the volume (--zoom, --azimuth, --elevation)";
+}
+
 void writeJson(const std::string& path, const nlohmann::json& json)
 {
     core::writeAtomically(path, [&](const std::filesystem::path& temp) {
@@ -158,6 +183,10 @@ int runRender(const std::vector<std::string>& args)
         throw core::InputError(describeRefusal(e, parsed));
     }
 
+    if (const std::string cause = emptyImageCause(image, o, o.scene.window.value_or(data.dataRange()), data.dataRange());
+        !cause.empty())
+        std::cerr << "cornrow render: warning: the image is black (no pixel reaches one 8-bit level); likely cause: " << cause
+                  << "\n";
     if (options.out)
         core::writePng(*options.out, image);
     if (options.outFloat)

@@ -432,3 +432,18 @@ TEST_CASE("render: the slicers' default planes, errors that name their flag, wha
     CHECK(r.exitCode == 0);
     CHECK(r.err.find("ignores --classification") != std::string::npos);
 }
+
+TEST_CASE("render warns when the image is black and names the likely cause", "[app]")
+{
+    const std::string base = "render --volume synthetic:sphere:n=16 --size 16x16 ";
+    const Result above = runCornrow(base + "--mode slice --window 1e30,0");
+    CHECK(above.exitCode == 0);
+    CHECK(above.err.find("the image is black") != std::string::npos);
+    CHECK(above.err.find("--window") != std::string::npos);
+    const Result iso = runCornrow(base + "--mode ray --compositing iso --iso 5");
+    CHECK(iso.exitCode == 0);
+    CHECK(iso.err.find("--iso") != std::string::npos);
+    const Result seen = runCornrow(base + "--mode ray");  // a picture: no warning
+    CHECK(seen.exitCode == 0);
+    CHECK(seen.err.find("black") == std::string::npos);
+}
