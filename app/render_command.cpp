@@ -23,6 +23,7 @@
 #include <fstream>
 #include <optional>
 #include <iostream>
+#include <sstream>
 
 namespace cornrow::app {
 
@@ -95,13 +96,18 @@ std::string emptyImageCause(const core::Image& image, const FrameOptions& o, con
         brightest = std::max({brightest, p.r, p.g, p.b});
     if (brightest >= 1.0f / 255.0f)
         return "";  // some pixel shows in the PNG
-    const auto range = "the data's range [" + std::to_string(dataRange.lower()) + ", " + std::to_string(dataRange.upper()) + "]";
+    const auto text = [](double v) {
+        std::ostringstream s;
+        s << v;  // six significant digits, no trailing zeros
+        return s.str();
+    };
+    const auto range = "the data's range [" + text(dataRange.lower()) + ", " + text(dataRange.upper()) + "]";
     if (window.lower() > dataRange.upper() || (window.width == 0.0 && window.centre >= dataRange.upper()))
         return "the window (--window) lies above " + range + ", so every value is below it";
     if (o.mode != Mode::Slice && o.scene.compositing == core::Compositing::Iso) {
         const double iso = o.scene.iso.value_or(window.centre);
         if (iso < dataRange.lower() || iso > dataRange.upper())
-            return "the isosurface value (--iso " + std::to_string(iso) + ") lies outside " + range;
+            return "the isosurface value (--iso " + text(iso) + ") lies outside " + range;
     }
     if (o.mode != Mode::Slice && o.scene.transferFunction.maxOpacity(0.0, 1.0) <= 0.0)
         return "the transfer function (--tf) has no opacity anywhere";
