@@ -10,6 +10,7 @@
 #include <cmath>
 #include <map>
 #include <regex>
+#include <iostream>
 #include <sstream>
 
 #ifndef CORNROW_VERSION
@@ -552,5 +553,12 @@ std::string flagTableMarkdown()
 }
 
 std::string versionText() { return std::string("cornrow ") + CORNROW_VERSION + "\n"; }
+
+bool answeredHelp(const ParsedArgs& parsed, Command command)
+{
+    if (parsed.help || parsed.version)
+        std::cout << (parsed.help ? helpText(command) : versionText());
+    return parsed.help || parsed.version;
+}
 
 }  // namespace cornrow::app

@@ -119,6 +119,8 @@ std::string helpText(Command command);
 // The table as Markdown, for the README (a test checks that the README holds it unchanged).
 std::string flagTableMarkdown();
 std::string versionText();
+// Prints the help or the version when the arguments asked for either; true when they did.
+bool answeredHelp(const ParsedArgs& parsed, Command command);
 
 std::string toString(core::Compositing compositing);
 std::string toString(core::Classification classification);

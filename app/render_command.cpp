@@ -132,10 +132,8 @@ void writeJson(const std::string& path, const nlohmann::json& json)
 int runRender(const std::vector<std::string>& args)
 {
     const ParsedArgs parsed = parseArgs(Command::Render, args);
-    if (parsed.help || parsed.version) {
-        std::cout << (parsed.help ? helpText(Command::Render) : versionText());
+    if (answeredHelp(parsed, Command::Render))
         return 0;
-    }
     const Options& options = parsed.options;
     const FrameOptions& o = options.frame;
     // Check the output folders before the work, not after it.

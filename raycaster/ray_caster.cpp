@@ -4,6 +4,7 @@
 #include "core/gl/chunk_binders.h"
 #include "core/gl/scoped_render_state.h"
 #include "raycaster/brick_proxy.h"
+#include "raycaster/ray_scene_check.h"
 
 #include <algorithm>
 #include <array>
@@ -19,12 +20,9 @@ namespace {
 void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const RayCastSettings& s,
                      const core::gl::Framebuffer& target)
 {
-    if (scene.showsGradients())
-        throw core::SceneError({core::Setting::Mode, core::Setting::ShowGradients},
-                               "the slicers show gradients as colours; the ray caster shades with them");
+    checkDrawable(scene);
     const bool iso = scene.compositing == core::Compositing::Iso;
     const bool mip = scene.compositing == core::Compositing::Mip;
-    scene.checkClassification();
     const glm::ivec2 size = target.size();
     // The shared chunks: classification (every step stands for the same distance, so a
     // preclassified table serves; pre-integrated, the table is exact for a full step), shading.

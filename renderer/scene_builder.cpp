@@ -3,6 +3,8 @@
 #include "core/error.h"
 #include "core/volume_statistics.h"
 #include "gradients/gradient_filter.h"
+#include "raycaster/ray_scene_check.h"
+#include "slicer/slice_plan.h"
 
 #include <algorithm>
 
@@ -30,47 +32,33 @@ const core::GradientVolume& SceneData::gradients(gradients::GradientMethod filte
     return it->second;
 }
 
-void checkCombination(Mode mode, const SceneSettings& s, const Sampling& sampling)
+namespace {
+
+// What only the sampling decides; the scene itself is asked of the renderer that draws it.
+void checkSampling(Mode mode, const Sampling& sampling)
 {
-    if (!composites(mode))
-        return;  // the single slice shows the windowed data, whatever the rest says
-    const bool mip = s.compositing == core::Compositing::Mip;
-    const bool shaded = s.lighting.enabled && !mip;
-    const bool showsGradients = s.showGradients && !mip;
-    if (isSlicer(mode)) {
-        if (sampling.slices && sampling.step)
-            throw SceneError({Setting::Sampling}, "the slicers take a number of planes or a step between them, not both");
-        if (s.compositing == core::Compositing::Iso)
-            throw SceneError({Setting::Mode, Setting::Compositing},
-                             "the slicers composite DVR and MIP; isosurfaces are found by the ray caster and the reference");
-        if ((shaded || showsGradients) && s.gradientSource == GradientSource::OnTheFly)
-            throw SceneError({Setting::Mode, Setting::GradientSource},
-                             "the slicers read precomputed gradient textures (RGB8 or RGB16F); on-the-fly gradients "
-                             "are the ray caster's");
-    } else {
-        if (showsGradients)
-            throw SceneError({Setting::Mode, Setting::ShowGradients},
-                             "the slicers show gradients as colours; the ray caster and the reference shade with them");
-        if (sampling.slices)
-            throw SceneError({Setting::Mode, Setting::Sampling},
-                             "the ray caster and the reference take a step along each ray, not a number of planes");
-    }
-    // The reference integrates each sub-interval exactly whatever the classification says.
-    if (s.classification == core::Classification::Preintegrated && mode != Mode::Reference) {
-        if (s.compositing != core::Compositing::Dvr)
-            throw SceneError({Setting::Classification, Setting::Compositing},
-                             "pre-integration classifies the segments of DVR; MIP and isosurfaces take samples "
-                             "(post-classification)");
-        if (!s.opacityCorrection)
-            throw SceneError({Setting::Classification, Setting::OpacityCorrection},
-                             "pre-integration integrates each segment over its real length, so its opacity is "
-                             "always corrected");
-    }
+    if (isSlicer(mode) && sampling.slices && sampling.step)
+        throw SceneError({Setting::Sampling}, "the slicers take a number of planes or a step between them, not both");
+    if ((mode == Mode::Ray || mode == Mode::Reference) && sampling.slices)
+        throw SceneError({Setting::Mode, Setting::Sampling},
+                         "the ray caster and the reference take a step along each ray, not a number of planes");
 }
+
+// The renderer's own refusal (slicer::checkDrawable, raycaster::checkDrawable); the reference,
+// which integrates whatever the classification says, shades and never shows gradient colours.
+void checkDrawable(Mode mode, const core::Scene& scene)
+{
+    if (isSlicer(mode))
+        slicer::checkDrawable(scene);
+    else if (mode == Mode::Ray || (mode == Mode::Reference && scene.showsGradients()))
+        raycaster::checkDrawable(scene);
+}
+
+}  // namespace
 
 core::Scene buildScene(SceneData& data, Mode mode, const SceneSettings& s, const Sampling& sampling)
 {
-    checkCombination(mode, s, sampling);
+    checkSampling(mode, sampling);
     const core::Volume& volume = data.volume();
     core::Scene scene;
     scene.volume = &volume;
@@ -85,11 +73,13 @@ core::Scene buildScene(SceneData& data, Mode mode, const SceneSettings& s, const
     scene.compositing = s.compositing;
     scene.iso = s.iso.value_or(scene.classifier.window.centre);
     scene.clip = s.clip;
-    // The reference always shades from the gradient volume; only the ray caster differentiates
-    // the texture itself.
-    scene.gradientsOnTheFly = mode == Mode::Ray && s.gradientSource == GradientSource::OnTheFly;
+    // The reference always shades from the gradient volume (a slicer asked for on-the-fly
+    // gradients refuses them below).
+    scene.gradientsOnTheFly = mode != Mode::Reference && s.gradientSource == GradientSource::OnTheFly;
     scene.gradientPacking = s.gradientSource == GradientSource::Rgb8 ? core::GradientPacking::Rgb8
                                                                      : core::GradientPacking::Rgb16F;
+    if (composites(mode))
+        checkDrawable(mode, scene);
     // Computed once per filter, before any timed frame, and only when this frame uses them.
     if (composites(mode) && scene.needsGradientVolume())
         scene.gradients = &data.gradients(s.gradientFilter);

@@ -3,7 +3,8 @@
 // default window (the data's range), the reference distance (one voxel of the smallest spacing),
 // the transfer function, and gradients exactly when the mode, the compositing and the lighting
 // need them. Every combination a mode cannot render is refused here, before any GL work, with a
-// core::SceneError that names the settings in conflict. GL-free.
+// core::SceneError that names the settings in conflict: the builder asks the renderer's own GL-free
+// check, so each refusal is written once.
 
 #include "core/box.h"
 #include "core/gradient_volume.h"
@@ -54,10 +55,8 @@ private:
     std::map<gradients::GradientMethod, core::GradientVolume> gradients_;
 };
 
-// Throws core::SceneError where `mode` cannot render these settings and sampling.
-void checkCombination(Mode mode, const SceneSettings& settings, const Sampling& sampling);
-
-// The scene `mode` renders. Checks the combination first.
+// The scene `mode` renders. Throws core::SceneError, before any GL work and before computing
+// gradients, where `mode` cannot render it: the renderer's own refusal, and the sampling's.
 core::Scene buildScene(SceneData& data, Mode mode, const SceneSettings& settings, const Sampling& sampling);
 
 }  // namespace cornrow::renderer

@@ -101,4 +101,16 @@ SlicePlan planSlices(const core::Scene& scene, const core::Camera& camera, const
     return plan;
 }
 
+void checkDrawable(const core::Scene& scene)
+{
+    if (scene.compositing == core::Compositing::Iso)
+        throw core::SceneError({core::Setting::Mode, core::Setting::Compositing},
+                               "the slicers composite DVR and MIP; isosurfaces are found by the ray caster and the reference");
+    if (scene.needsGradients() && scene.gradientsOnTheFly)
+        throw core::SceneError({core::Setting::Mode, core::Setting::GradientSource},
+                               "the slicers shade with precomputed gradient textures (RGB8 or RGB16F); on-the-fly "
+                               "gradients are the ray caster's");
+    scene.checkClassification();
+}
+
 }  // namespace cornrow::slicer

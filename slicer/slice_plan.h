@@ -57,4 +57,8 @@ SlicePlan planSlices(const core::Scene& scene, const core::Camera& camera, const
 
 inline constexpr int kMaxSlices = 1 << 16;
 
+// Throws SceneError for a scene the slicers cannot draw (isosurfaces, on-the-fly gradients,
+// pre-integration outside DVR). SliceRenderer::draw asks it, and the scene builder before any GL work.
+void checkDrawable(const core::Scene& scene);
+
 }  // namespace cornrow::slicer

@@ -11,14 +11,7 @@ namespace cornrow::slicer {
 SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& camera, const SlicingSettings& settings,
                               const core::gl::Framebuffer& target)
 {
-    if (scene.compositing == core::Compositing::Iso)
-        throw core::SceneError({core::Setting::Mode, core::Setting::Compositing},
-                               "the slicers composite DVR and MIP; isosurfaces are found by the ray caster and the reference");
-    if (scene.needsGradients() && scene.gradientsOnTheFly)
-        throw core::SceneError({core::Setting::Mode, core::Setting::GradientSource},
-                               "the slicers shade with precomputed gradient textures (RGB8 or RGB16F); on-the-fly "
-                               "gradients are the ray caster's");
-    scene.checkClassification();
+    checkDrawable(scene);
     const bool preintegrated = scene.classifier.classification == core::Classification::Preintegrated;
     // DVR skips empty space: planes are cut to the bounds of the bricks the classifier can show.
     std::optional<core::Box> visible;

@@ -172,10 +172,8 @@ struct Progress {
 int runBench(const std::vector<std::string>& args)
 {
     const ParsedArgs parsed = parseArgs(Command::Bench, args);
-    if (parsed.help || parsed.version) {
-        std::cout << (parsed.help ? helpText(Command::Bench) : versionText());
+    if (answeredHelp(parsed, Command::Bench))
         return 0;
-    }
     const BenchPlan plan = planBench(parsed);
     const fs::path dir(plan.base.benchOut);
     std::error_code ec;

@@ -327,10 +327,8 @@ bool panel(Viewer& v, double medianMs)
 int run(int argc, char** argv)
 {
     const app::ParsedArgs parsed = app::parseArgs(app::Command::View, {argv + 1, argv + argc});
-    if (parsed.help || parsed.version) {
-        std::cout << (parsed.help ? app::helpText(app::Command::View) : app::versionText());
+    if (app::answeredHelp(parsed, app::Command::View))
         return 0;
-    }
     if (parsed.positional.size() > 1 || (parsed.positional.size() == 1 && parsed.given.contains("--volume")))
         throw core::InputError("'" + parsed.positional.back() + "': one volume only (SPEC or --volume SPEC)");
     app::FrameOptions frame = parsed.options.frame;

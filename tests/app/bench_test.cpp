@@ -1,5 +1,6 @@
 // A tiny bench run: structure and sanity of what it writes (rows, columns, errors that fall with
 // refinement, no NaN), never speed.
+#include "support/run_command.h"
 #include "support/temp_dir.h"
 
 #include <catch2/catch.hpp>
@@ -18,13 +19,7 @@ namespace test = cornrow::test;
 
 namespace {
 
-std::string slurp(const std::filesystem::path& path)
-{
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using test::slurp;
 
 int run(const std::string& args, const test::TempDir& dir)
 {

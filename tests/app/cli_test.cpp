@@ -2,6 +2,7 @@
 // files that are complete or absent. Runs the built executables.
 #include "core/image_io.h"
 #include "core/image_metrics.h"
+#include "support/run_command.h"
 #include "support/temp_dir.h"
 #include "support/volume_writers.h"
 
@@ -19,33 +20,10 @@ using cornrow::core::VoxelType;
 
 namespace {
 
-struct Result {
-    int exitCode = -1;
-    bool signalled = false;
-    std::string out, err;
-};
+using Result = test::CommandResult;
+using test::slurp;
 
-std::string slurp(const std::filesystem::path& path)
-{
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-Result run(const std::string& exe, const std::string& args)
-{
-    test::TempDir dir;
-    const std::string command = "'" + exe + "' " + args + " >" + (dir / "out").string() + " 2>" + (dir / "err").string();
-    const int status = std::system(command.c_str());
-    Result r;
-    // std::system runs /bin/sh: a child killed by a signal shows as 128 + signal.
-    r.signalled = WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) > 128);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(dir / "out");
-    r.err = slurp(dir / "err");
-    return r;
-}
+Result run(const std::string& exe, const std::string& args) { return test::runCommand(exe, args); }
 
 Result runCornrow(const std::string& args) { return run(CORNROW_EXE, args); }
 
