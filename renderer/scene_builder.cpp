@@ -22,6 +22,19 @@ const core::IntensityWindow& SceneData::dataRange()
     return *range_;
 }
 
+const core::IntensityWindow& SceneData::defaultWindow()
+{
+    if (!defaultWindow_) {
+        // 4096 bins: the percentiles are accurate to 1/4096 of the range.
+        const auto stats = core::computeStatistics(volume_, 4096);
+        range_ = core::IntensityWindow::fromRange(stats.min, stats.max);
+        const double lo = stats.percentile(kDefaultWindowPercentiles.first);
+        const double hi = stats.percentile(kDefaultWindowPercentiles.second);
+        defaultWindow_ = hi > lo ? core::IntensityWindow::fromRange(lo, hi) : *range_;
+    }
+    return *defaultWindow_;
+}
+
 const core::GradientVolume& SceneData::gradients(gradients::GradientMethod filter)
 {
     auto it = gradients_.find(filter);
@@ -62,7 +75,7 @@ core::Scene buildScene(SceneData& data, Mode mode, const SceneSettings& s, const
     const core::Volume& volume = data.volume();
     core::Scene scene;
     scene.volume = &volume;
-    scene.classifier.window = s.window.value_or(data.dataRange());
+    scene.classifier.window = s.window.value_or(data.defaultWindow());
     scene.classifier.transferFunction = s.transferFunction;
     scene.classifier.opacityCorrection = s.opacityCorrection;
     scene.classifier.classification = s.classification;

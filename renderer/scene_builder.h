@@ -19,6 +19,7 @@
 
 #include <map>
 #include <optional>
+#include <utility>
 
 namespace cornrow::renderer {
 
@@ -26,7 +27,7 @@ enum class GradientSource { Rgb8, Rgb16F, OnTheFly };
 
 // What the frame shows, as the user sets it.
 struct SceneSettings {
-    std::optional<core::IntensityWindow> window;  // data units; default: the data's min..max
+    std::optional<core::IntensityWindow> window;  // data units; default: SceneData::defaultWindow()
     core::TransferFunction transferFunction = core::TransferFunction::preset("ramp");
     core::Classification classification = core::Classification::Post;
     bool opacityCorrection = true;
@@ -39,6 +40,9 @@ struct SceneSettings {
     core::Box clip{glm::dvec3(0.0), glm::dvec3(1.0)};  // normalised box coordinates
 };
 
+// The default window's percentiles of the finite values, as fractions.
+inline constexpr std::pair<double, double> kDefaultWindowPercentiles{0.005, 0.995};
+
 // What the scenes of one volume derive from it, computed on first use and kept: its value range
 // and its gradient volume for each filter (the largest CPU object a scene holds). The volume
 // must outlive this object; the gradient volumes stay where they are while it lives.
@@ -47,11 +51,16 @@ public:
     explicit SceneData(const core::Volume& volume) : volume_(volume) {}
     const core::Volume& volume() const { return volume_; }
     const core::IntensityWindow& dataRange();
+    // The window a scene gets when none is given: the 0.5th to 99.5th percentile of the finite
+    // values, so that a few bright outliers do not blank the picture (the data's range where the
+    // percentiles coincide, as in a two-valued volume).
+    const core::IntensityWindow& defaultWindow();
     const core::GradientVolume& gradients(gradients::GradientMethod filter);
 
 private:
     const core::Volume& volume_;
     std::optional<core::IntensityWindow> range_;
+    std::optional<core::IntensityWindow> defaultWindow_;
     std::map<gradients::GradientMethod, core::GradientVolume> gradients_;
 };
 
