@@ -165,7 +165,7 @@ std::vector<Flag> makeTable()
                  Setting::Iso, compositing,
                  [](auto& f, auto& v) -> S { const double x = number(f, v); return [x](Options& o) { o.frame.scene.iso = x; }; }});
     t.push_back({"--window", "", "C,W", "the intensity window: centre and width in data units (width 0: a step at C)",
-                 "the data's min..max", {R, B, V}, true, true, std::nullopt, all,
+                 "the 0.5th..99.5th percentile of the data", {R, B, V}, true, true, std::nullopt, all,
                  [](auto& f, auto& v) -> S {
                      const auto cw = numbers(f, v, 2, "C,W (centre and width in data units)");
                      if (cw[1] < 0.0)
@@ -263,15 +263,31 @@ std::vector<Flag> makeTable()
                                                                               {"analytic", reference::ReferenceSource::Analytic}});
                      return [s](Options& o) { o.frame.sampling.referenceSource = s; };
                  }});
-    t.push_back({"--slice-axis", "", "x|y|z", "--mode slice: the axis the slice is perpendicular to", "z", {R}, false, false,
-                 std::nullopt, slice,
-                 [](auto& f, auto& v) -> S { const int a = choice<int>(f, v, {{"x", 0}, {"y", 1}, {"z", 2}}); return [a](Options& o) { o.frame.sampling.sliceAxis = a; }; }});
-    t.push_back({"--slice-position", "", "F", "--mode slice: where along that axis, in [0, 1]", "0.5", {R}, false, false,
-                 std::nullopt, slice,
+    t.push_back({"--slice-axis", "", "axial|coronal|sagittal", "--mode slice: the plane, in world (RAS) space; x, y and z name "
+                 "the sagittal, coronal and axial planes", "axial", {R}, false, false, std::nullopt, slice,
+                 [](auto& f, auto& v) -> S {
+                     const auto p = choice<core::SlicePlane>(f, v, {{"axial", core::SlicePlane::Axial}, {"coronal", core::SlicePlane::Coronal},
+                                                                    {"sagittal", core::SlicePlane::Sagittal}, {"x", core::SlicePlane::Sagittal},
+                                                                    {"y", core::SlicePlane::Coronal}, {"z", core::SlicePlane::Axial}});
+                     return [p](Options& o) { o.frame.sampling.slicePlane = p; };
+                 }});
+    t.push_back({"--slice-position", "", "F", "--mode slice: where along the plane's axis, in [0, 1] from left, posterior or "
+                 "inferior", "0.5", {R}, false, false, std::nullopt, slice,
                  [](auto& f, auto& v) -> S {
                      const double p = numberIn(f, v, 0.0, 1.0, "a position in [0, 1]");
                      return [p](Options& o) { o.frame.sampling.slicePosition = p; };
                  }});
+    t.push_back({"--convention", "", "radiological|neurological", "--mode slice: the subject's right on the image's left "
+                 "(radiological) or right (neurological) in axial and coronal slices", "radiological", {R}, false, false,
+                 std::nullopt, slice,
+                 [](auto& f, auto& v) -> S {
+                     const auto c = choice<core::Convention>(f, v, {{"radiological", core::Convention::Radiological},
+                                                                    {"neurological", core::Convention::Neurological}});
+                     return [c](Options& o) { o.frame.sampling.convention = c; };
+                 }});
+    t.push_back({"--labels", "", "", "the orientation letters (R/L, A/P, S/I) at the image's edges", "on for --mode slice, off "
+                 "otherwise", {R}, false, false, std::nullopt, all,
+                 [](auto& f, auto& v) -> S { const bool on = onOff(f, v); return [on](Options& o) { o.labels = on; }; }});
     // The view.
     t.push_back({"--projection", "", "perspective|ortho", "perspective fits the box at zoom 1; ortho fits the projected box with "
                  "square pixels", "perspective", {R, B, V}, true, false, std::nullopt, compositing,
@@ -280,10 +296,19 @@ std::vector<Flag> makeTable()
                                                                     {"ortho", core::Projection::Ortho}});
                      return [p](Options& o) { o.frame.camera.projection = p; };
                  }});
-    t.push_back({"--azimuth", "--azimuths", "DEG", "the camera's rotation about +y from the +z side", "0", {R, B, V}, true, false,
+    t.push_back({"--view", "", "anterior|posterior|left|right|superior|inferior", "where the camera starts, in world (RAS) "
+                 "space: anterior faces the subject, head up; superior looks down from above, anterior up", "anterior",
+                 {R, B, V}, true, false, std::nullopt, compositing,
+                 [](auto& f, auto& v) -> S {
+                     const auto w = choice<core::View>(f, v, {{"anterior", core::View::Anterior}, {"posterior", core::View::Posterior},
+                                                              {"left", core::View::Left}, {"right", core::View::Right},
+                                                              {"superior", core::View::Superior}, {"inferior", core::View::Inferior}});
+                     return [w](Options& o) { o.frame.camera.view = w; };
+                 }});
+    t.push_back({"--azimuth", "--azimuths", "DEG", "the camera's rotation from the view about the view's up", "0", {R, B, V}, true, false,
                  std::nullopt, compositing,
                  [](auto& f, auto& v) -> S { const double a = number(f, v); return [a](Options& o) { o.frame.camera.azimuth = a; }; }});
-    t.push_back({"--elevation", "", "DEG", "the camera's rotation about its x axis", "0", {R, B, V}, true, false, std::nullopt,
+    t.push_back({"--elevation", "", "DEG", "the camera's rotation about its right, after the azimuth", "0", {R, B, V}, true, false, std::nullopt,
                  compositing,
                  [](auto& f, auto& v) -> S { const double e = number(f, v); return [e](Options& o) { o.frame.camera.elevation = e; }; }});
     t.push_back({"--zoom", "", "Z", "perspective: the camera at the fitting distance / Z (a large Z goes inside); ortho: the "
@@ -293,6 +318,12 @@ std::vector<Flag> makeTable()
                      if (!(z > 0.0))
                          bad(f, "a positive number", v);
                      return [z](Options& o) { o.frame.camera.zoom = z; };
+                 }});
+    t.push_back({"--pan", "", "X,Y", "shifts the image by X of its width to the right and Y of its height up", "0,0", {R, V},
+                 true, true, std::nullopt, compositing,
+                 [](auto& f, auto& v) -> S {
+                     const auto xy = numbers(f, v, 2, "X,Y (fractions of the image's width and height)");
+                     return [p = glm::dvec2(xy[0], xy[1])](Options& o) { o.frame.camera.pan = p; };
                  }});
     t.push_back({"--size", "", "WxH", "the image (cornrow-view: the window) in pixels, 1..16384 each", "512x512", {R, B, V}, true,
                  false, Setting::Size, all,

@@ -38,13 +38,19 @@ struct FrameOptions {
     int frames = 1;
     core::gl::ColorFormat target = core::gl::ColorFormat::RGBA32F;
 
-    core::Camera makeCamera(glm::dvec3 extent) const { return core::makeCamera(camera, extent, size); }
+    // In world space: through the volume's orientation.
+    core::Camera makeCamera(const core::Volume& volume) const
+    {
+        return core::makeCamera(camera, volume.extent(), size, volume.boxAxes().axes);
+    }
 };
 
 struct Options {
     FrameOptions frame;
     // render
     std::optional<std::string> out, outFloat, stats;
+    std::optional<bool> labels;  // default: on for --mode slice
+    bool labelsShown() const { return labels.value_or(frame.mode == Mode::Slice); }
     // bench
     std::string benchOut;
     bool benchImages = false;  // write each row's image

@@ -11,6 +11,7 @@
 #include "core/gl/framebuffer.h"
 #include "core/gl/headless_context.h"
 #include "core/image_io.h"
+#include "core/image_labels.h"
 #include "datasets/volume_spec.h"
 #include "reference/reference_renderer.h"
 #include "renderer/renderer.h"
@@ -159,7 +160,7 @@ int runRender(const std::vector<std::string>& args)
                 list += (list.empty() ? "" : ", ") + flag;
             std::cerr << "cornrow render: warning: --mode " << renderer::toString(o.mode) << " ignores " << list << "\n";
         }
-        const core::Camera camera = o.makeCamera(volume.extent());
+        const core::Camera camera = o.makeCamera(volume);
         context = core::gl::HeadlessContext::create();
         renderer::Renderer renderer(volume);
         const bool trusted = context->info().timerQueriesTrusted;
@@ -187,16 +188,26 @@ int runRender(const std::vector<std::string>& args)
         throw core::InputError(describeRefusal(e, parsed));
     }
 
-    if (const std::string cause = emptyImageCause(image, o, o.scene.window.value_or(data.dataRange()), data.dataRange());
+    if (const std::string cause = emptyImageCause(image, o, o.scene.window.value_or(data.defaultWindow()), data.dataRange());
         !cause.empty())
         std::cerr << "cornrow render: warning: the image is black (no pixel reaches one 8-bit level); likely cause: " << cause
                   << "\n";
+    if (options.labelsShown()) {
+        // After the warning's check, which must see the rendered picture alone.
+        if (o.mode == Mode::Slice) {
+            const core::SliceFrame slice = renderer::sliceFrameFor(volume, o.sampling);
+            core::drawEdgeLabels(image, core::edgeLabels(slice.worldRight, slice.worldUp));
+        } else {
+            const core::Camera camera = o.makeCamera(volume);
+            core::drawEdgeLabels(image, core::edgeLabels(camera.worldRight(), camera.worldUp()));
+        }
+    }
     if (options.out)
         core::writePng(*options.out, image);
     if (options.outFloat)
         core::writeFloatTiff(*options.outFloat, image);
     if (options.stats)
-        writeJson(*options.stats, statsJson(o, volume, summary, context->info(), context->backend(), o.scene.window.value_or(data.dataRange())));
+        writeJson(*options.stats, statsJson(o, volume, summary, context->info(), context->backend(), o.scene.window.value_or(data.defaultWindow())));
     std::cout << "rendered " << renderer::toString(o.mode) << " of " << volume.name() << " at " << o.size.x << "x"
               << o.size.y << ": " << summary.times.medianMs << " ms median of " << o.frames << " frame"
               << (o.frames == 1 ? "" : "s") << " on " << context->info().renderer;

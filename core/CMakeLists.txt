@@ -5,7 +5,9 @@ add_library(cornrow_core STATIC
   camera.cpp
   gradient_volume.cpp
   image_io.cpp
+  image_labels.cpp
   image_metrics.cpp
+  orientation.cpp
   preintegration.cpp
   render_scale.cpp
   shader_composer.cpp

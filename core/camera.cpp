@@ -8,17 +8,27 @@
 
 namespace cornrow::core {
 
-Camera makeCamera(const CameraSettings& s, glm::dvec3 extent, glm::ivec2 imageSize)
+Camera makeCamera(const CameraSettings& s, glm::dvec3 extent, glm::ivec2 imageSize, const glm::dmat3& boxAxes)
 {
     const double deg = std::numbers::pi / 180.0;
     const double az = s.azimuth * deg, el = s.elevation * deg;
     Camera c;
     c.projection = s.projection;
-    // The camera's position on the unit sphere, and its up vector (+y rotated by the elevation).
-    const glm::dvec3 towardsEye(std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el));
+    c.boxAxes = boxAxes;
+    // In the named view's frame: the camera's position on the unit sphere, and its up vector (+y
+    // rotated by the elevation). Then into world space, then into box space.
+    const glm::dvec3 towardsEyeInView(std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el));
+    const glm::dvec3 upInView(-std::sin(az) * std::sin(el), std::cos(el), -std::cos(az) * std::sin(el));
+    const glm::dmat3 frame = viewFrame(s.view);
+    const glm::dvec3 towardsEyeWorld = frame * towardsEyeInView, upWorld = frame * upInView;
+    const glm::dvec3 rightWorld = glm::cross(-towardsEyeWorld, upWorld);
+    // boxAxes is orthonormal: its transpose takes world directions into the box. The image's
+    // right is carried over, not recomputed as forward x up, which a mirrored box would flip.
+    const glm::dmat3 toBox = glm::transpose(boxAxes);
+    const glm::dvec3 towardsEye = toBox * towardsEyeWorld;
     c.forward = -towardsEye;
-    c.up = glm::dvec3(-std::sin(az) * std::sin(el), std::cos(el), -std::cos(az) * std::sin(el));
-    c.right = glm::cross(c.forward, c.up);
+    c.up = toBox * upWorld;
+    c.right = toBox * rightWorld;
     const double radius = 0.5 * glm::length(extent);
     const double aspect = static_cast<double>(imageSize.x) / std::max(imageSize.y, 1);
     if (s.projection == Projection::Perspective) {
@@ -36,10 +46,21 @@ Camera makeCamera(const CameraSettings& s, glm::dvec3 extent, glm::ivec2 imageSi
         c.eye = towardsEye * distance;
         c.nearPlane = 0.5 * radius;
         c.farPlane = 3.5 * radius;
-        const double halfWidth = 0.5 * extent.x / s.zoom, halfHeight = 0.5 * extent.y / s.zoom;
+        // The box's projection on the image's right and up, widened to the image's aspect.
+        double halfWidth = 0.5 * glm::dot(glm::abs(c.right), extent);
+        double halfHeight = 0.5 * glm::dot(glm::abs(c.up), extent);
+        if (halfWidth < halfHeight * aspect)
+            halfWidth = halfHeight * aspect;
+        else
+            halfHeight = halfWidth / aspect;
+        halfWidth /= s.zoom;
+        halfHeight /= s.zoom;
         c.projectionMatrix = glm::ortho(-halfWidth, halfWidth, -halfHeight, halfHeight, c.nearPlane, c.farPlane);
     }
-    c.view = glm::lookAt(c.eye, glm::dvec3(0.0), c.up);
+    if (s.pan != glm::dvec2(0.0))
+        c.projectionMatrix = glm::translate(glm::dmat4(1.0), glm::dvec3(2.0 * s.pan, 0.0)) * c.projectionMatrix;
+    // World -> eye looks from the eye along forward with up up; box -> world rotates by boxAxes.
+    c.view = glm::lookAt(towardsEyeWorld * glm::length(c.eye), glm::dvec3(0.0), upWorld) * glm::dmat4(boxAxes);
     return c;
 }
 

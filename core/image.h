@@ -1,6 +1,6 @@
 #pragma once
 // A float RGBA image: linear, premultiplied colour, what every renderer produces. Row 0 is the top
-// of the picture (the largest y in volume coordinates at the default view), as in the PNG.
+// of the picture (the camera's up), as in the PNG.
 
 #include <glm/glm.hpp>
 

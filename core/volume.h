@@ -4,6 +4,7 @@
 // index-to-world transform where the format gives one. Conversion to normalised texture values is
 // a separate, explicit step (texture_data.h); nothing here knows about GL.
 
+#include "core/orientation.h"
 #include "core/voxel_type.h"
 
 #include <glm/glm.hpp>
@@ -46,9 +47,11 @@ public:
     const Rescale& rescale() const { return rescale_; }
     void setRescale(Rescale rescale) { rescale_ = rescale; }
 
-    // Voxel index (i, j, k, 1) -> scanner/world position in mm. Identity scaled by the spacing
-    // unless the file says otherwise. Metadata only: the renderers use the centred box.
+    // Voxel index (i, j, k, 1) -> world (RAS) position in mm. Identity scaled by the spacing
+    // unless the file says otherwise. The renderers draw the centred box; the camera is placed
+    // in world space through boxAxes().
     const glm::dmat4& indexToWorld() const { return indexToWorld_; }
+    BoxAxes boxAxes() const { return boxAxesOf(indexToWorld_); }
     void setIndexToWorld(const glm::dmat4& m) { indexToWorld_ = m; }
     // Where the transform came from ("spacing", "nifti sform", "nifti qform", ...).
     const std::string& orientationSource() const { return orientationSource_; }

@@ -103,6 +103,8 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
         glEnable(GL_DEPTH_TEST);
         glDepthMask(GL_TRUE);
         glEnable(GL_CULL_FACE);
+        // A mirrored box (LAS) mirrors the view: its outward faces wind clockwise on screen.
+        glFrontFace(camera.mirrored() ? GL_CW : GL_CCW);
         proxy.use();
         proxy.set("uViewProjection", glm::mat4(camera.viewProjection()));
         for (const auto& [framebuffer, culled, depthTest, clearDepth] :

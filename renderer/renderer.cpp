@@ -32,6 +32,11 @@ Renderer::Gpu& Renderer::gpu()
     return *gpu_;
 }
 
+core::SliceFrame sliceFrameFor(const core::Volume& volume, const Sampling& s)
+{
+    return core::sliceFrame(volume.boxAxes().axes, volume.extent(), s.slicePlane, s.slicePosition, s.convention);
+}
+
 FrameFacts Renderer::draw(Mode mode, const core::Scene& scene, const core::Camera& camera, const Sampling& s,
                           const core::gl::Framebuffer& target)
 {
@@ -40,8 +45,7 @@ FrameFacts Renderer::draw(Mode mode, const core::Scene& scene, const core::Camer
         throw core::InternalError("the reference renders on the CPU: Renderer::render");
     Gpu& g = gpu();
     if (mode == Mode::Slice) {
-        g.sliceView.draw(g.textures.scalar3D(), scene.volume->extent(), {s.sliceAxis, s.slicePosition, scene.classifier.window},
-                        target);
+        g.sliceView.draw(g.textures.scalar3D(), {sliceFrameFor(*scene.volume, s), scene.classifier.window}, target);
         facts.slices = 1;
         return facts;
     }

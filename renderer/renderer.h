@@ -34,6 +34,9 @@ struct FrameFacts {
 // The slicing method of a slicer mode.
 slicer::SlicingMethod slicingMethod(Mode mode);
 
+// Mode::Slice: the plane `sampling` names, through this volume (its orientation and extent).
+core::SliceFrame sliceFrameFor(const core::Volume& volume, const Sampling& sampling);
+
 class Renderer {
 public:
     explicit Renderer(const core::Volume& volume);

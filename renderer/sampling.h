@@ -3,6 +3,7 @@
 // ray caster's levers, the render scale, the reference's source, and the single slice's plane.
 // A lever a mode does not use is ignored by it (app/ warns). GL-free.
 
+#include "core/orientation.h"
 #include "core/render_scale.h"
 #include "core/scene.h"
 #include "reference/reference_renderer.h"
@@ -22,8 +23,11 @@ struct Sampling {
     bool skipEmptySpace = true;   // GPU modes, DVR: sample only the bricks the classifier can show
     core::RenderScale renderScale;  // GPU modes: draw at this fraction of the image and upsample
     reference::ReferenceSource referenceSource = reference::ReferenceSource::Grid;
-    int sliceAxis = 2;            // Mode::Slice: 0 x, 1 y, 2 z
-    double slicePosition = 0.5;   // Mode::Slice: along that axis, in [0, 1]
+    // Mode::Slice: the world plane, where along its axis (in [0, 1], towards R, A or S), and
+    // which side the subject's right is drawn on.
+    core::SlicePlane slicePlane = core::SlicePlane::Axial;
+    double slicePosition = 0.5;
+    core::Convention convention = core::Convention::Radiological;
 
     static constexpr double kDefaultStep = 1.0;
     static constexpr double kDefaultReferenceStep = 1.0 / 16;

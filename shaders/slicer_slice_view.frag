@@ -1,9 +1,10 @@
 // One planar slice through the volume, windowed to grey: the 2D view a radiology viewer shows,
 // and the check that the whole path (upload, normalisation, window, float target) is right.
-// Features: SLICE_AXIS 0|1|2 (the axis the slice is perpendicular to).
-// Leaves out: transfer function, lighting, compositing (those are the volume renderers').
+// The plane comes as an origin and two directions in texture coordinates (core::SliceFrame), so
+// one program draws every plane in either convention. Leaves out: transfer function, lighting, compositing (those are the volume renderers').
 uniform sampler3D uVolume;
-uniform float uSlicePosition;  // along SLICE_AXIS, normalised texture coordinate
+uniform vec3 uOrigin;          // texture coordinate of the slice's lower left corner
+uniform vec3 uAcross, uUp;     // texture coordinates per unit of image uv, across and up
 uniform vec4 uImageToSlice;    // (scale.xy, offset.xy): image uv -> slice-plane uv
 in vec2 vUv;
 out vec4 fragColor;
@@ -15,16 +16,7 @@ void main()
         fragColor = vec4(0.0);
         return;
     }
-#if SLICE_AXIS == 0
-    // Seen from +x (azimuth 90): right is -z, up is +y.
-    vec3 p = vec3(uSlicePosition, uv.y, 1.0 - uv.x);
-#elif SLICE_AXIS == 1
-    // Seen from +y (elevation 90): right is +x, up is -z.
-    vec3 p = vec3(uv.x, uSlicePosition, 1.0 - uv.y);
-#else
-    // Seen from +z (the default view): right is +x, up is +y.
-    vec3 p = vec3(uv, uSlicePosition);
-#endif
+    vec3 p = uOrigin + uv.x * uAcross + uv.y * uUp;
     float t = applyWindow(texture(uVolume, p).r);
     fragColor = vec4(vec3(t), 1.0);
 }

@@ -19,22 +19,13 @@ glm::vec4 fitSliceIntoImage(glm::dvec2 slice, glm::ivec2 image)
     return glm::vec4(1.0 / f, 1.0, -(1.0 - f) / (2.0 * f), 0.0);
 }
 
-void SliceView::draw(const core::gl::VolumeTexture& volume, glm::dvec3 extent,
-                     const SliceViewSettings& settings, const core::gl::Framebuffer& target)
+void SliceView::draw(const core::gl::VolumeTexture& volume, const SliceViewSettings& settings,
+                     const core::gl::Framebuffer& target)
 {
-    if (settings.axis < 0 || settings.axis > 2)
-        throw core::InternalError("slice axis must be 0, 1 or 2");
-    core::gl::ProgramDescription description{
-        .vertexStage = "common_fullscreen.vert",
-        .fragmentStage = "slicer_slice_view.frag",
-        .chunks = {"common_window.glsl"},
-        .features = {}};
-    description.features.enable("SLICE_AXIS", std::to_string(settings.axis));
-    const core::gl::Program& program = programs_.get(description);
-
-    const glm::dvec2 plane = settings.axis == 0   ? glm::dvec2(extent.z, extent.y)
-                             : settings.axis == 1 ? glm::dvec2(extent.x, extent.z)
-                                                  : glm::dvec2(extent.x, extent.y);
+    const core::gl::Program& program = programs_.get({.vertexStage = "common_fullscreen.vert",
+                                                      .fragmentStage = "slicer_slice_view.frag",
+                                                      .chunks = {"common_window.glsl"},
+                                                      .features = {}});
     // The window in texture units; the texture's own position along the axis is texel-centred,
     // so a normalised box position maps to the same texture coordinate.
     const glm::vec2 window = volume.mapping().window(settings.window);
@@ -47,8 +38,10 @@ void SliceView::draw(const core::gl::VolumeTexture& volume, glm::dvec3 extent,
     glClear(GL_COLOR_BUFFER_BIT);
     program.use();
     program.set("uVolume", 0);
-    program.set("uSlicePosition", static_cast<float>(std::clamp(settings.position, 0.0, 1.0)));
-    program.set("uImageToSlice", fitSliceIntoImage(plane, target.size()));
+    program.set("uOrigin", glm::vec3(settings.frame.origin));
+    program.set("uAcross", glm::vec3(settings.frame.u));
+    program.set("uUp", glm::vec3(settings.frame.v));
+    program.set("uImageToSlice", fitSliceIntoImage(settings.frame.size, target.size()));
     program.set("uWindow", window);
     glBindTexture(GL_TEXTURE_3D, volume.name());
     glBindVertexArray(emptyVertexArray_.name());

@@ -1,20 +1,22 @@
 #pragma once
-// SliceView: one planar slice through the volume texture, perpendicular to an axis, windowed to
-// grey and fitted into the image with the box's physical aspect (`cornrow render --mode slice`).
-// Supports: any axis and position, any window (width 0 is a step). Leaves out: the transfer
-// function, lighting and compositing, which belong to the volume renderers of this folder.
+// SliceView: one planar slice through the volume texture, windowed to grey and fitted into the
+// image with the slice's physical aspect (`cornrow render --mode slice`). Where the plane lies and
+// which way it faces is a core::SliceFrame (orientation.h: axial, coronal or sagittal in world
+// space, in either convention). Supports: any plane and position, any window (width 0 is a step).
+// Leaves out: the transfer function, lighting and compositing, which belong to the volume
+// renderers of this folder, and oblique planes (the frame follows the nearest box axis).
 
 #include "core/gl/framebuffer.h"
 #include "core/gl/objects.h"
 #include "core/gl/program_cache.h"
 #include "core/gl/volume_texture.h"
 #include "core/intensity_window.h"
+#include "core/orientation.h"
 
 namespace cornrow::slicer {
 
 struct SliceViewSettings {
-    int axis = 2;           // 0 x, 1 y, 2 z: the axis the slice is perpendicular to
-    double position = 0.5;  // along that axis, normalised box coordinate in [0,1]
+    core::SliceFrame frame;        // image uv -> texture coordinates
     core::IntensityWindow window;  // data units
 };
 
@@ -25,9 +27,8 @@ class SliceView {
 public:
     explicit SliceView(core::gl::ProgramCache& programs) : programs_(programs) {}
 
-    // Draws into `target` (cleared first). `extent` is the volume's physical size.
-    void draw(const core::gl::VolumeTexture& volume, glm::dvec3 extent,
-              const SliceViewSettings& settings, const core::gl::Framebuffer& target);
+    // Draws into `target` (cleared first).
+    void draw(const core::gl::VolumeTexture& volume, const SliceViewSettings& settings, const core::gl::Framebuffer& target);
 
 private:
     core::gl::ProgramCache& programs_;

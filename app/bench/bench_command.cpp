@@ -233,7 +233,7 @@ int runBench(const std::vector<std::string>& args)
             renderer::Sampling referenceSampling;
             referenceSampling.step = plan.base.referenceStep;
             const core::Scene referenceScene = renderer::buildScene(data, renderer::Mode::Reference, frame.scene, referenceSampling);
-            const core::Camera camera = frame.makeCamera(volume.extent());
+            const core::Camera camera = frame.makeCamera(volume);
             const auto reference =
                 bench::cachedReference(dir / "cache", pictureKey(referenceScene, camera, frame, plan.base.referenceStep),
                                        referenceScene, camera, frame.size, {plan.base.referenceStep, reference::ReferenceSource::Grid});

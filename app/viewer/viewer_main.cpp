@@ -457,7 +457,7 @@ int run(int argc, char** argv)
                     f.scene.gradientSource = renderer::GradientSource::Rgb16F;
                 return renderer::buildScene(data, mode, f.scene, f.sampling);
             };
-            camera = core::makeCamera(frame.camera, volume.extent(), renderSize);
+            camera = core::makeCamera(frame.camera, volume.extent(), renderSize, volume.boxAxes().axes);
             camera.projectionMatrix = glm::translate(glm::dmat4(1.0), glm::dvec3(s.pan, 0.0)) * camera.projectionMatrix;
             double ms = 0.0;
             v.refusal.reset();

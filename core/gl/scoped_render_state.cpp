@@ -14,6 +14,7 @@ ScopedRenderState::ScopedRenderState()
     glGetIntegerv(GL_BLEND_EQUATION_RGB, &equationRgb_);
     glGetIntegerv(GL_BLEND_EQUATION_ALPHA, &equationAlpha_);
     glGetIntegerv(GL_CULL_FACE_MODE, &cullMode_);
+    glGetIntegerv(GL_FRONT_FACE, &frontFace_);
     glGetIntegerv(GL_CURRENT_PROGRAM, &program_);
     glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vertexArray_);
     glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &arrayBuffer_);
@@ -45,6 +46,7 @@ ScopedRenderState::~ScopedRenderState()
     glBlendFuncSeparate(static_cast<GLenum>(srcRgb_), static_cast<GLenum>(dstRgb_), static_cast<GLenum>(srcAlpha_),
                         static_cast<GLenum>(dstAlpha_));
     glCullFace(static_cast<GLenum>(cullMode_));
+    glFrontFace(static_cast<GLenum>(frontFace_));
     blend_ ? glEnable(GL_BLEND) : glDisable(GL_BLEND);
     depth_ ? glEnable(GL_DEPTH_TEST) : glDisable(GL_DEPTH_TEST);
     cull_ ? glEnable(GL_CULL_FACE) : glDisable(GL_CULL_FACE);

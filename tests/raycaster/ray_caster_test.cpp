@@ -33,7 +33,8 @@ core::TransferFunction faintRamp(double maxOpacity)
 
 core::Camera cameraFor(const core::Scene& scene, const View& v)
 {
-    return core::makeCamera({v.projection, v.azimuth, v.elevation, v.zoom}, scene.volume->extent(), v.size);
+    return core::makeCamera({v.projection, v.azimuth, v.elevation, v.zoom, core::View::Superior}, scene.volume->extent(), v.size,
+                            scene.volume->boxAxes().axes);
 }
 
 core::Image cast(const core::Scene& scene, const View& v, const raycaster::RayCastSettings& s,
@@ -74,9 +75,11 @@ TEST_CASE("ray-cast MIP of a constant-value sphere is its value inside the silho
         v.size = {64, 64};
         const auto image = cast(scene, v, {});
         CHECK(test::allFinite(image));
+        // Ortho fits the projected box: the image is `across` box widths wide.
+        const double across = 2.0 / cameraFor(scene, v).projectionMatrix[0][0] / sphere.extent().x;
         for (int y = 0; y < 64; ++y)
             for (int x = 0; x < 64; ++x) {
-                const double r = std::hypot(x + 0.5 - 32, y + 0.5 - 32) / 64;
+                const double r = std::hypot(x + 0.5 - 32, y + 0.5 - 32) / 64 * across;
                 if (r < 0.2)
                     CHECK(image.at(x, y).r == Approx(0.7).margin(1e-4));
                 else if (r > 0.36)
@@ -156,8 +159,10 @@ TEST_CASE("the isosurface of a sphere lands at the analytic radius", "[gl][rayca
         double hit = 0;
         for (const auto& p : image.pixels())
             hit += p.a;
-        // Ortho spans the box: the silhouette's area gives its radius, in voxels.
-        const double radius = std::sqrt(hit / std::numbers::pi) / 2.0;
+        // The silhouette's area gives its radius, in voxels: ortho fits the projected box, the
+        // image is `across` voxels wide.
+        const double across = 2.0 / cameraFor(scene, v).projectionMatrix[0][0];
+        const double radius = std::sqrt(hit / std::numbers::pi) * across / 128.0;
         WARN("isosurface radius at azimuth " << azimuth << ": " << radius << " voxels (analytic 22.4)");
         CHECK(radius == Approx(22.4).margin(0.25));
     }

@@ -13,7 +13,7 @@ namespace {
 
 core::Camera cameraAt(double azimuth, double elevation = 0.0)
 {
-    return core::makeCamera({core::Projection::Ortho, azimuth, elevation, 1.0}, glm::dvec3(32.0), {64, 64});
+    return core::makeCamera({core::Projection::Ortho, azimuth, elevation, 1.0, core::View::Superior}, glm::dvec3(32.0), {64, 64});
 }
 
 }  // namespace
@@ -71,7 +71,7 @@ TEST_CASE("clip boxes and anisotropic spacing", "[slicer]")
 {
     const auto volume = datasets::loadVolume("synthetic:constant:dims=16x16x16,spacing=1,1,4");
     auto scene = test::sceneOf(volume);
-    const auto camera = core::makeCamera({core::Projection::Ortho, 0, 0, 1}, volume.extent(), {64, 64});
+    const auto camera = core::makeCamera({core::Projection::Ortho, 0, 0, 1, core::View::Superior}, volume.extent(), {64, 64});
     const auto plan = slicer::planSlices(scene, camera, {slicer::SlicingMethod::Axis3D, {}, {}});
     CHECK(plan.count() == 16);  // one per layer, 4 mm apart
     CHECK(plan.step() == 4.0);  // in voxels of the smallest spacing

@@ -45,7 +45,7 @@ core::Image render(const core::Scene& scene, const Setup& s, slicer::SlicePlan* 
     core::gl::SceneTextures textures(*scene.volume);
     slicer::SliceRenderer renderer(programs, textures);
     const core::gl::Framebuffer target(s.size, s.format);
-    const auto camera = core::makeCamera({s.projection, s.azimuth, s.elevation, 1.0}, scene.volume->extent(), s.size);
+    const auto camera = core::makeCamera({s.projection, s.azimuth, s.elevation, 1.0, core::View::Superior}, scene.volume->extent(), s.size);
     const auto plan = renderer.draw(scene, camera, {s.method, s.slices, s.step}, target);
     if (planOut)
         *planOut = plan;
@@ -192,10 +192,13 @@ TEST_CASE("MIP of a sphere of value v is v inside its silhouette and 0 outside",
             s.azimuth = azimuth;
             s.size = {64, 64};
             const auto image = render(scene, s);
-            // Ortho spans the box: the silhouette's radius is 0.3 of the image width.
+            // Ortho fits the projected box: the image is `across` box widths wide, the
+            // silhouette's radius 0.3 of a box width.
+            const auto camera = core::makeCamera({s.projection, azimuth, 0.0, 1.0, core::View::Superior}, sphere.extent(), s.size);
+            const double across = 2.0 / camera.projectionMatrix[0][0] / sphere.extent().x;
             for (int y = 0; y < 64; ++y)
                 for (int x = 0; x < 64; ++x) {
-                    const double r = std::hypot(x + 0.5 - 32, y + 0.5 - 32) / 64;
+                    const double r = std::hypot(x + 0.5 - 32, y + 0.5 - 32) / 64 * across;
                     if (r < 0.2)
                         CHECK(image.at(x, y).r == Approx(0.7).margin(1e-4));
                     else if (r > 0.36)
@@ -345,7 +348,7 @@ TEST_CASE("empty-space skipping cuts the planes to the visible bricks and leaves
             core::gl::SceneTextures textures(sphere);
             slicer::SliceRenderer renderer(programs, textures);
             const core::gl::Framebuffer target({64, 64}, core::gl::ColorFormat::RGBA32F);
-            const auto camera = core::makeCamera({projection, 33.0, 21.0, 1.0}, sphere.extent(), {64, 64});
+            const auto camera = core::makeCamera({projection, 33.0, 21.0, 1.0, core::View::Superior}, sphere.extent(), {64, 64});
             renderer.setCountSamples(true);
             slicer::SlicingSettings settings{method, std::nullopt, 0.7};
             settings.skipEmptySpace = false;
@@ -383,7 +386,7 @@ TEST_CASE("pre-integrated slicing is exact on a constant volume and where the sc
     // at each face where the texture clamps: pre-integrated slabs are exact up to the table.
     scene.clip = {{0.0, 0.0, 1.0 / 64}, {1.0, 1.0, 63.0 / 64}};
     const glm::ivec2 size{24, 24};
-    const auto camera = core::makeCamera({core::Projection::Ortho, 0.0, 0.0, 1.0}, ramp.extent(), size);
+    const auto camera = core::makeCamera({core::Projection::Ortho, 0.0, 0.0, 1.0, core::View::Superior}, ramp.extent(), size);
     const auto reference = reference::renderReference(scene, camera, size, {1.0 / 16});
     for (const auto method : {SlicingMethod::Axis2D, SlicingMethod::Axis3D, SlicingMethod::ViewAligned})
         for (double step : {0.37, 1.0, 2.5}) {

@@ -23,6 +23,8 @@ struct ViewSettings {
     core::Projection projection = core::Projection::Ortho;
     double azimuth = 0.0, elevation = 0.0, zoom = 1.0;
     glm::ivec2 size{64, 64};
+    // The tests look along the box's axes: from above, for a box stored along the world's.
+    core::View view = core::View::Superior;
 };
 
 // The tests sample everything by default (no early termination): they compare images.
@@ -36,7 +38,8 @@ inline renderer::Sampling stepOf(double step)
 
 inline core::Camera cameraFor(const core::Scene& scene, const ViewSettings& v)
 {
-    return core::makeCamera({v.projection, v.azimuth, v.elevation, v.zoom}, scene.volume->extent(), v.size);
+    return core::makeCamera({v.projection, v.azimuth, v.elevation, v.zoom, v.view}, scene.volume->extent(), v.size,
+                            scene.volume->boxAxes().axes);
 }
 
 inline core::Image renderWith(Mode mode, const core::Scene& scene, const ViewSettings& v, const renderer::Sampling& s = stepOf(1.0),
