@@ -54,6 +54,11 @@ void printText(const core::Volume& v, const core::VolumeStatistics& s)
     const auto& m = v.indexToWorld();
     std::cout << "origin       " << fmt(m[3][0]) << ", " << fmt(m[3][1]) << ", " << fmt(m[3][2])
               << " mm  (orientation from " << v.orientationSource() << ")\n";
+    const core::BoxAxes axes = v.boxAxes();
+    std::cout << "orientation  " << core::axisCodes(axes.axes) << "  (voxel axes i, j, k point to these world directions)";
+    if (axes.shearDegrees > 1e-3)
+        std::cout << "; sheared by " << fmt(axes.shearDegrees) << " deg, drawn with the nearest rotation";
+    std::cout << "\n";
     if (!v.rescale().isIdentity())
         std::cout << "rescale      value = " << fmt(v.rescale().slope) << " * stored + "
                   << fmt(v.rescale().intercept) << "\n";
@@ -100,6 +105,8 @@ void printJson(const core::Volume& v, const core::VolumeStatistics& s)
         {"spacing", {v.spacing().x, v.spacing().y, v.spacing().z}},
         {"origin", {m[3][0], m[3][1], m[3][2]}},
         {"orientation_source", v.orientationSource()},
+        {"axis_codes", core::axisCodes(v.boxAxes().axes)},
+        {"shear_degrees", v.boxAxes().shearDegrees},
         {"rescale", {{"slope", v.rescale().slope}, {"intercept", v.rescale().intercept}}},
         {"range", {s.min, s.max}},
         {"mean", s.mean},
