@@ -165,19 +165,22 @@ std::vector<Flag> makeTable()
                  Setting::Iso, compositing,
                  [](auto& f, auto& v) -> S { const double x = number(f, v); return [x](Options& o) { o.frame.scene.iso = x; }; }});
     t.push_back({"--window", "", "C,W", "the intensity window: centre and width in data units (width 0: a step at C)",
-                 "the 0.5th..99.5th percentile of the data", {R, B, V}, true, true, std::nullopt, all,
+                 "the 0.5th..99.5th percentile of the data (a CT preset: its own)", {R, B, V}, true, true, Setting::Window, all,
                  [](auto& f, auto& v) -> S {
                      const auto cw = numbers(f, v, 2, "C,W (centre and width in data units)");
                      if (cw[1] < 0.0)
                          bad(f, "a width of 0 or more", v);
                      return [w = core::IntensityWindow{cw[0], cw[1]}](Options& o) { o.frame.scene.window = w; };
                  }});
-    std::string presets;
+    std::string presets, ctPresets;
     for (const auto& n : core::TransferFunction::presetNames())
-        presets += (presets.empty() ? "" : " ") + n;
-    t.push_back({"--tf", "", "PRESET|FILE.json", "the transfer function, piecewise linear RGBA over the window: a preset (" +
-                 presets + ") or {\"points\": [[t, r, g, b, a], ...]}; opacities hold for one voxel of the smallest spacing",
-                 "ramp", {R, B, V}, true, false, std::nullopt, compositing,
+        (core::TransferFunction::presetInDataUnits(n) ? ctPresets : presets) +=
+            ((core::TransferFunction::presetInDataUnits(n) ? ctPresets : presets).empty() ? "" : " ") + n;
+    t.push_back({"--tf", "", "PRESET|FILE.json", "the transfer function, piecewise linear RGBA: a preset over the window (" +
+                 presets + "), a CT preset in Hounsfield units with its own window (" + ctPresets + "), or a file {\"points\": "
+                 "[[t, r, g, b, a], ...]} with t in [0, 1] over the window, or with \"units\": \"data\" and t in data units; "
+                 "opacities hold for one voxel of the smallest spacing",
+                 "ramp", {R, B, V}, true, false, Setting::TransferFunction, compositing,
                  [](auto&, auto& v) -> S {
                      // Read once, here: the error names the file, and no later step reads it again.
                      return [tf = core::TransferFunction::fromSpec(v)](Options& o) { o.frame.scene.transferFunction = tf; };

@@ -17,7 +17,7 @@ public:
 // knows which flag sets each, and names it.
 enum class Setting {
     Mode, Compositing, Iso, Lighting, GradientSource, ShowGradients, Classification, OpacityCorrection,
-    Sampling, ReferenceSource, Size,
+    Sampling, ReferenceSource, Size, Window, TransferFunction,
 };
 
 // A frame the renderers cannot draw (an isosurface asked of a slicer, a gradient display asked of

@@ -13,6 +13,41 @@ namespace cornrow::core {
 
 namespace {
 
+// The CT presets, in Hounsfield units (air -1000, water 0, soft tissue 20..80, bone 300 and
+// up), spanning -1000..3000 so that they mean the same on every scanner's data.
+std::vector<TransferPoint> hounsfieldPresetPoints(std::string_view name)
+{
+    if (name == "ct-bone")  // air and soft tissue clear, bone ivory to white
+        return {{-1000, {0, 0, 0, 0}},
+                {150, {0.55, 0.25, 0.15, 0.0}},
+                {300, {0.9, 0.75, 0.6, 0.15}},
+                {700, {1.0, 0.95, 0.85, 0.5}},
+                {1500, {1.0, 1.0, 1.0, 0.7}},
+                {3000, {1.0, 1.0, 1.0, 0.7}}};
+    if (name == "ct-soft-tissue")  // fat faint yellow, muscle and organs red, bone pale
+        return {{-1000, {0, 0, 0, 0}},
+                {-200, {0.5, 0.3, 0.2, 0.0}},
+                {-80, {0.9, 0.75, 0.45, 0.02}},
+                {40, {0.85, 0.35, 0.3, 0.08}},
+                {120, {0.95, 0.6, 0.5, 0.1}},
+                {400, {1.0, 0.95, 0.85, 0.3}},
+                {3000, {1.0, 1.0, 1.0, 0.4}}};
+    if (name == "ct-lung")  // the lung's parenchyma and airways walls; tissue and bone clear
+        return {{-1000, {0, 0, 0, 0}},
+                {-900, {0.8, 0.5, 0.45, 0.0}},
+                {-750, {0.9, 0.6, 0.55, 0.05}},
+                {-500, {0.95, 0.75, 0.7, 0.0}},
+                {3000, {0, 0, 0, 0}}};
+    if (name == "ct-skin")  // the skin surface opaque, bone brighter beneath
+        return {{-1000, {0, 0, 0, 0}},
+                {-500, {0.8, 0.55, 0.45, 0.0}},
+                {-100, {0.9, 0.65, 0.55, 0.3}},
+                {200, {0.95, 0.85, 0.75, 0.1}},
+                {700, {1.0, 1.0, 0.95, 0.5}},
+                {3000, {1.0, 1.0, 1.0, 0.8}}};
+    return {};
+}
+
 // Presets, in window units t. Opacities are per voxel at the reference distance: small values,
 // since a ray crosses tens to hundreds of voxels.
 std::vector<TransferPoint> presetPoints(std::string_view name)
@@ -25,19 +60,23 @@ std::vector<TransferPoint> presetPoints(std::string_view name)
                 {0.5, {0.9, 0.7, 0.4, 0.5}},
                 {0.58, {0.9, 0.7, 0.4, 0.0}},
                 {1.0, {0, 0, 0, 0}}};
-    if (name == "ct-bone")  // soft tissue invisible, bone ivory and nearly opaque
+    if (name == "mr-default")  // a T1 head: tissue faint, the brightest structures whiter and denser
         return {{0.0, {0, 0, 0, 0}},
-                {0.45, {0.55, 0.25, 0.15, 0.0}},
-                {0.55, {0.9, 0.75, 0.6, 0.25}},
-                {0.75, {1.0, 0.95, 0.85, 0.8}},
-                {1.0, {1.0, 1.0, 1.0, 0.9}}};
-    if (name == "ct-skin")  // a faint skin surface over translucent tissue, bone brighter
+                {0.2, {0.3, 0.2, 0.2, 0.0}},
+                {0.5, {0.8, 0.6, 0.5, 0.04}},
+                {0.8, {1.0, 0.9, 0.8, 0.15}},
+                {1.0, {1.0, 1.0, 1.0, 0.3}}};
+    if (name == "mr-angio")  // time-of-flight: stationary tissue clear, bright vessels red to white
         return {{0.0, {0, 0, 0, 0}},
-                {0.2, {0.8, 0.55, 0.45, 0.0}},
-                {0.3, {0.9, 0.65, 0.55, 0.08}},
-                {0.6, {0.95, 0.85, 0.75, 0.1}},
-                {0.8, {1.0, 1.0, 0.95, 0.6}},
-                {1.0, {1.0, 1.0, 1.0, 0.8}}};
+                {0.6, {0.6, 0.1, 0.1, 0.0}},
+                {0.75, {0.85, 0.3, 0.2, 0.15}},
+                {1.0, {1.0, 0.9, 0.8, 0.7}}};
+    if (name == "mr-t2-brain")  // T2: tissue clear, CSF (bright) bluish and translucent
+        return {{0.0, {0, 0, 0, 0}},
+                {0.35, {0.3, 0.3, 0.5, 0.0}},
+                {0.6, {0.6, 0.6, 0.8, 0.02}},
+                {0.85, {0.8, 0.85, 1.0, 0.08}},
+                {1.0, {0.9, 0.95, 1.0, 0.15}}};
     if (name == "mri-brain")  // T1: CSF dark and clear, grey matter faint, white matter brighter
         return {{0.0, {0, 0, 0, 0}},
                 {0.25, {0.3, 0.2, 0.2, 0.0}},
@@ -89,6 +128,11 @@ TransferFunction::TransferFunction(std::vector<TransferPoint> points, const std:
 
 TransferFunction TransferFunction::preset(std::string_view name)
 {
+    if (auto hounsfield = hounsfieldPresetPoints(name); !hounsfield.empty()) {
+        TransferFunction tf = inDataUnits(std::move(hounsfield), std::string(name));
+        tf.name_ = std::string(name);
+        return tf;
+    }
     auto points = presetPoints(name);
     if (points.empty()) {
         std::string known;
@@ -102,7 +146,25 @@ TransferFunction TransferFunction::preset(std::string_view name)
 
 std::vector<std::string> TransferFunction::presetNames()
 {
-    return {"ramp", "mid-band", "ct-bone", "ct-skin", "mri-brain", "brain-surface", "narrow-band", "step", "surface-band"};
+    return {"ramp",        "mid-band",   "mr-default", "mr-angio", "mr-t2-brain", "mri-brain",    "brain-surface",
+            "ct-bone",     "ct-soft-tissue", "ct-lung",  "ct-skin",  "narrow-band", "step",         "surface-band"};
+}
+
+bool TransferFunction::presetInDataUnits(std::string_view name) { return !hounsfieldPresetPoints(name).empty(); }
+
+TransferFunction TransferFunction::inDataUnits(std::vector<TransferPoint> points, const std::string& source)
+{
+    if (points.size() < 2 || !std::isfinite(points.front().t) || !std::isfinite(points.back().t) ||
+        !(points.back().t > points.front().t))
+        throw InputError(source + ": a transfer function in data units needs at least two points with rising values");
+    const IntensityWindow window = IntensityWindow::fromRange(points.front().t, points.back().t);
+    for (auto& p : points)
+        p.t = (p.t - window.lower()) / window.width;
+    points.front().t = 0.0;
+    points.back().t = 1.0;
+    TransferFunction tf(std::move(points), source);
+    tf.dataWindow_ = window;
+    return tf;
 }
 
 TransferFunction TransferFunction::fromJsonFile(const std::filesystem::path& path)
@@ -118,6 +180,9 @@ TransferFunction TransferFunction::fromJsonFile(const std::filesystem::path& pat
     }
     if (!json.is_object() || !json.contains("points") || !json["points"].is_array())
         throw InputError(path.string() + ": expected {\"points\": [[t, r, g, b, a], ...]}");
+    const std::string units = json.contains("units") && json["units"].is_string() ? json["units"].get<std::string>() : "window";
+    if (units != "window" && units != "data")
+        throw InputError(path.string() + ": \"units\" must be \"window\" (t in [0, 1] over the window) or \"data\" (t in data units)");
     std::vector<TransferPoint> points;
     for (const auto& p : json["points"]) {
         if (!p.is_array() || p.size() != 5)
@@ -129,7 +194,7 @@ TransferFunction TransferFunction::fromJsonFile(const std::filesystem::path& pat
                           {p[1].get<double>(), p[2].get<double>(), p[3].get<double>(),
                            p[4].get<double>()}});
     }
-    return TransferFunction(std::move(points), path.string());
+    return units == "data" ? inDataUnits(std::move(points), path.string()) : TransferFunction(std::move(points), path.string());
 }
 
 TransferFunction TransferFunction::fromSpec(const std::string& spec)

@@ -1,12 +1,17 @@
 #pragma once
-// The 1D transfer function of CLI.md: control points (t, r, g, b, a) with t ascending in [0,1],
-// colour and opacity linear between points and constant outside. `a` is the opacity of one sample
-// at the reference distance (one voxel of the smallest spacing); opacity correction rescales it.
-// GL-free: the lookup table it builds is uploaded by the renderers.
+// The 1D transfer function of the command-line contract: control points (t, r, g, b, a) with t
+// ascending in [0,1] over the intensity window, colour and opacity linear between points and
+// constant outside. `a` is the opacity of one sample at the reference distance (one voxel of the
+// smallest spacing); opacity correction rescales it. Some are defined in data units instead (the
+// CT presets in Hounsfield units, a JSON file with "units": "data"): they carry the window their
+// points span, and a scene takes that window. GL-free: the renderers upload its lookup table.
+
+#include "core/intensity_window.h"
 
 #include <glm/glm.hpp>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -29,6 +34,15 @@ public:
     static TransferFunction fromJsonFile(const std::filesystem::path& path);
     static TransferFunction preset(std::string_view name);
     static std::vector<std::string> presetNames();
+    // Whether a preset's points are in data units (Hounsfield units, for the CT presets).
+    static bool presetInDataUnits(std::string_view name);
+
+    // Points whose t are data values (ascending, at least two distinct): mapped onto [0,1] over
+    // their own range, which becomes dataWindow().
+    static TransferFunction inDataUnits(std::vector<TransferPoint> points, const std::string& source);
+    // The window, in data units, of a function defined in data units; empty for one defined
+    // over whatever window the scene has.
+    const std::optional<IntensityWindow>& dataWindow() const { return dataWindow_; }
 
     glm::dvec4 evaluate(double t) const;
     // The largest opacity over [t0, t1] (piecewise linear: at the ends or at a point between).
@@ -43,6 +57,7 @@ public:
 private:
     std::vector<TransferPoint> points_;
     std::string name_;
+    std::optional<IntensityWindow> dataWindow_;
 };
 
 }  // namespace cornrow::core

@@ -75,7 +75,10 @@ core::Scene buildScene(SceneData& data, Mode mode, const SceneSettings& s, const
     const core::Volume& volume = data.volume();
     core::Scene scene;
     scene.volume = &volume;
-    scene.classifier.window = s.window.value_or(data.defaultWindow());
+    if (s.window && s.transferFunction.dataWindow())
+        throw SceneError({Setting::Window, Setting::TransferFunction},
+                         "the transfer function is given in data units and brings its own window");
+    scene.classifier.window = s.window.value_or(s.transferFunction.dataWindow().value_or(data.defaultWindow()));
     scene.classifier.transferFunction = s.transferFunction;
     scene.classifier.opacityCorrection = s.opacityCorrection;
     scene.classifier.classification = s.classification;

@@ -27,7 +27,9 @@ enum class GradientSource { Rgb8, Rgb16F, OnTheFly };
 
 // What the frame shows, as the user sets it.
 struct SceneSettings {
-    std::optional<core::IntensityWindow> window;  // data units; default: SceneData::defaultWindow()
+    // Data units; default: the transfer function's own window where it is in data units, else
+    // SceneData::defaultWindow(). Both at once are refused.
+    std::optional<core::IntensityWindow> window;
     core::TransferFunction transferFunction = core::TransferFunction::preset("ramp");
     core::Classification classification = core::Classification::Post;
     bool opacityCorrection = true;

@@ -425,3 +425,21 @@ TEST_CASE("render warns when the image is black and names the likely cause", "[a
     CHECK(seen.exitCode == 0);
     CHECK(seen.err.find("black") == std::string::npos);
 }
+
+TEST_CASE("render: a CT preset brings its window in Hounsfield units; --window beside it, or a bad --view, is refused", "[app]")
+{
+    const test::TempDir dir;
+    const std::string base = "render --volume synthetic:sphere:n=16 --size 16x16 --mode ray ";
+    const Result ct = runCornrow(base + "--tf ct-bone --stats " + (dir / "s.json").string());
+    REQUIRE(ct.exitCode == 0);
+    std::ifstream in(dir / "s.json");
+    const auto stats = nlohmann::json::parse(in);
+    CHECK(stats["window"]["centre"].get<double>() == Approx(1000.0));
+    CHECK(stats["window"]["width"].get<double>() == Approx(4000.0));
+    const Result both = runCornrow(base + "--tf ct-bone --window 0,100");
+    CHECK(both.exitCode == 2);
+    CHECK(both.err.find("--window 0,100 with --tf ct-bone") != std::string::npos);
+    const Result view = runCornrow(base + "--view front");
+    CHECK(view.exitCode == 2);
+    CHECK(view.err.find("--view") != std::string::npos);
+}

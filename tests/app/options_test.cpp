@@ -34,7 +34,7 @@ TEST_CASE("the whole flag set of CLI.md parses", "[app]")
 {
     const auto o = parseRenderOptions(
         {"--volume", "synthetic:sphere", "--mode", "view", "--compositing", "iso", "--iso", "0.5",
-         "--step", "1/8", "--window", "100,0", "--tf", "ct-bone", "--lighting", "--gradients", "rgb8",
+         "--step", "1/8", "--window", "100,0", "--tf", "mri-brain", "--lighting", "--gradients", "rgb8",
          "--opacity-correction", "off", "--jitter", "--early-exit", "1", "--projection", "ortho",
          "--azimuth", "45", "--elevation=-30", "--zoom", "2.5", "--size", "640x480", "--frames", "10",
          "--out", "a.png", "--out-float", "a.tif", "--stats", "a.json"});
@@ -44,7 +44,7 @@ TEST_CASE("the whole flag set of CLI.md parses", "[app]")
     CHECK(*o.sampling.step == 0.125);
     CHECK(o.scene.window->centre == 100.0);
     CHECK(o.scene.window->width == 0.0);
-    CHECK(o.scene.transferFunction.name() == "ct-bone");
+    CHECK(o.scene.transferFunction.name() == "mri-brain");
     CHECK(o.scene.lighting.enabled);
     CHECK(o.scene.gradientSource == cornrow::renderer::GradientSource::Rgb8);
     CHECK_FALSE(o.scene.opacityCorrection);
