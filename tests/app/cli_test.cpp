@@ -13,6 +13,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 namespace test = cornrow::test;
@@ -353,7 +354,10 @@ TEST_CASE("help and --version come from the one flag table, and the README and d
     REQUIRE(render.exitCode == 0);
     REQUIRE(bench.exitCode == 0);
     CHECK(render.out.find("--classification post|preintegrated") != std::string::npos);
-    CHECK(render.out.find("(default ramp)") != std::string::npos);
+    // The help wraps at 100 columns: read it as one line.
+    const std::string renderLine = std::regex_replace(render.out, std::regex("\\s+"), " ");
+    CHECK(renderLine.find("(default ramp)") != std::string::npos);
+    CHECK(renderLine.find("--view anterior|posterior|left|right|superior|inferior") != std::string::npos);
     CHECK(bench.out.find("--modes (or --mode)") != std::string::npos);
     CHECK(bench.out.find("(default 0,22.5,45)") != std::string::npos);
     CHECK(bench.out.find("--empty-space skip|sample,...") != std::string::npos);
