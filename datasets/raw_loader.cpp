@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <limits>
 #include <regex>
 #include <sstream>
@@ -21,6 +22,7 @@ struct RawLayout {
     glm::dvec3 spacing{1.0};
     bool bigEndian = false;
     std::uint64_t headerBytes = 0;
+    std::optional<glm::dmat4> indexToWorld;
 };
 
 RawLayout layoutFromSidecar(const std::filesystem::path& sidecar)
@@ -80,6 +82,36 @@ RawLayout layoutFromSidecar(const std::filesystem::path& sidecar)
             throw core::InputError(name + ": \"header_bytes\" must be a non-negative integer");
         layout.headerBytes = json["header_bytes"].get<std::uint64_t>();
     }
+    if (json.contains("index_to_world")) {
+        // Rows of voxel index (i, j, k, 1) -> world (RAS) mm, as NIfTI's srow; a fourth row
+        // must be 0, 0, 0, 1.
+        const auto& rows = json["index_to_world"];
+        const auto bad = [&] {
+            throw core::InputError(name + ": \"index_to_world\" must be 3 or 4 rows of 4 numbers whose first three "
+                                          "columns are independent");
+        };
+        if (!rows.is_array() || (rows.size() != 3 && rows.size() != 4))
+            bad();
+        glm::dmat4 m(1.0);
+        for (std::size_t r = 0; r < rows.size(); ++r) {
+            if (!rows[r].is_array() || rows[r].size() != 4)
+                bad();
+            for (std::size_t c = 0; c < 4; ++c) {
+                if (!rows[r][c].is_number() || !std::isfinite(rows[r][c].get<double>()))
+                    bad();
+                m[static_cast<int>(c)][static_cast<int>(r)] = rows[r][c].get<double>();
+            }
+        }
+        if (rows.size() == 4 && (m[0][3] != 0.0 || m[1][3] != 0.0 || m[2][3] != 0.0 || m[3][3] != 1.0))
+            bad();
+        if (!(std::abs(glm::determinant(glm::dmat3(m))) > 1e-12))
+            bad();
+        const glm::dvec3 fromMatrix(glm::length(glm::dvec3(m[0])), glm::length(glm::dvec3(m[1])), glm::length(glm::dvec3(m[2])));
+        if (json.contains("spacing") && glm::any(glm::greaterThan(glm::abs(fromMatrix - layout.spacing), 1e-6 * fromMatrix)))
+            throw core::InputError(name + ": \"spacing\" disagrees with the column lengths of \"index_to_world\"");
+        layout.spacing = fromMatrix;
+        layout.indexToWorld = m;
+    }
     return layout;
 }
 
@@ -131,6 +163,10 @@ core::Volume loadRaw(const std::filesystem::path& path)
         throw core::InputError(s.str());
     }
     core::Volume volume(name, layout.dims, layout.spacing, layout.type);
+    if (layout.indexToWorld) {
+        volume.setIndexToWorld(*layout.indexToWorld);
+        volume.setOrientationSource("raw sidecar");
+    }
     std::ifstream in(path, std::ios::binary);
     in.seekg(static_cast<std::streamoff>(layout.headerBytes));
     const auto bytes = volume.bytes();

@@ -65,6 +65,27 @@ TEST_CASE("RAW sidecar can skip a header", "[datasets]")
     CHECK(loaded.value(1) == 2.0);
 }
 
+TEST_CASE("RAW sidecar may give the voxel-to-world matrix", "[datasets]")
+{
+    test::TempDir dir;
+    const auto path = dir / "las.raw";
+    std::ofstream(path, std::ios::binary) << std::string(2 * 3 * 4, '\0');
+    // Stored left to right (LAS) with 0.5 x 1 x 2 mm voxels.
+    std::ofstream(path.string() + ".json")
+        << R"({"dims": [2, 3, 4], "type": "uint8", "index_to_world": [[-0.5, 0, 0, 10], [0, 1, 0, -5], [0, 0, 2, 0]]})";
+    const auto loaded = loadRaw(path);
+    CHECK(loaded.orientationSource() == "raw sidecar");
+    CHECK(cornrow::core::axisCodes(loaded.boxAxes().axes) == "LAS");
+    CHECK(loaded.spacing() == glm::dvec3(0.5, 1, 2));
+    CHECK(loaded.indexToWorld()[3][0] == 10.0);
+    std::ofstream(path.string() + ".json")
+        << R"({"dims": [2, 3, 4], "type": "uint8", "index_to_world": [[1, 0, 0, 0], [1, 0, 0, 0], [0, 0, 1, 0]]})";
+    CHECK_THROWS_WITH(loadRaw(path), Catch::Contains("index_to_world"));
+    std::ofstream(path.string() + ".json")
+        << R"({"dims": [2, 3, 4], "type": "uint8", "spacing": [1, 1, 1], "index_to_world": [[2, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]]})";
+    CHECK_THROWS_WITH(loadRaw(path), Catch::Contains("disagrees"));
+}
+
 TEST_CASE("bad RAW input names the file and the problem", "[datasets]")
 {
     test::TempDir dir;
