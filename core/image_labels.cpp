@@ -72,7 +72,7 @@ void drawText(Image& image, std::string_view text, int x, int y, int scale)
 
 void drawEdgeLabels(Image& image, const EdgeLabels& labels)
 {
-    const int scale = std::max(1, std::min(image.width(), image.height()) / 128);
+    const int scale = std::max(1, std::min(image.width(), image.height()) / 100);
     const int margin = 2 * scale;
     const auto place = [&](const std::string& text, double fx, double fy) {
         const glm::ivec2 size = cellsOf(text) * scale;
