@@ -1,7 +1,7 @@
 # The command-line program, built twice from the same sources: `cornrow` on OSMesa and
 # `cornrow-egl` on EGL. One process holds one GL provider, so the choice is made at link time.
 add_library(cornrow_app STATIC
-  options.cpp number_text.cpp
+  options.cpp number_text.cpp render_command_line.cpp
   render_command.cpp compare_command.cpp info_command.cpp
   bench/bench_command.cpp bench/bench_report.cpp bench/reference_cache.cpp)
 target_link_libraries(cornrow_app PUBLIC cornrow_datasets cornrow_renderer cornrow_gl

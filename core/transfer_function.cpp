@@ -1,5 +1,6 @@
 #include "core/transfer_function.h"
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 #include <nlohmann/json.hpp>
@@ -130,6 +131,19 @@ TransferFunction TransferFunction::fromJsonFile(const std::filesystem::path& pat
                            p[4].get<double>()}});
     }
     return TransferFunction(std::move(points), path.string());
+}
+
+void TransferFunction::writeJsonFile(const std::filesystem::path& path) const
+{
+    nlohmann::json points = nlohmann::json::array();
+    for (const TransferPoint& p : points_)
+        points.push_back({p.t, p.rgba.r, p.rgba.g, p.rgba.b, p.rgba.a});
+    writeAtomically(path, [&](const std::filesystem::path& temp) {
+        std::ofstream out(temp);
+        out << nlohmann::json{{"points", points}}.dump() << "\n";
+        if (!out.flush())
+            throw InputError(path.string() + ": cannot write the transfer function");
+    });
 }
 
 TransferFunction TransferFunction::fromSpec(const std::string& spec)

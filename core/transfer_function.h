@@ -27,6 +27,9 @@ public:
     // A preset name (see presetNames()) or a JSON file {"points": [[t, r, g, b, a], ...]}.
     static TransferFunction fromSpec(const std::string& spec);
     static TransferFunction fromJsonFile(const std::filesystem::path& path);
+    // The file fromJsonFile reads back to the same points (doubles in full precision), written
+    // atomically. Throws InputError naming `path` if it cannot be written.
+    void writeJsonFile(const std::filesystem::path& path) const;
     static TransferFunction preset(std::string_view name);
     static std::vector<std::string> presetNames();
 

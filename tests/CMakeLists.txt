@@ -50,6 +50,7 @@ cornrow_add_test(gradients/gradient_filter_test.cpp LABELS unit LIBS cornrow_gra
 cornrow_add_test(slicer/slice_geometry_test.cpp LABELS unit LIBS cornrow_slicer)
 cornrow_add_test(slicer/slice_plan_test.cpp LABELS unit LIBS cornrow_renderer cornrow_datasets)
 cornrow_add_test(app/options_test.cpp LABELS unit LIBS cornrow_app)
+cornrow_add_test(app/render_command_line_test.cpp LABELS unit LIBS cornrow_app)
 
 # The OSMesa context back end: what `cornrow` uses.
 cornrow_add_test(core/gl/headless_context_test.cpp LABELS gl LIBS cornrow_context_osmesa)

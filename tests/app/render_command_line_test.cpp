@@ -1,0 +1,155 @@
+#include "app/render_command_line.h"
+
+#include "support/input_error.h"
+#include "support/temp_dir.h"
+
+#include <catch2/catch.hpp>
+
+using namespace cornrow;
+using namespace cornrow::app;
+
+namespace {
+
+FrameOptions roundTrip(const FrameOptions& f) { return parseArgs(Command::Render, renderCommandLine(f)).options.frame; }
+
+void checkSameFrame(const FrameOptions& a, const FrameOptions& b)
+{
+    CHECK(a.volume == b.volume);
+    CHECK(a.mode == b.mode);
+    CHECK(a.size == b.size);
+    CHECK(a.scene.compositing == b.scene.compositing);
+    REQUIRE(a.scene.window.has_value() == b.scene.window.has_value());
+    if (a.scene.window) {
+        CHECK(a.scene.window->centre == b.scene.window->centre);
+        CHECK(a.scene.window->width == b.scene.window->width);
+    }
+    CHECK(a.scene.iso == b.scene.iso);
+    CHECK(a.scene.transferFunction.points().size() == b.scene.transferFunction.points().size());
+    for (std::size_t i = 0; i < a.scene.transferFunction.points().size(); ++i) {
+        CHECK(a.scene.transferFunction.points()[i].t == b.scene.transferFunction.points()[i].t);
+        CHECK(a.scene.transferFunction.points()[i].rgba == b.scene.transferFunction.points()[i].rgba);
+    }
+    CHECK(a.scene.classification == b.scene.classification);
+    CHECK(a.scene.opacityCorrection == b.scene.opacityCorrection);
+    CHECK(a.scene.lighting.enabled == b.scene.lighting.enabled);
+    CHECK(a.scene.gradientSource == b.scene.gradientSource);
+    CHECK(a.scene.gradientFilter == b.scene.gradientFilter);
+    CHECK(a.scene.showGradients == b.scene.showGradients);
+    CHECK(a.scene.clip.min == b.scene.clip.min);
+    CHECK(a.scene.clip.max == b.scene.clip.max);
+    CHECK(a.sampling.step == b.sampling.step);
+    CHECK(a.sampling.jitter == b.sampling.jitter);
+    CHECK(a.sampling.earlyExit == b.sampling.earlyExit);
+    CHECK(a.sampling.skipEmptySpace == b.sampling.skipEmptySpace);
+    CHECK(a.sampling.renderScale.automatic == b.sampling.renderScale.automatic);
+    CHECK(a.sampling.renderScale.fixed == b.sampling.renderScale.fixed);
+    CHECK(a.camera.projection == b.camera.projection);
+    CHECK(a.camera.azimuth == b.camera.azimuth);
+    CHECK(a.camera.elevation == b.camera.elevation);
+    CHECK(a.camera.zoom == b.camera.zoom);
+}
+
+}  // namespace
+
+TEST_CASE("the default frame's line parses back to the default frame", "[app]")
+{
+    const FrameOptions f;
+    checkSameFrame(roundTrip(f), f);
+}
+
+TEST_CASE("a ray frame with every lever away from its default parses back to itself", "[app]")
+{
+    test::TempDir dir;
+    const auto tfPath = (dir / "edited tf.json").string();  // a space: the shell line quotes it
+    core::TransferFunction({{0.0, {0, 0, 0, 0}}, {0.3, {0.1, 0.2, 0.3, 0.4}}, {1.0 / 3, {1, 0.5, 0.25, 1.0 / 7}}}, "x")
+        .writeJsonFile(tfPath);
+    FrameOptions f;
+    f.volume = "synthetic:sphere:n=24";
+    f.mode = Mode::Ray;
+    f.scene.window = core::IntensityWindow{-0.1 / 3, 2.0 / 3};  // values without a short decimal
+    f.scene.transferFunction = core::TransferFunction::fromJsonFile(tfPath);
+    f.scene.classification = core::Classification::Preintegrated;
+    f.scene.lighting.enabled = true;
+    f.scene.gradientSource = renderer::GradientSource::OnTheFly;
+    f.scene.gradientFilter = gradients::GradientMethod::Sobel;
+    f.scene.clip = {{0.1, 0.0, 0.25}, {1.0, 0.9, 0.75}};
+    f.sampling.step = 1.0 / 3;
+    f.sampling.jitter = true;
+    f.sampling.earlyExit = 0.95;
+    f.sampling.skipEmptySpace = false;
+    f.sampling.renderScale = {false, 0.5};
+    f.camera = {core::Projection::Ortho, -37.25, 12.0 / 7, 1.8};
+    f.size = {321, 123};
+    checkSameFrame(roundTrip(f), f);
+    CHECK(shellLine(renderCommandLine(f)).find("'" + tfPath + "'") != std::string::npos);
+}
+
+TEST_CASE("an isosurface, MIP and a slicer frame parse back to themselves", "[app]")
+{
+    FrameOptions iso;
+    iso.mode = Mode::Ray;
+    iso.scene.compositing = core::Compositing::Iso;
+    iso.scene.iso = 0.37;
+    iso.scene.window = core::IntensityWindow{0.5, 0.25};
+    iso.scene.transferFunction = core::TransferFunction::preset("ct-bone");
+    iso.scene.lighting.enabled = true;
+    iso.camera.azimuth = 200;
+    checkSameFrame(roundTrip(iso), iso);
+
+    FrameOptions mip;
+    mip.mode = Mode::Axis3D;
+    mip.scene.compositing = core::Compositing::Mip;
+    mip.scene.opacityCorrection = false;
+    mip.sampling.step = 0.5;
+    mip.sampling.renderScale = {true, 1.0};
+    mip.camera.zoom = 0.25;
+    checkSameFrame(roundTrip(mip), mip);
+
+    FrameOptions slicer;
+    slicer.mode = Mode::Axis2D;
+    slicer.scene.showGradients = true;
+    slicer.scene.gradientSource = renderer::GradientSource::Rgb8;
+    slicer.scene.window = core::IntensityWindow{1e-7, 3e9};
+    slicer.camera.elevation = -89;
+    checkSameFrame(roundTrip(slicer), slicer);
+}
+
+TEST_CASE("levers the mode ignores are left out, so render does not warn about them", "[app]")
+{
+    FrameOptions f;
+    f.mode = Mode::Axis2D;
+    f.sampling.jitter = true;  // the ray caster's
+    const auto line = shellLine(renderCommandLine(f));
+    CHECK(line.find("--jitter") == std::string::npos);
+    CHECK(line.find("--mode axis2d") != std::string::npos);
+    CHECK(flagsWithoutEffect(parseArgs(Command::Render, renderCommandLine(f)), f.mode).empty());
+}
+
+TEST_CASE("a transfer function no --tf can name is refused, naming it", "[app]")
+{
+    FrameOptions f;
+    f.scene.transferFunction = core::TransferFunction({{0.0, {1, 1, 1, 0.5}}}, "edited");
+    CHECK(test::inputErrorText([&] { renderCommandLine(f); }).find("'edited'") != std::string::npos);
+    // A preset's name with other points is not that preset.
+    f.scene.transferFunction = core::TransferFunction({{0.0, {1, 1, 1, 0.5}}}, "ramp");
+    CHECK_THROWS_AS(renderCommandLine(f), core::InputError);
+}
+
+TEST_CASE("lighting terms without a flag are named, not silently dropped", "[app]")
+{
+    FrameOptions f;
+    CHECK(unreproducedSettings(f).empty());
+    f.scene.lighting.enabled = true;
+    CHECK(unreproducedSettings(f).empty());
+    f.scene.lighting.specular = 0.5;
+    REQUIRE(unreproducedSettings(f).size() == 1);
+    CHECK(unreproducedSettings(f)[0].starts_with("lighting specular 0.5"));
+}
+
+TEST_CASE("numbers are written in the shortest text that reads back exactly", "[app]")
+{
+    for (double v : {0.0, 1.0, -37.25, 1.0 / 3, 1e-300, 123456789.125, -0.1 / 3})
+        CHECK(std::stod(exactNumber(v)) == v);
+    CHECK(exactNumber(0.5) == "0.5");
+    CHECK(shellLine({"a", "b c", "it's"}) == "a 'b c' 'it'\\''s'");
+}
