@@ -26,8 +26,13 @@ if(IMGUI_FOUND AND EXISTS ${imgui_backends}/imgui_impl_glfw.cpp)
   # Debian's example sources are not ours to fix: no -Werror for them.
   target_compile_options(cornrow_imgui_backends PRIVATE -w)
   target_link_libraries(cornrow_imgui_backends PUBLIC PkgConfig::IMGUI glfw OpenGL::GL ${CMAKE_DL_LIBS})
+  # The viewer's logic as a library, so that tests drive it without an event loop; the GL-free
+  # parts (view_state, view_layout, transfer_editor, split_view) are tested without a display.
+  add_library(cornrow_viewer STATIC
+    viewer/viewer.cpp viewer/view_state.cpp viewer/view_layout.cpp viewer/transfer_editor.cpp viewer/split_view.cpp)
+  target_link_libraries(cornrow_viewer PUBLIC cornrow_app cornrow_imgui_backends PRIVATE nlohmann_json::nlohmann_json)
   add_executable(cornrow-view viewer/viewer_main.cpp)
-  target_link_libraries(cornrow-view PRIVATE cornrow_app cornrow_imgui_backends)
+  target_link_libraries(cornrow-view PRIVATE cornrow_viewer)
 else()
   message(STATUS "libimgui-dev not found: cornrow-view is not built")
 endif()

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The viewer under a real X server (Xvfb): start cornrow-view, press the mode keys, take a
+# The viewer under a real X server (Xvfb): start cornrow-view, hide the sidebar with Tab (the
+# picture then fills the window: the title shows its size), press the mode keys, take a
 # screenshot after each, check that every mode drew the volume and that the modes differ, that S
 # writes a new file each time, and that Esc quits with exit code 0. Exit 77 (skipped) without
 # Xvfb or xdotool.
@@ -38,6 +39,7 @@ shoot() {
   for _ in $(seq 100); do [ -s "$file" ] && return 0; sleep 0.1; done
   echo "viewer test: no screenshot $file"; exit 1
 }
+press Tab " 320x240 "
 press 1 "axis2d"; shoot
 press 2 "axis3d"; shoot
 press 3 " view "; shoot

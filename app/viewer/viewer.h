@@ -1,0 +1,160 @@
+#pragma once
+// cornrow-view's window: GLFW 3 + GLX, OpenGL 3.3 core, a Dear ImGui sidebar. It renders the scene
+// with any of the four GPU modes into float framebuffers and shows them in the area the sidebar
+// leaves; switching modes keeps the uploaded textures, and a new volume (dropped on the window or
+// opened from the panel) replaces the old one as a whole. Everything it shows is a ViewState
+// (view_state.h); the transfer-function editor is a GL-free model (transfer_editor.h).
+//
+// Mouse: left-drag orbits, wheel zooms, right-drag adjusts the window (horizontal: width,
+// vertical: centre), middle-drag pans. Keys: 1-4 axis2d, axis3d, view, ray; M cycles DVR, MIP,
+// isosurface; L lighting; G gradient colour; + and - the step; J jitter; O opacity correction;
+// P pre-integrated classification (DVR with opacity correction); D the split view (the mode, a
+// second mode, their difference x10 as a heat map); R resets the camera; S writes the frame as a
+// numbered PNG, W the whole window; C copies the `cornrow render` line of the view; Tab hides
+// the sidebar; H help; Esc quits. While the mouse drags, frames render at half resolution; when
+// nothing changes, nothing renders.
+//
+// Tests drive it without an event loop: renderFrame() is one turn of it, and the rest of the
+// public interface is what the panel's buttons do.
+
+#include "app/options.h"
+#include "app/viewer/transfer_editor.h"
+#include "app/viewer/view_layout.h"
+#include "app/viewer/view_state.h"
+#include "core/image.h"
+#include "core/volume.h"
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+struct GLFWwindow;
+
+namespace cornrow::app::viewer {
+
+struct ViewerOptions {
+    FrameOptions frame;  // as given: the window and the step may be unset (the defaults then)
+    std::filesystem::path screenshotDir = ".";
+};
+
+class Viewer {
+public:
+    // Loads the volume and opens the window. Throws InputError for a volume that does not load,
+    // a mode the viewer does not show, no display or no OpenGL 3.3.
+    explicit Viewer(const ViewerOptions& options);
+    ~Viewer();
+    Viewer(const Viewer&) = delete;
+    Viewer& operator=(const Viewer&) = delete;
+
+    // Runs until the window is closed (Esc); returns the exit code.
+    int run();
+    // One turn of the loop, without waiting: the events so far, the panel, the frame if anything
+    // changed since the last one, the window shown.
+    void renderFrame();
+
+    GLFWwindow* window() const { return window_; }
+    const ViewState& state() const { return state_; }
+    // Sets what is shown; the next renderFrame draws it.
+    void setState(const ViewState& state);
+
+    // Replaces the volume (a volume spec, as --volume takes it): its scene data, renderer,
+    // statistics, histogram, data range and default window. A spec that fails to load keeps the
+    // current volume and shows the one-line error in the panel: false, with error().
+    bool load(const std::string& spec);
+    const core::Volume& volume() const;
+    const core::IntensityWindow& dataRange() const;
+    // The last error the panel shows (a file that did not load or save), or empty.
+    const std::string& error() const { return error_; }
+
+    // The transfer function's points through the editor's model; the frame renders again when
+    // `edit` reports a change.
+    bool editTransferFunction(const std::function<bool(TransferEditor&, TransferEditor::Points&)>& edit);
+    const TransferEditor& transferEditor() const { return editor_; }
+
+    // What the panel's buttons do; each throws InputError naming the file.
+    void saveTransferFunction(const std::filesystem::path& path) const;
+    void loadTransferFunction(const std::filesystem::path& path);
+    void saveViewState(const std::filesystem::path& path) const;
+    void loadViewState(const std::filesystem::path& path);
+
+    // C: the `cornrow render` arguments that reproduce the first pane (its transfer function
+    // written to a file in the screenshot folder where no preset names it, and an --out beside
+    // it), printed on stdout as one shell line and put on the clipboard.
+    std::vector<std::string> copyRenderCommand();
+    // What that line cannot reproduce (the pan, lighting terms without a flag), in words.
+    std::vector<std::string> renderCommandNotes() const;
+
+    // The first pane as last rendered, read back from the GPU; and its size.
+    core::Image frameImage() const;
+    glm::ivec2 renderSize() const { return renderSize_; }
+    // The split view's PSNR between its two modes (dB), when it last rendered both.
+    std::optional<double> splitPsnr() const { return splitPsnr_; }
+    // S and W: written once the next frame is shown; the path of the last one written.
+    void requestScreenshot() { screenshotRequested_ = true; }
+    void requestWindowScreenshot() { windowScreenshotRequested_ = true; }
+    const std::optional<std::filesystem::path>& lastScreenshot() const { return lastScreenshot_; }
+    const std::optional<std::filesystem::path>& lastWindowScreenshot() const { return lastWindowScreenshot_; }
+
+    ViewLayout layout() const;
+    float sidebarWidth() const { return sidebar_.width; }
+    std::string title() const { return title_; }
+
+private:
+    struct Loaded;
+    struct Gpu;
+    struct Input {
+        int button = -1;
+        double x = 0.0, y = 0.0;
+    };
+
+    static Viewer& of(GLFWwindow* window);
+    static void onKey(GLFWwindow* window, int key, int scancode, int action, int mods);
+    static void onButton(GLFWwindow* window, int button, int action, int mods);
+    static void onCursor(GLFWwindow* window, double x, double y);
+    static void onScroll(GLFWwindow* window, double dx, double dy);
+    static void onDrop(GLFWwindow* window, int count, const char** paths);
+
+    void turn();
+    void panel();
+    void transferCanvas();
+    void fileRow(const char* label, char* path, std::size_t size, const char* save, const char* load,
+                 const std::function<void(const std::filesystem::path&)>& onSave,
+                 const std::function<void(const std::filesystem::path&)>& onLoad);
+    void pictureLabels(const ViewLayout& layout);
+    void render(glm::ivec2 paneSize);
+    void show(const ViewLayout& layout, glm::ivec2 framebuffer);
+    void writeRequestedScreenshots(glm::ivec2 framebuffer);
+    void changed() { dirty_ = true; }
+    void attempt(const std::function<void()>& action);  // an InputError goes to error_
+    void measureLabel(const char* label, float extra);  // the sidebar's widest item label
+    void measureRow(float width);                       // the sidebar's widest row
+    void setTransferFunction(core::TransferFunction tf);
+    void waitForPsnr();
+
+    GLFWwindow* window_ = nullptr;
+    std::filesystem::path screenshotDir_;
+    std::unique_ptr<Loaded> loaded_;
+    std::unique_ptr<Gpu> gpu_;
+    ViewState state_, initial_;
+    TransferEditor editor_;
+    Input input_;
+    bool dirty_ = true, dragging_ = false;
+    glm::ivec2 renderSize_{0}, renderedPane_{0};
+    SidebarMetrics metrics_;
+    SidebarSize sidebar_;
+    std::string error_, note_, title_;
+    std::optional<double> splitPsnr_, frameMs_, preintegrationMs_;
+    std::optional<std::string> refusal_;  // why the current frame cannot be drawn
+    std::vector<double> frameTimes_;      // the last 30
+    bool screenshotRequested_ = false, windowScreenshotRequested_ = false;
+    std::optional<std::filesystem::path> lastScreenshot_, lastWindowScreenshot_;
+    bool psnrRequested_ = false;
+    std::optional<double> referencePsnr_;
+    // The panel's text fields.
+    char volumePath_[1024] = "", tfPath_[1024] = "", viewPath_[1024] = "";
+};
+
+}  // namespace cornrow::app::viewer
