@@ -93,8 +93,20 @@ if(CORNROW_BUILD_EGL)
   add_dependencies(test_app_cli cornrow-egl)
 endif()
 
-# The desktop viewer under Xvfb (installed by the test command), when it is built.
+# The desktop viewer under Xvfb (installed by the test command), when it is built: its GL-free
+# parts without a display, the Viewer class driven without an event loop, and the executable
+# driven by keys.
 if(TARGET cornrow-view)
+  cornrow_add_test(app/viewer_model_test.cpp LABELS unit LIBS cornrow_viewer)
+  add_executable(test_app_viewer app/viewer_test.cpp $<TARGET_OBJECTS:cornrow_catch_main>)
+  target_link_libraries(test_app_viewer PRIVATE cornrow_viewer cornrow_test_support Catch2::Catch2)
+  target_compile_definitions(test_app_viewer PRIVATE CORNROW_EXE="$<TARGET_FILE:cornrow>")
+  add_dependencies(test_app_viewer cornrow)
+  # One X server for the whole executable: its cases share nothing but the display.
+  add_test(NAME "app/viewer: the Viewer class under Xvfb (drop, editor, files, render command)"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/xvfb_run.sh $<TARGET_FILE:test_app_viewer>)
+  set_tests_properties("app/viewer: the Viewer class under Xvfb (drop, editor, files, render command)" PROPERTIES
+                       LABELS "app;viewer" SKIP_RETURN_CODE 77 TIMEOUT 300)
   add_test(NAME "app/viewer: modes, screenshots and Esc under Xvfb"
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/viewer_test.sh $<TARGET_FILE:cornrow-view>)
   set_tests_properties("app/viewer: modes, screenshots and Esc under Xvfb" PROPERTIES LABELS "app;viewer"
