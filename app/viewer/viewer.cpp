@@ -291,11 +291,11 @@ std::vector<std::string> Viewer::renderCommandNotes() const
 std::vector<std::string> Viewer::copyRenderCommand()
 {
     FrameOptions frame = renderedFrame(state_, state_.frame.mode, renderSize_);
-    // A path that exists is made absolute, so that the line runs from any folder.
+    // Paths that exist are made absolute, so that the line runs from any folder.
     std::error_code ec;
     if (std::filesystem::exists(frame.volume, ec))
         frame.volume = std::filesystem::absolute(frame.volume).lexically_normal().string();
-    const auto out = nextFree(screenshotDir_, "cornrow-command", "png");
+    const auto out = std::filesystem::absolute(nextFree(screenshotDir_, "cornrow-command", "png")).lexically_normal();
     std::vector<std::string> args;
     try {
         args = renderCommandLine(frame);

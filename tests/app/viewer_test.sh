@@ -8,12 +8,15 @@ set -u
 viewer=$1
 command -v Xvfb >/dev/null && command -v xdotool >/dev/null || { echo "viewer test: needs xvfb and xdotool"; exit 77; }
 work=$(mktemp -d)
+xvfb="" app=""
 trap 'kill $xvfb $app 2>/dev/null; rm -rf "$work"' EXIT
-# A free display number.
-for n in $(seq 90 140); do [ -e /tmp/.X11-unix/X$n ] || [ -e /tmp/.X$n-lock ] || { display=:$n; break; }; done
-Xvfb "$display" -screen 0 1024x768x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
+# A free display, chosen by the server itself (-displayfd: it writes the number once it listens),
+# so that two tests starting at once never share one (nor one's exit take the other's server).
+Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp 3>"$work/display" >"$work/xvfb.log" 2>&1 &
 xvfb=$!
-export DISPLAY=$display
+for _ in $(seq 200); do [ -s "$work/display" ] && break; kill -0 $xvfb 2>/dev/null || break; sleep 0.1; done
+[ -s "$work/display" ] || { echo "viewer test: Xvfb did not start"; cat "$work/xvfb.log"; exit 1; }
+export DISPLAY=:$(head -1 "$work/display")
 for _ in $(seq 50); do xdotool getmouselocation >/dev/null 2>&1 && break; sleep 0.1; done
 "$viewer" --size 320x240 --screenshot-dir "$work" >"$work/viewer.log" 2>&1 &
 app=$!
