@@ -1,5 +1,6 @@
 #include "core/transfer_function.h"
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 #include <nlohmann/json.hpp>
@@ -195,6 +196,25 @@ TransferFunction TransferFunction::fromJsonFile(const std::filesystem::path& pat
                            p[4].get<double>()}});
     }
     return units == "data" ? inDataUnits(std::move(points), path.string()) : TransferFunction(std::move(points), path.string());
+}
+
+void TransferFunction::writeJsonFile(const std::filesystem::path& path) const
+{
+    // In data units where the function is: its t back to data values, so the file brings the window.
+    nlohmann::json points = nlohmann::json::array();
+    for (const TransferPoint& p : points_) {
+        const double t = dataWindow_ ? dataWindow_->lower() + p.t * dataWindow_->width : p.t;
+        points.push_back({t, p.rgba.r, p.rgba.g, p.rgba.b, p.rgba.a});
+    }
+    nlohmann::json file{{"points", points}};
+    if (dataWindow_)
+        file["units"] = "data";
+    writeAtomically(path, [&](const std::filesystem::path& temp) {
+        std::ofstream out(temp);
+        out << file.dump() << "\n";
+        if (!out.flush())
+            throw InputError(path.string() + ": cannot write the transfer function");
+    });
 }
 
 TransferFunction TransferFunction::fromSpec(const std::string& spec)
