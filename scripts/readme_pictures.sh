@@ -17,3 +17,21 @@ done
 for plane in axial coronal sagittal; do
   "$exe" render --volume "$mri" --mode slice --slice-axis "$plane" --size 240x240 --out "docs/images/slice_$plane.png" >/dev/null
 done
+
+# The viewer's split view, the whole window (W), under its own X server.
+viewer="$(dirname "$exe")/cornrow-view"
+if [ -x "$viewer" ] && command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
+  shots=$(mktemp -d)
+  bash tests/app/xvfb_run.sh bash -c '
+    "$1" /usr/share/mricron/templates/ch2bet.nii.gz --mode ray --tf brain-surface --lighting --azimuth 30 \
+      --elevation 15 --size 1200x520 --screenshot-dir "$2" >/dev/null 2>&1 &
+    app=$!
+    for _ in $(seq 200); do w=$(xdotool search --name cornrow-view 2>/dev/null | head -1); [ -n "$w" ] && break; sleep 0.1; done
+    sleep 2; xdotool key --window "$w" d; sleep 6; xdotool key --window "$w" w
+    for _ in $(seq 100); do [ -s "$2/cornrow-window-0001.png" ] && break; sleep 0.1; done
+    sleep 0.5; xdotool key --window "$w" Escape; wait $app' _ "$viewer" "$shots"
+  cp "$shots/cornrow-window-0001.png" docs/images/viewer_split.png
+  rm -rf "$shots"
+else
+  echo "readme_pictures: the viewer's picture needs cornrow-view, xvfb and xdotool; kept docs/images/viewer_split.png"
+fi
