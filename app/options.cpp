@@ -369,7 +369,9 @@ std::vector<Flag> makeTable()
     t.push_back({"--images", "", "", "bench: also write each row's image as DIR/images/ROW.tif (float RGBA)", "off", {B}, false,
                  false, std::nullopt, all,
                  [](auto& f, auto& v) -> S { const bool on = onOff(f, v); return [on](Options& o) { o.benchImages = on; }; }});
-    t.push_back({"--screenshot-dir", "", "DIR", "cornrow-view: where S writes numbered screenshots", ".", {V}, false, false,
+    t.push_back({"--screenshot-dir", "", "DIR", "cornrow-view: where S (the frame) and W (the whole window) write numbered "
+                 "PNGs, and C the copied command's image and transfer function; the panel's files start there", ".", {V},
+                 false, false,
                  std::nullopt, all,
                  [](auto& f, auto& v) -> S {
                      if (!std::filesystem::is_directory(v))

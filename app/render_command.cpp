@@ -88,15 +88,21 @@ nlohmann::json statsJson(const FrameOptions& o, const core::Volume& volume, cons
     return j;
 }
 
-// Why an image came out black, in the user's terms, or empty when it did not.
-std::string emptyImageCause(const core::Image& image, const FrameOptions& o, const core::IntensityWindow& window,
-                            const core::IntensityWindow& dataRange)
+// What share of the image shows in the PNG: pixels with a channel of at least one 8-bit level.
+double shownFraction(const core::Image& image)
 {
-    float brightest = 0.0f;
+    std::size_t shown = 0;
     for (const auto& p : image.pixels())
-        brightest = std::max({brightest, p.r, p.g, p.b});
-    if (brightest >= 1.0f / 255.0f)
-        return "";  // some pixel shows in the PNG
+        shown += std::max({p.r, p.g, p.b}) >= 1.0f / 255.0f ? 1 : 0;
+    return image.pixels().empty() ? 0.0 : static_cast<double>(shown) / static_cast<double>(image.pixels().size());
+}
+
+// Below this share of pixels (1 in 200) the image counts as nearly empty.
+constexpr double kNearlyEmpty = 0.005;
+
+// Why an image came out (nearly) black, in the user's terms.
+std::string emptyImageCause(const FrameOptions& o, const core::IntensityWindow& window, const core::IntensityWindow& dataRange)
+{
     const auto text = [](double v) {
         std::ostringstream s;
         s << v;  // six significant digits, no trailing zeros
@@ -105,17 +111,24 @@ std::string emptyImageCause(const core::Image& image, const FrameOptions& o, con
     const auto range = "the data's range [" + text(dataRange.lower()) + ", " + text(dataRange.upper()) + "]";
     if (window.lower() > dataRange.upper() || (window.width == 0.0 && window.centre >= dataRange.upper()))
         return "the window (--window) lies above " + range + ", so every value is below it";
-    if (o.mode != Mode::Slice && o.scene.compositing == core::Compositing::Iso) {
+    if (o.mode == Mode::Slice)
+        return "the window (--window) shows the values of this slice as black";
+    if (o.scene.compositing == core::Compositing::Iso) {
         const double iso = o.scene.iso.value_or(window.centre);
         if (iso < dataRange.lower() || iso > dataRange.upper())
             return "the isosurface value (--iso " + text(iso) + ") lies outside " + range;
     }
-    if (o.mode != Mode::Slice && o.scene.transferFunction.maxOpacity(0.0, 1.0) <= 0.0)
+    if (o.scene.transferFunction.maxOpacity(0.0, 1.0) <= 0.0)
         return "the transfer function (--tf) has no opacity anywhere";
-    if (o.mode != Mode::Slice && o.scene.clip.size().x * o.scene.clip.size().y * o.scene.clip.size().z < 1e-3)
+    // The data's values through the window: where on the transfer function they land.
+    const double t0 = window.apply(dataRange.lower()), t1 = window.apply(dataRange.upper());
+    if (o.scene.compositing == core::Compositing::Dvr && o.scene.transferFunction.maxOpacity(std::min(t0, t1), std::max(t0, t1)) <= 0.0)
+        return "the transfer function (--tf) has no opacity where the window (--window) puts the data (t " + text(std::min(t0, t1)) +
+               " to " + text(std::max(t0, t1)) + ")";
+    if (o.scene.clip.size().x * o.scene.clip.size().y * o.scene.clip.size().z < 1e-3)
         return "the clip box (--clip) keeps almost nothing";
     return "the transfer function (--tf) gives the values in view almost no colour or opacity, or the camera looks past "
-           "the volume (--zoom, --azimuth, --elevation)";
+           "the volume (--zoom, --pan, --azimuth, --elevation)";
 }
 
 void writeJson(const std::string& path, const nlohmann::json& json)
@@ -150,10 +163,12 @@ int runRender(const std::vector<std::string>& args)
     renderer::SceneData data(volume);
     RenderSummary summary;
     core::Image image;
+    core::IntensityWindow window;  // the scene's, for the black-image warning and the stats
     std::unique_ptr<core::gl::HeadlessContext> context;
     try {
         // Refused combinations end here, before any GL work.
         const core::Scene scene = renderer::buildScene(data, o.mode, o.scene, o.sampling);
+        window = scene.classifier.window;
         if (const auto unused = flagsWithoutEffect(parsed, o.mode); !unused.empty()) {
             std::string list;
             for (const auto& flag : unused)
@@ -188,10 +203,16 @@ int runRender(const std::vector<std::string>& args)
         throw core::InputError(describeRefusal(e, parsed));
     }
 
-    if (const std::string cause = emptyImageCause(image, o, o.scene.window.value_or(data.defaultWindow()), data.dataRange());
-        !cause.empty())
-        std::cerr << "cornrow render: warning: the image is black (no pixel reaches one 8-bit level); likely cause: " << cause
+    if (const double shown = shownFraction(image); shown < kNearlyEmpty) {
+        std::ostringstream what;
+        if (shown == 0.0)
+            what << "the image is black (no pixel reaches one 8-bit level)";
+        else
+            what << "the image is nearly black (" << std::lround(shown * static_cast<double>(image.pixels().size())) << " of "
+                 << image.pixels().size() << " pixels reach one 8-bit level)";
+        std::cerr << "cornrow render: warning: " << what.str() << "; likely cause: " << emptyImageCause(o, window, data.dataRange())
                   << "\n";
+    }
     if (options.labelsShown()) {
         // After the warning's check, which must see the rendered picture alone.
         if (o.mode == Mode::Slice) {
@@ -207,7 +228,7 @@ int runRender(const std::vector<std::string>& args)
     if (options.outFloat)
         core::writeFloatTiff(*options.outFloat, image);
     if (options.stats)
-        writeJson(*options.stats, statsJson(o, volume, summary, context->info(), context->backend(), o.scene.window.value_or(data.defaultWindow())));
+        writeJson(*options.stats, statsJson(o, volume, summary, context->info(), context->backend(), window));
     std::cout << "rendered " << renderer::toString(o.mode) << " of " << volume.name() << " at " << o.size.x << "x"
               << o.size.y << ": " << summary.times.medianMs << " ms median of " << o.frames << " frame"
               << (o.frames == 1 ? "" : "s") << " on " << context->info().renderer;

@@ -113,4 +113,9 @@ if(TARGET cornrow-view)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/viewer_test.sh $<TARGET_FILE:cornrow-view>)
   set_tests_properties("app/viewer: modes, screenshots and Esc under Xvfb" PROPERTIES LABELS "app;viewer"
                        SKIP_RETURN_CODE 77 TIMEOUT 120)
+  add_test(NAME "app/readme: every viewer command of the README opens, draws and closes"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/xvfb_run.sh bash ${CMAKE_CURRENT_SOURCE_DIR}/app/readme_viewer_test.sh
+                   ${CMAKE_SOURCE_DIR}/README.md $<TARGET_FILE_DIR:cornrow-view>)
+  set_tests_properties("app/readme: every viewer command of the README opens, draws and closes" PROPERTIES
+                       LABELS "app;viewer" SKIP_RETURN_CODE 77 TIMEOUT 180)
 endif()

@@ -425,6 +425,12 @@ TEST_CASE("render warns when the image is black and names the likely cause", "[a
     const Result iso = runCornrow(base + "--mode ray --compositing iso --iso 5");
     CHECK(iso.exitCode == 0);
     CHECK(iso.err.find("--iso") != std::string::npos);
+    const Result above1 = runCornrow(base + "--mode ray --window -10,1 --tf narrow-band");  // every value at t = 1
+    CHECK(above1.err.find("has no opacity where the window (--window) puts the data (t 1 to 1)") != std::string::npos);
+    // A speck: a sphere of radius 0.01 of the box in a 256x256 image (144 pixels show).
+    const Result speck = runCornrow("render --volume synthetic:sphere:n=64,radius=0.01 --size 256x256 --mode ray --projection ortho");
+    CHECK(speck.exitCode == 0);
+    CHECK(speck.err.find("the image is nearly black (") != std::string::npos);
     const Result seen = runCornrow(base + "--mode ray");  // a picture: no warning
     CHECK(seen.exitCode == 0);
     CHECK(seen.err.find("black") == std::string::npos);
