@@ -47,7 +47,8 @@ LEVEL = 45.0  # dB: the quality level at which the issue compares speed
 # Issue 8's numbers for the same mappers (2-core llvmpipe): sample distance -> (ms, PSNR dB).
 ISSUE_8 = {"vtkFixedPointVolumeRayCastMapper": {2.0: (155, 47.4), 1.0: (270, 50.8), 0.5: (628, 49.3)},
            "vtkGPUVolumeRayCastMapper": {2.0: (212, 55.3), 1.0: (401, 54.5), 0.5: (813, 53.0)}}
-SCENE_FLAGS = ["--volume", VOLUME, "--projection", "ortho", "--elevation", "0"]  # render's lighting is off by default
+# --view superior: VTK's camera below looks down -z with +y up, cornrow's view from above.
+SCENE_FLAGS = ["--volume", VOLUME, "--projection", "ortho", "--view", "superior", "--elevation", "0"]  # render's lighting is off by default
 
 
 def parse_args():
