@@ -58,7 +58,8 @@ def parse_args():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--out", default="out/p1", help="output folder (default out/p1)")
     p.add_argument("--frames", type=int, default=5, help="timed frames per configuration (default 5)")
-    p.add_argument("--cornrow", default=str(REPO / "build/app/cornrow"), help="the cornrow executable")
+    p.add_argument("--cornrow", default=str(REPO / os.environ.get("CORNROW_BUILD_DIR", "build") / "app/cornrow"),
+                   help="the cornrow executable (default: CORNROW_BUILD_DIR's, else build/'s)")
     p.add_argument("--skip-cornrow", action="store_true",
                    help="no cornrow bench: VTK only, compared with DIR/results.json if an earlier run left one")
     args = p.parse_args(argv)

@@ -95,6 +95,12 @@ if(CORNROW_BUILD_EGL)
   add_dependencies(test_app_cli cornrow-egl)
 endif()
 
+# The README's measurement scripts as written: minutes each, so slow and alone.
+add_test(NAME "app/readme: the Performance section's scripts run as written"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/readme_scripts_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties("app/readme: the Performance section's scripts run as written" PROPERTIES
+                     LABELS "app-slow" RUN_SERIAL TRUE TIMEOUT 2400)
+
 # The desktop viewer under Xvfb (installed by the test command), when it is built: its GL-free
 # parts without a display, the Viewer class driven without an event loop, and the executable
 # driven by keys.
