@@ -200,6 +200,23 @@ std::vector<Flag> makeTable()
     t.push_back({"--lighting", "", "", "Blinn-Phong shading from the gradients, a headlight (not for MIP)", "off", {R, B, V},
                  true, false, Setting::Lighting, compositing,
                  [](auto& f, auto& v) -> S { const bool on = onOff(f, v); return [on](Options& o) { o.frame.scene.lighting.enabled = on; }; }});
+    t.push_back({"--shading", "", "A,D,S,N", "with --lighting: Blinn-Phong's ambient, diffuse and specular weights, each in "
+                 "[0, 1], and the shininess N in [1, 1024]", "0.25,0.7,0.35,32", {R, B, V}, true, true, std::nullopt, compositing,
+                 [](auto& f, auto& v) -> S {
+                     const auto terms = numbers(f, v, 4, "A,D,S,N (ambient, diffuse, specular, shininess)");
+                     for (int i = 0; i < 3; ++i)
+                         if (!(terms[static_cast<std::size_t>(i)] >= 0.0 && terms[static_cast<std::size_t>(i)] <= 1.0))
+                             bad(f, "weights A, D and S in [0, 1]", v);
+                     if (!(terms[3] >= 1.0 && terms[3] <= 1024.0))
+                         bad(f, "a shininess N in [1, 1024]", v);
+                     return [terms](Options& o) {
+                         core::Lighting& l = o.frame.scene.lighting;
+                         l.ambient = terms[0];
+                         l.diffuse = terms[1];
+                         l.specular = terms[2];
+                         l.shininess = terms[3];
+                     };
+                 }});
     t.push_back({"--gradients", "", "rgb8|rgb16f|onthefly", "where shading reads gradients: precomputed textures of 8-bit "
                  "or half-float RGB, or central differences of the scalar texture per sample (the ray caster)",
                  "rgb16f", {R, B, V}, false, false, Setting::GradientSource, compositing,

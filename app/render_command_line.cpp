@@ -98,6 +98,11 @@ std::vector<std::string> renderCommandLine(const FrameOptions& f)
         add("--opacity-correction", s.opacityCorrection ? "on" : "off");
     if (s.lighting.enabled)
         add("--lighting");
+    const core::Lighting plain;
+    if (s.lighting.enabled && (s.lighting.ambient != plain.ambient || s.lighting.diffuse != plain.diffuse ||
+                               s.lighting.specular != plain.specular || s.lighting.shininess != plain.shininess))
+        add("--shading", exactNumber(s.lighting.ambient) + "," + exactNumber(s.lighting.diffuse) + "," +
+                             exactNumber(s.lighting.specular) + "," + exactNumber(s.lighting.shininess));
     if (s.gradientSource != defaults.scene.gradientSource)
         add("--gradients", gradientSourceName(s.gradientSource));
     if (s.gradientFilter != defaults.scene.gradientFilter)
@@ -157,11 +162,7 @@ std::vector<std::string> unreproducedSettings(const FrameOptions& f)
         const struct {
             const char* name;
             double value, fallback;
-        } terms[] = {{"ambient", l.ambient, defaults.ambient},
-                     {"diffuse", l.diffuse, defaults.diffuse},
-                     {"specular", l.specular, defaults.specular},
-                     {"shininess", l.shininess, defaults.shininess},
-                     {"gradient threshold", l.gradientThreshold, defaults.gradientThreshold}};
+        } terms[] = {{"gradient threshold", l.gradientThreshold, defaults.gradientThreshold}};
         for (const auto& term : terms)
             if (term.value != term.fallback)
                 missing.push_back(std::string("lighting ") + term.name + " " + exactNumber(term.value) +

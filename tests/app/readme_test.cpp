@@ -65,7 +65,7 @@ TEST_CASE("every command of the README's Use section runs as written and writes 
     for (const auto& entry : std::filesystem::directory_iterator(root.path()))
         CHECK(entry.path().filename() == "out");
     for (const char* file : {"out/iso.png", "out/band.png", "out/ref.tif", "out/ref.json", "out/cornrows.png",
-                             "out/bench/REPORT.md"})
+                             "out/bench-sphere/REPORT.md"})
         CHECK(std::filesystem::exists(root / file));
 }
 

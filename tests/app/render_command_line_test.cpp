@@ -160,15 +160,23 @@ TEST_CASE("a transfer function no --tf can name is refused, naming it", "[app]")
     CHECK_THROWS_AS(renderCommandLine(f), core::InputError);
 }
 
-TEST_CASE("lighting terms without a flag are named, not silently dropped", "[app]")
+TEST_CASE("the lighting terms travel as --shading; the gradient threshold, without a flag, is named", "[app]")
 {
     FrameOptions f;
     CHECK(unreproducedSettings(f).empty());
     f.scene.lighting.enabled = true;
-    CHECK(unreproducedSettings(f).empty());
     f.scene.lighting.specular = 0.5;
+    f.scene.lighting.shininess = 7.5;
+    CHECK(unreproducedSettings(f).empty());
+    const core::Lighting l = roundTrip(f).scene.lighting;
+    CHECK(l.ambient == f.scene.lighting.ambient);
+    CHECK(l.specular == 0.5);
+    CHECK(l.shininess == 7.5);
+    f.scene.lighting.gradientThreshold = 0.1;
     REQUIRE(unreproducedSettings(f).size() == 1);
-    CHECK(unreproducedSettings(f)[0].starts_with("lighting specular 0.5"));
+    CHECK(unreproducedSettings(f)[0].starts_with("lighting gradient threshold 0.1"));
+    CHECK_THROWS_AS(parseArgs(Command::Render, {"--shading", "0.2,0.7,1.5,32"}), core::InputError);
+    CHECK_THROWS_AS(parseArgs(Command::Render, {"--shading", "0.2,0.7,0.5"}), core::InputError);
 }
 
 TEST_CASE("numbers are written in the shortest text that reads back exactly", "[app]")

@@ -257,6 +257,8 @@ TEST_CASE("copy render command: cornrow render with that line draws the viewer's
         s.frame.mode = c.mode;
         s.frame.scene.compositing = c.compositing;
         s.frame.scene.lighting.enabled = c.lighting;
+        s.frame.scene.lighting.specular = 0.6;  // through --shading
+        s.frame.scene.lighting.shininess = 12.0;
         s.frame.sampling.jitter = c.jitter;
         s.frame.sampling.step = 0.75;
         s.frame.scene.window = core::IntensityWindow{0.45, 0.8};
@@ -288,14 +290,15 @@ TEST_CASE("copy render command: cornrow render with that line draws the viewer's
         INFO("rmse " << error);
         CHECK(error < 1e-3);
     }
-    // Lighting terms without a flag are said, not silently dropped; the pan has its flag.
+    // The pan and the lighting terms have their flags: nothing is left to say.
     ViewState s = v.state();
     s.frame.camera.pan = {0.2, 0.0};
     s.frame.scene.compositing = core::Compositing::Dvr;  // MIP is not lit: its terms would not matter
     s.frame.scene.lighting.enabled = true;
     s.frame.scene.lighting.ambient = 0.5;
     v.setState(s);
-    CHECK(v.renderCommandNotes().size() == 1);
+    CHECK(v.renderCommandNotes().empty());
+    CHECK(shellLine(v.copyRenderCommand()).find("--shading 0.5,") != std::string::npos);
 }
 
 TEST_CASE("the split view: three labelled panes, a PSNR between two different modes, and equal modes said", "[viewer][gl]")
