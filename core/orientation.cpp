@@ -130,7 +130,7 @@ const char* toString(SlicePlane plane)
 SliceFrame sliceFrame(const glm::dmat3& boxAxes, glm::dvec3 extent, SlicePlane plane, double position, Convention convention)
 {
     const double lateral = convention == Convention::Radiological ? -1.0 : 1.0;  // the image's right: L or R
-    glm::dvec3 right, up;
+    glm::dvec3 right(0.0), up(0.0);
     switch (plane) {
     case SlicePlane::Axial: right = {lateral, 0, 0}; up = {0, 1, 0}; break;
     case SlicePlane::Coronal: right = {lateral, 0, 0}; up = {0, 0, 1}; break;
