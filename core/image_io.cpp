@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <fstream>
 #include <memory>
 #include <vector>
 
@@ -30,12 +31,48 @@ struct TiffCloser {
 };
 using TiffHandle = std::unique_ptr<TIFF, TiffCloser>;
 
+// No image codec of PNG or TIFF (deflate, LZW, PackBits) expands its data by more than this; a
+// header that claims more pixels than its file can hold is refused before anything is allocated.
+constexpr std::uintmax_t kMaxExpansion = 4096;
+
+void checkClaimedSize(const std::filesystem::path& path, std::uint64_t width, std::uint64_t height, std::uint64_t bytesPerPixel)
+{
+    std::error_code ec;
+    const std::uintmax_t fileBytes = std::filesystem::file_size(path, ec);
+    const std::uint64_t claimed = width * height * bytesPerPixel;  // both at most 2^32: no overflow below 2^64 / 16
+    if (ec || claimed / kMaxExpansion > fileBytes)
+        throw InputError(path.string() + ": declares " + std::to_string(width) + "x" + std::to_string(height) + " pixels (" +
+                         std::to_string(claimed) + " bytes), more than its " + std::to_string(ec ? 0 : fileBytes) +
+                         " bytes can hold (at most " + std::to_string(kMaxExpansion) + " times their size)");
+}
+
+// A PNG ends with its IEND chunk: without it the file was cut short.
+bool endsWithIend(const std::filesystem::path& path)
+{
+    static constexpr unsigned char iend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    if (!in || in.tellg() < static_cast<std::streamoff>(sizeof iend))
+        return false;
+    in.seekg(-static_cast<std::streamoff>(sizeof iend), std::ios::end);
+    unsigned char tail[sizeof iend];
+    in.read(reinterpret_cast<char*>(tail), sizeof tail);
+    return in && std::memcmp(tail, iend, sizeof iend) == 0;
+}
+
 Image readPng(const std::filesystem::path& path)
 {
     png_image png{};
     png.version = PNG_IMAGE_VERSION;
     if (!png_image_begin_read_from_file(&png, path.c_str()))
         throw InputError(path.string() + ": not a readable PNG (" + png.message + ")");
+    try {
+        checkClaimedSize(path, png.width, png.height, 4);
+        if (!endsWithIend(path))
+            throw InputError(path.string() + ": truncated PNG (it does not end with an IEND chunk)");
+    } catch (...) {
+        png_image_free(&png);
+        throw;
+    }
     png.format = PNG_FORMAT_RGBA;
     std::vector<std::uint8_t> buffer(PNG_IMAGE_SIZE(png));
     if (!png_image_finish_read(&png, nullptr, buffer.data(), 0, nullptr)) {
@@ -66,16 +103,23 @@ Image readTiff(const std::filesystem::path& path)
     TIFFGetFieldDefaulted(tiff.get(), TIFFTAG_BITSPERSAMPLE, &bits);
     TIFFGetFieldDefaulted(tiff.get(), TIFFTAG_SAMPLEFORMAT, &format);
     TIFFGetFieldDefaulted(tiff.get(), TIFFTAG_PLANARCONFIG, &planar);
+    std::uint16_t photometric = PHOTOMETRIC_MINISBLACK;
+    TIFFGetFieldDefaulted(tiff.get(), TIFFTAG_PHOTOMETRIC, &photometric);
     const bool isFloat = format == SAMPLEFORMAT_IEEEFP && bits == 32;
     const bool isUnsigned = format == SAMPLEFORMAT_UINT && (bits == 8 || bits == 16);
+    // The rows are read as width x samples values: a layout whose scanline holds fewer (YCbCr
+    // with chroma subsampling) is refused, not read past its end.
+    const std::uint64_t rowBytes = static_cast<std::uint64_t>(width) * samples * (bits / 8);
     if (width == 0 || height == 0 || width > 65536 || height > 65536 || samples < 1 ||
         samples > 4 || planar != PLANARCONFIG_CONTIG || !(isFloat || isUnsigned) ||
-        TIFFIsTiled(tiff.get()))
+        TIFFIsTiled(tiff.get()) || photometric == PHOTOMETRIC_YCBCR ||
+        static_cast<std::uint64_t>(TIFFScanlineSize64(tiff.get())) < rowBytes)
         throw InputError(path.string() +
                          ": unsupported TIFF image (need 1-4 contiguous samples of 8/16-bit "
-                         "unsigned or 32-bit float, in strips)");
+                         "unsigned or 32-bit float, in strips, not YCbCr)");
+    checkClaimedSize(path, width, height, static_cast<std::uint64_t>(samples) * (bits / 8));
     Image image(static_cast<int>(width), static_cast<int>(height));
-    std::vector<std::byte> row(static_cast<std::size_t>(TIFFScanlineSize(tiff.get())));
+    std::vector<std::byte> row(static_cast<std::size_t>(TIFFScanlineSize64(tiff.get())));
     for (std::uint32_t y = 0; y < height; ++y) {
         if (TIFFReadScanline(tiff.get(), row.data(), y, 0) < 0)
             throw InputError(path.string() + ": corrupt TIFF (" +
