@@ -157,6 +157,9 @@ int runRender(const std::vector<std::string>& args)
             std::error_code ec;
             if (!folder.empty() && !std::filesystem::is_directory(folder, ec))
                 throw core::InputError(*path + ": folder '" + folder.string() + "' does not exist");
+            // All or nothing: an output that cannot be written is refused before any is.
+            if (std::filesystem::is_directory(*path, ec))
+                throw core::InputError(*path + ": is a folder, not a file to write");
         }
 
     const core::Volume volume = datasets::loadVolume(o.volume);

@@ -17,6 +17,8 @@ void writeAtomically(const std::filesystem::path& target,
     std::error_code ec;
     if (!fs::is_directory(folder, ec))
         throw InputError(target.string() + ": folder '" + folder.string() + "' does not exist");
+    if (fs::is_directory(target, ec))
+        throw InputError(target.string() + ": is a folder, not a file to write");
     // The temporary keeps the extension last so that libraries choosing a codec by name agree.
     const fs::path temp = folder / ("." + target.stem().string() + ".partial-" +
                                     std::to_string(getpid()) + target.extension().string());
@@ -28,8 +30,10 @@ void writeAtomically(const std::filesystem::path& target,
     }
     fs::rename(temp, target, ec);
     if (ec) {
+        // The reason first: removing the temporary overwrites the error code.
+        const std::string reason = ec.message();
         fs::remove(temp, ec);
-        throw InputError(target.string() + ": cannot write (" + ec.message() + ")");
+        throw InputError(target.string() + ": cannot write (" + reason + ")");
     }
 }
 

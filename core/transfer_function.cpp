@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace cornrow::core {
@@ -170,12 +171,17 @@ TransferFunction TransferFunction::inDataUnits(std::vector<TransferPoint> points
 
 TransferFunction TransferFunction::fromJsonFile(const std::filesystem::path& path)
 {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+        throw InputError(path.string() + (std::filesystem::exists(path, ec) ? ": not a regular file (a folder, a FIFO or a device)"
+                                                                           : ": no such transfer function file"));
     std::ifstream in(path);
     if (!in)
         throw InputError(path.string() + ": cannot open transfer function file");
     nlohmann::json json;
     try {
-        in >> json;
+        // The whole file is one JSON value: text after it is an error, not ignored.
+        json = nlohmann::json::parse(std::string(std::istreambuf_iterator<char>(in), {}));
     } catch (const nlohmann::json::exception& e) {
         throw InputError(path.string() + ": not valid JSON (" + std::string(e.what()) + ")");
     }

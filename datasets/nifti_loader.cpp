@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -296,7 +297,16 @@ public:
         while (done < n) {
             const auto want = static_cast<unsigned>(std::min(n - done, kReadChunk));
             const int got = gzread(file_.get(), dest + done, want);
-            if (got < 0) {
+            // An end of data can hide an error: a stream cut short (its callers say what was
+            // missing), or a damaged one.
+            int pending = Z_OK;
+            if (got == 0)
+                gzerror(file_.get(), &pending);
+            if (pending == Z_BUF_ERROR) {
+                cutShort_ = true;
+                break;
+            }
+            if (got < 0 || (pending != Z_OK && pending != Z_STREAM_END)) {
                 int code = Z_OK;
                 std::string message = gzerror(file_.get(), &code);
                 if (code == Z_ERRNO)
@@ -312,6 +322,9 @@ public:
         }
         return done;
     }
+
+    // Whether the gzip stream ended before its trailer (its CRC and length).
+    bool cutShort() const { return cutShort_; }
 
     std::size_t skip(std::size_t n)
     {
@@ -330,6 +343,7 @@ public:
 private:
     std::string name_;
     GzHandle file_;
+    bool cutShort_ = false;
 };
 
 template <typename From, typename To>
@@ -398,6 +412,28 @@ void readVoxels(GzReader& in, const std::string& name, const Datatype& datatype,
 
 }  // namespace
 
+// Deflate expands its input at most 1032 times: a gzipped header that claims more voxels than
+// that is refused before the volume is allocated; an uncompressed one must hold them.
+constexpr std::uintmax_t kMaxDeflateExpansion = 1032;
+
+void checkClaimFitsFile(const fs::path& path, const std::string& name, std::size_t voxOffset, std::size_t voxelBytes)
+{
+    std::error_code ec;
+    const std::uintmax_t fileBytes = fs::file_size(path, ec);
+    if (ec)
+        return;  // the reads below say what is wrong
+    unsigned char magic[2] = {};
+    std::ifstream(path, std::ios::binary).read(reinterpret_cast<char*>(magic), 2);
+    const bool gzipped = magic[0] == 0x1f && magic[1] == 0x8b;
+    const std::uintmax_t needed = voxOffset + voxelBytes;
+    if (!gzipped && needed > fileBytes)
+        throwTruncated(name, voxelBytes, fileBytes > voxOffset ? static_cast<std::size_t>(fileBytes - voxOffset) : 0);
+    if (gzipped && needed / kMaxDeflateExpansion > fileBytes)
+        throw core::InputError(name + ": the header declares " + str(voxelBytes) + " bytes of voxels, more than its " +
+                               str(fileBytes) + " compressed bytes can hold (deflate expands at most " +
+                               str(kMaxDeflateExpansion) + " times)");
+}
+
 core::Volume loadNifti(const std::filesystem::path& path)
 {
     const std::string name = path.string();
@@ -437,6 +473,7 @@ core::Volume loadNifti(const std::filesystem::path& path)
     const auto voxOffset = static_cast<std::size_t>(h.voxOffset);
 
     const std::size_t voxelCount = core::checkedVoxelCount(name, dims, *datatype.type);
+    checkClaimFitsFile(path, name, voxOffset, voxelCount * static_cast<std::size_t>(datatype.bits / 8));
     core::Volume volume(name, dims, spacing, *datatype.type);
 
     if (std::isfinite(h.sclSlope) && h.sclSlope != 0.0f) {
@@ -466,6 +503,12 @@ core::Volume loadNifti(const std::filesystem::path& path)
     if (skipped < voxOffset - kHeaderBytes)
         throwTruncated(name, expected, 0);
     readVoxels(in, name, datatype, h.swapped, volume);
+    // One byte more makes zlib read a gzip stream's trailer and check its CRC and length: a
+    // stream cut short after the voxels is an error, not a volume.
+    std::byte after{};
+    in.read(&after, 1);
+    if (in.cutShort())
+        throw core::InputError(name + ": truncated: the gzip stream ends before its trailer (CRC and length)");
     return volume;
 }
 

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <optional>
 #include <limits>
 #include <regex>
@@ -28,12 +29,16 @@ struct RawLayout {
 RawLayout layoutFromSidecar(const std::filesystem::path& sidecar)
 {
     const std::string name = sidecar.string();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(sidecar, ec))
+        throw core::InputError(name + ": the sidecar is not a regular file (a folder, a FIFO or a device)");
     std::ifstream in(sidecar);
     if (!in)
         throw core::InputError(name + ": cannot open sidecar");
     nlohmann::json json;
     try {
-        in >> json;
+        // The whole file is one JSON value: text after it is an error, not ignored.
+        json = nlohmann::json::parse(std::string(std::istreambuf_iterator<char>(in), {}));
     } catch (const nlohmann::json::exception& e) {
         throw core::InputError(name + ": not valid JSON (" + std::string(e.what()) + ")");
     }
@@ -150,9 +155,13 @@ core::Volume loadRaw(const std::filesystem::path& path)
     const std::filesystem::path sidecar = path.string() + ".json";
     const RawLayout layout = std::filesystem::exists(sidecar, ec) ? layoutFromSidecar(sidecar)
                                                                   : layoutFromName(path);
+    const std::uint64_t actual = std::filesystem::file_size(path, ec);
+    // Before the sum below, which a header near 2^64 bytes would wrap.
+    if (layout.headerBytes > actual)
+        throw core::InputError(name + ": \"header_bytes\" " + std::to_string(layout.headerBytes) + " is more than the file's " +
+                               std::to_string(actual) + " bytes");
     const std::size_t count = core::checkedVoxelCount(name, layout.dims, layout.type);
     const std::uint64_t expected = count * core::bytesPerVoxel(layout.type) + layout.headerBytes;
-    const std::uint64_t actual = std::filesystem::file_size(path, ec);
     if (actual != expected) {
         std::ostringstream s;
         s << name << ": file has " << actual << " bytes, but dims " << layout.dims.x << "x"

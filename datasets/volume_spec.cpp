@@ -7,6 +7,7 @@
 #include "datasets/tiff_loader.h"
 
 #include <algorithm>
+#include <stdexcept>
 #include <cmath>
 #include <filesystem>
 #include <regex>
@@ -80,8 +81,18 @@ GeneratorSettings settingsFromKeys(const std::string& spec, std::map<std::string
         if (!std::regex_match(it->second, m, std::regex(number + "," + number + "," + number)))
             throw InputError(spec + ": key 'spacing' expects X,Y,Z (positive numbers), got '" +
                              it->second + "'");
-        for (int i = 0; i < 3; ++i)
-            s.spacing[i] = std::stod(m[i + 1].str());
+        for (int i = 0; i < 3; ++i) {
+            // The pattern admits 1e400, which no double holds.
+            double value = 0.0;
+            try {
+                value = std::stod(m[i + 1].str());
+            } catch (const std::out_of_range&) {
+                value = 0.0;
+            }
+            if (!(value > 0.0) || !std::isfinite(value))
+                throw InputError(spec + ": key 'spacing' expects X,Y,Z (positive, finite numbers), got '" + it->second + "'");
+            s.spacing[i] = value;
+        }
         keys.erase(it);
     }
     if (const auto it = keys.find("type"); it != keys.end()) {
@@ -120,6 +131,9 @@ core::Volume loadVolume(const std::string& spec)
         throw InputError(spec + ": no such file or folder");
     if (std::filesystem::is_directory(path, ec))
         return loadTiff(path);
+    // A FIFO would block the reader forever, a device never ends: files only (links followed).
+    if (!std::filesystem::is_regular_file(path, ec))
+        throw InputError(spec + ": not a regular file (a FIFO, a device or a socket)");
     const std::string name = lower(path.filename().string());
     if (name.ends_with(".raw"))
         return loadRaw(path);

@@ -453,3 +453,15 @@ TEST_CASE("render: a CT preset brings its window in Hounsfield units; --window b
     CHECK(view.exitCode == 2);
     CHECK(view.err.find("--view") != std::string::npos);
 }
+
+TEST_CASE("render's outputs are all or nothing: one that cannot be written stops it before any is (issue 15)", "[app]")
+{
+    const test::TempDir dir;
+    std::filesystem::create_directory(dir / "dir.tif");
+    const Result r = runCornrow("render --size 8x8 --out " + (dir / "a.png").string() + " --out-float " + (dir / "dir.tif").string());
+    CHECK(r.exitCode == 2);
+    CHECK(r.err.find("is a folder, not a file to write") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(dir / "a.png"));
+    const Result tf = runCornrow("render --size 8x8 --tf " + dir.path().string() + "/dir.tif.json");
+    CHECK(tf.exitCode == 2);
+}

@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <fstream>
 
 using cornrow::core::InputError;
@@ -90,4 +91,13 @@ TEST_CASE("the classified table is premultiplied and opacity-corrected for its o
     }
     const auto uncorrected = core::classifiedLookupTable(tf, n, 4.0, false);
     CHECK(uncorrected[512].a == Approx(tf.lookupTable(n)[512].a));
+}
+
+TEST_CASE("a transfer-function path that is a folder, or a file with text after its JSON, is an input error (issue 15)", "[core]")
+{
+    cornrow::test::TempDir dir;
+    std::filesystem::create_directory(dir / "folder.json");
+    CHECK_THROWS_AS(cornrow::core::TransferFunction::fromSpec((dir / "folder.json").string()), cornrow::core::InputError);
+    std::ofstream(dir / "trailing.json") << R"({"points": [[0, 0, 0, 0, 0], [1, 1, 1, 1, 1]]} {"points": []})";
+    CHECK_THROWS_WITH(cornrow::core::TransferFunction::fromSpec((dir / "trailing.json").string()), Catch::Contains("not valid JSON"));
 }

@@ -6,6 +6,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
+
+#include <filesystem>
 #include <fstream>
 
 using cornrow::core::InputError;
@@ -61,4 +64,55 @@ TEST_CASE("paths dispatch by extension; unknown ones are named", "[datasets]")
     CHECK_THROWS_WITH(loadVolume((dir / "v.vtk").string()), Catch::Contains("v.vtk") && Catch::Contains("unknown volume format"));
     CHECK_THROWS_WITH(loadVolume((dir / "gone.nii").string()), Catch::Contains("gone.nii") && Catch::Contains("no such file"));
     CHECK_THROWS_AS(loadVolume(""), InputError);
+}
+
+// The findings of issue 15's outside fuzzing pass, each answered with one line and no large
+// allocation.
+TEST_CASE("bad files found by fuzzing: headers that overclaim, FIFOs, devices, folders, wrapped sizes", "[datasets]")
+{
+    namespace test = cornrow::test;
+    test::TempDir dir;
+    const auto fails = [&](const std::string& spec, const std::string& expected) {
+        INFO(spec);
+        CHECK_THROWS_WITH(loadVolume(spec), Catch::Contains(expected));
+    };
+    // A 416-byte NIfTI declaring 1500 x 1500 x 1000 float32 (9 GB): refused at once.
+    {
+        const auto small = test::makeTestVolume(VoxelType::Float32, {4, 4, 4});
+        test::NiftiHeader h = test::niftiHeaderFor(small);
+        h.dim = {3, 1500, 1500, 1000, 1, 1, 1, 1};
+        test::writeNiftiFile(dir / "claims.nii", h, small.bytes(), false, false);
+        fails((dir / "claims.nii").string(), "truncated: expected 9000000000 bytes of voxel data, found 256");
+        test::writeNiftiFile(dir / "claims.nii.gz", h, small.bytes(), true, false);
+        fails((dir / "claims.nii.gz").string(), "compressed bytes can hold");
+    }
+    // A .nii.gz cut before its gzip trailer (CRC and length): the stream is incomplete.
+    {
+        const auto v = test::makeTestVolume(VoxelType::Int16, {8, 8, 8});
+        test::writeNifti(dir / "cut.nii.gz", v, true, false);
+        std::filesystem::resize_file(dir / "cut.nii.gz", std::filesystem::file_size(dir / "cut.nii.gz") - 8);
+        fails((dir / "cut.nii.gz").string(), "the gzip stream ends before its trailer");
+    }
+    // A FIFO would block forever; a link to a device never ends.
+    for (const char* name : {"fifo.nii", "fifo.nii.gz", "fifo.tif"}) {
+        REQUIRE(mkfifo((dir / name).c_str(), 0600) == 0);
+        fails((dir / name).string(), "not a regular file");
+    }
+    std::filesystem::create_symlink("/dev/zero", dir / "zero.raw");
+    fails((dir / "zero.raw").string(), "not a regular file");
+    // A sidecar that is a folder, or has text after its JSON; a header_bytes near 2^64.
+    {
+        const auto v = test::makeTestVolume(VoxelType::UInt8, {4, 4, 4});
+        test::writeRaw(dir / "folder.raw", v);
+        std::filesystem::create_directory(dir / "folder.raw.json");
+        fails((dir / "folder.raw").string(), "not a regular file");
+        test::writeRaw(dir / "trailing.raw", v);
+        std::ofstream(dir / "trailing.raw.json") << R"({"dims": [4, 4, 4], "type": "uint8"} garbage)";
+        fails((dir / "trailing.raw").string(), "not valid JSON");
+        test::writeRaw(dir / "wrap.raw", v);
+        std::ofstream(dir / "wrap.raw.json") << R"({"dims": [4, 4, 4], "type": "uint8", "header_bytes": 18446744073709551600})";
+        fails((dir / "wrap.raw").string(), "\"header_bytes\" 18446744073709551600 is more than the file's 64 bytes");
+    }
+    // A spacing no double holds.
+    fails("synthetic:sphere:spacing=1e400,1,1", "positive, finite numbers");
 }
