@@ -126,6 +126,25 @@ PageFormat readFormat(TIFF* tif, const std::string& where)
     return format;
 }
 
+// No TIFF codec (deflate, LZW, PackBits) expands its data by more than this: a page or tile
+// that claims more than its file can hold is refused before anything is allocated.
+constexpr std::uintmax_t kMaxExpansion = 4096;
+
+void checkClaim(const std::string& where, std::uintmax_t claimedBytes, std::uintmax_t fileBytes)
+{
+    if (claimedBytes / kMaxExpansion > fileBytes)
+        throw core::InputError(where + ": declares " + std::to_string(claimedBytes) + " bytes of pixels, more than its " +
+                               std::to_string(fileBytes) + " bytes can hold (at most " + std::to_string(kMaxExpansion) +
+                               " times their size)");
+}
+
+std::uintmax_t fileBytesOf(const fs::path& path)
+{
+    std::error_code ec;
+    const std::uintmax_t bytes = fs::file_size(path, ec);
+    return ec ? 0 : bytes;
+}
+
 // Reads the current directory's pixels into dest (width * height values, rows in file order).
 void readPixels(TIFF* tif, const PageFormat& format, std::byte* dest, const fs::path& file,
                 const std::string& where, const core::TiffErrorCapture& capture)
@@ -157,6 +176,8 @@ void readPixels(TIFF* tif, const PageFormat& format, std::byte* dest, const fs::
         throw core::InputError(where + ": tiled image without a tile size");
     const std::size_t tileRowBytes = static_cast<std::size_t>(tileWidth) * valueBytes;
     const tmsize_t tileBytes = TIFFTileSize(tif);
+    if (tileBytes > 0)
+        checkClaim(where + ": one tile", static_cast<std::uintmax_t>(tileBytes), fileBytesOf(file));
     if (tileBytes <= 0 || static_cast<std::size_t>(tileBytes) < tileRowBytes * tileHeight)
         throw core::InputError(where + ": unexpected tile size " + std::to_string(tileBytes) +
                                " for " + std::to_string(tileWidth) + "x" +
@@ -316,6 +337,7 @@ core::Volume loadMultiPage(const fs::path& path)
         throw core::InputError(pageLabel(pages) + ": cannot read the page (" +
                                reason(capture, path) + ")");
 
+    checkClaim(name, static_cast<std::uintmax_t>(sliceBytes(first)) * pages, fileBytesOf(path));
     core::Volume volume = makeVolume(path, first, pages, calibration);
     const std::size_t slice = sliceBytes(first);
     if (!TIFFSetDirectory(tif.get(), 0))
@@ -421,6 +443,10 @@ core::Volume loadFolder(const fs::path& folder)
         if (k == 0) {
             first = format;
             slice = sliceBytes(first);
+            std::uintmax_t folderBytes = 0;
+            for (const auto& f : files)
+                folderBytes += fileBytesOf(f);
+            checkClaim(folder.string(), static_cast<std::uintmax_t>(slice) * files.size(), folderBytes);
             volume.emplace(makeVolume(folder, first, files.size(), readCalibration(tif.get())));
         } else if (format != first) {
             throw core::InputError(folder.string() + ": " + files[k].filename().string() + " is " +

@@ -350,3 +350,39 @@ TEST_CASE("loadTiff refuses bad input with one line naming the file", "[datasets
 }
 
 }  // namespace cornrow
+
+TEST_CASE("TIFF headers that claim more than their file holds are refused before allocation (issue 15)", "[datasets]")
+{
+    const cornrow::test::TempDir dir;
+    // 65536 x 65536 (4 GiB) declared in a file of a few hundred bytes.
+    {
+        TIFF* tiff = TIFFOpen((dir / "huge.tif").c_str(), "w");
+        REQUIRE(tiff);
+        TIFFSetField(tiff, TIFFTAG_IMAGEWIDTH, 65536u);
+        TIFFSetField(tiff, TIFFTAG_IMAGELENGTH, 65536u);
+        TIFFSetField(tiff, TIFFTAG_SAMPLESPERPIXEL, 1);
+        TIFFSetField(tiff, TIFFTAG_BITSPERSAMPLE, 8);
+        TIFFSetField(tiff, TIFFTAG_PHOTOMETRIC, PHOTOMETRIC_MINISBLACK);
+        TIFFSetField(tiff, TIFFTAG_ROWSPERSTRIP, 65536u);
+        unsigned char data[16] = {};
+        TIFFWriteRawStrip(tiff, 0, data, sizeof data);
+        TIFFClose(tiff);
+    }
+    CHECK_THROWS_WITH(cornrow::datasets::loadTiff(dir / "huge.tif"), Catch::Contains("can hold"));
+    // An 8 x 8 image in tiles of 16 x 2^28: a tile buffer of 4 GiB for 64 pixels.
+    {
+        TIFF* tiff = TIFFOpen((dir / "tiles.tif").c_str(), "w");
+        REQUIRE(tiff);
+        TIFFSetField(tiff, TIFFTAG_IMAGEWIDTH, 8u);
+        TIFFSetField(tiff, TIFFTAG_IMAGELENGTH, 8u);
+        TIFFSetField(tiff, TIFFTAG_SAMPLESPERPIXEL, 1);
+        TIFFSetField(tiff, TIFFTAG_BITSPERSAMPLE, 8);
+        TIFFSetField(tiff, TIFFTAG_PHOTOMETRIC, PHOTOMETRIC_MINISBLACK);
+        TIFFSetField(tiff, TIFFTAG_TILEWIDTH, 16u);
+        TIFFSetField(tiff, TIFFTAG_TILELENGTH, 1u << 28);
+        unsigned char data[16] = {};
+        TIFFWriteRawTile(tiff, 0, data, sizeof data);
+        TIFFClose(tiff);
+    }
+    CHECK_THROWS_WITH(cornrow::datasets::loadTiff(dir / "tiles.tif"), Catch::Contains("one tile"));
+}
