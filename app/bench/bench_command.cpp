@@ -176,17 +176,18 @@ int runBench(const std::vector<std::string>& args)
         return 0;
     const BenchPlan plan = planBench(parsed);
     const fs::path dir(plan.base.benchOut);
+
+    // Everything is loaded first so that progress can count the work, and so that a volume
+    // that does not load leaves no output folder behind.
+    std::vector<core::Volume> volumes;
+    for (const auto& spec : plan.volumes)
+        volumes.push_back(datasets::loadVolume(spec));
     std::error_code ec;
     fs::create_directories(dir / "cache", ec);
     if (plan.base.benchImages)
         fs::create_directories(dir / "images", ec);
     if (!fs::is_directory(dir / "cache", ec) || (plan.base.benchImages && !fs::is_directory(dir / "images", ec)))
         throw InputError(plan.base.benchOut + ": cannot create the output folder");
-
-    // Everything is loaded first so that progress can count the work.
-    std::vector<core::Volume> volumes;
-    for (const auto& spec : plan.volumes)
-        volumes.push_back(datasets::loadVolume(spec));
     std::size_t samplings = 0;
     for (const auto& mode : plan.modes) {
         Options o;
