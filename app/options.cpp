@@ -320,9 +320,10 @@ std::vector<Flag> makeTable()
                  "space: anterior faces the subject, head up; superior looks down from above, anterior up", "anterior",
                  {R, B, V}, true, false, std::nullopt, compositing,
                  [](auto& f, auto& v) -> S {
-                     const auto w = choice<core::View>(f, v, {{"anterior", core::View::Anterior}, {"posterior", core::View::Posterior},
-                                                              {"left", core::View::Left}, {"right", core::View::Right},
-                                                              {"superior", core::View::Superior}, {"inferior", core::View::Inferior}});
+                     std::vector<std::pair<std::string, core::View>> views;
+                     for (const core::View view : core::kAllViews)
+                         views.emplace_back(core::toString(view), view);
+                     const auto w = choice<core::View>(f, v, views);
                      return [w](Options& o) { o.frame.camera.view = w; };
                  }});
     t.push_back({"--azimuth", "--azimuths", "DEG", "the camera's rotation from the view about the view's up", "0", {R, B, V}, true, false,

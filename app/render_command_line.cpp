@@ -15,23 +15,13 @@ namespace cornrow::app {
 
 namespace {
 
-bool samePoints(const std::vector<core::TransferPoint>& a, const std::vector<core::TransferPoint>& b)
-{
-    if (a.size() != b.size())
-        return false;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        if (a[i].t != b[i].t || a[i].rgba != b[i].rgba)
-            return false;
-    return true;
-}
-
 // The --tf value that names exactly these points.
 std::string transferSpec(const core::TransferFunction& tf)
 {
     const std::string& name = tf.name();
     const auto presets = core::TransferFunction::presetNames();
     if (std::find(presets.begin(), presets.end(), name) != presets.end() &&
-        samePoints(core::TransferFunction::preset(name).points(), tf.points()) &&
+        core::samePoints(core::TransferFunction::preset(name).points(), tf.points()) &&
         core::TransferFunction::presetInDataUnits(name) == tf.dataWindow().has_value())
         return name;
     if (name.size() > 5 && name.ends_with(".json"))

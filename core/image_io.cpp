@@ -2,6 +2,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/input_limits.h"
 #include "core/tiff_errors.h"
 
 #include <png.h>
@@ -31,19 +32,14 @@ struct TiffCloser {
 };
 using TiffHandle = std::unique_ptr<TIFF, TiffCloser>;
 
-// No image codec of PNG or TIFF (deflate, LZW, PackBits) expands its data by more than this; a
-// header that claims more pixels than its file can hold is refused before anything is allocated.
-constexpr std::uintmax_t kMaxExpansion = 4096;
-
+// A header that claims more pixels than its file can hold is refused before anything is allocated.
 void checkClaimedSize(const std::filesystem::path& path, std::uint64_t width, std::uint64_t height, std::uint64_t bytesPerPixel)
 {
     std::error_code ec;
     const std::uintmax_t fileBytes = std::filesystem::file_size(path, ec);
-    const std::uint64_t claimed = width * height * bytesPerPixel;  // both at most 2^32: no overflow below 2^64 / 16
-    if (ec || claimed / kMaxExpansion > fileBytes)
-        throw InputError(path.string() + ": declares " + std::to_string(width) + "x" + std::to_string(height) + " pixels (" +
-                         std::to_string(claimed) + " bytes), more than its " + std::to_string(ec ? 0 : fileBytes) +
-                         " bytes can hold (at most " + std::to_string(kMaxExpansion) + " times their size)");
+    // width and height are at most 2^32 and bytesPerPixel 16: no overflow.
+    checkClaimFits(path.string(), std::to_string(width) + "x" + std::to_string(height) + " pixels", width * height * bytesPerPixel,
+                   ec ? 0 : fileBytes, kImageCodecMaxExpansion);
 }
 
 // A PNG ends with its IEND chunk: without it the file was cut short.

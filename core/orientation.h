@@ -11,6 +11,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <string>
 
 namespace cornrow::core {
@@ -43,6 +44,7 @@ EdgeLabels edgeLabels(const glm::dvec3& worldRight, const glm::dvec3& worldUp);
 
 // The standard views of a 3D viewer: where the camera stands, looking at the volume's centre.
 enum class View { Anterior, Posterior, Left, Right, Superior, Inferior };
+inline constexpr std::array kAllViews{View::Anterior, View::Posterior, View::Left, View::Right, View::Superior, View::Inferior};
 const char* toString(View view);
 
 // The view's frame in world space: columns right, up and towards the eye (right-handed). Azimuth

@@ -128,6 +128,16 @@ TransferFunction::TransferFunction(std::vector<TransferPoint> points, const std:
     }
 }
 
+bool samePoints(const std::vector<TransferPoint>& a, const std::vector<TransferPoint>& b)
+{
+    if (a.size() != b.size())
+        return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (a[i].t != b[i].t || a[i].rgba != b[i].rgba)
+            return false;
+    return true;
+}
+
 TransferFunction TransferFunction::preset(std::string_view name)
 {
     if (auto hounsfield = hounsfieldPresetPoints(name); !hounsfield.empty()) {

@@ -23,6 +23,9 @@ struct TransferPoint {
     glm::dvec4 rgba;  // straight (not premultiplied) colour, opacity
 };
 
+// Whether two lists of points are the same, exactly (what a cache of tables keys on).
+bool samePoints(const std::vector<TransferPoint>& a, const std::vector<TransferPoint>& b);
+
 class TransferFunction {
 public:
     // Throws InputError naming `source` if points are empty, t is not ascending in [0,1], or a

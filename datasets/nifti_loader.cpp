@@ -1,6 +1,7 @@
 #include "datasets/nifti_loader.h"
 
 #include "core/error.h"
+#include "core/input_limits.h"
 #include "datasets/byte_order.h"
 
 #include <zlib.h>
@@ -412,10 +413,8 @@ void readVoxels(GzReader& in, const std::string& name, const Datatype& datatype,
 
 }  // namespace
 
-// Deflate expands its input at most 1032 times: a gzipped header that claims more voxels than
-// that is refused before the volume is allocated; an uncompressed one must hold them.
-constexpr std::uintmax_t kMaxDeflateExpansion = 1032;
-
+// Before the volume is allocated: an uncompressed file must hold the voxels its header claims, a
+// gzipped one at most deflate's expansion of its size.
 void checkClaimFitsFile(const fs::path& path, const std::string& name, std::size_t voxOffset, std::size_t voxelBytes)
 {
     std::error_code ec;
@@ -428,10 +427,8 @@ void checkClaimFitsFile(const fs::path& path, const std::string& name, std::size
     const std::uintmax_t needed = voxOffset + voxelBytes;
     if (!gzipped && needed > fileBytes)
         throwTruncated(name, voxelBytes, fileBytes > voxOffset ? static_cast<std::size_t>(fileBytes - voxOffset) : 0);
-    if (gzipped && needed / kMaxDeflateExpansion > fileBytes)
-        throw core::InputError(name + ": the header declares " + str(voxelBytes) + " bytes of voxels, more than its " +
-                               str(fileBytes) + " compressed bytes can hold (deflate expands at most " +
-                               str(kMaxDeflateExpansion) + " times)");
+    if (gzipped)
+        core::checkClaimFits(name, "voxels", needed, fileBytes, core::kDeflateMaxExpansion);
 }
 
 core::Volume loadNifti(const std::filesystem::path& path)

@@ -1,6 +1,7 @@
 #include "datasets/tiff_loader.h"
 
 #include "core/error.h"
+#include "core/input_limits.h"
 #include "core/tiff_errors.h"
 
 #include <tiffio.h>
@@ -126,16 +127,10 @@ PageFormat readFormat(TIFF* tif, const std::string& where)
     return format;
 }
 
-// No TIFF codec (deflate, LZW, PackBits) expands its data by more than this: a page or tile
-// that claims more than its file can hold is refused before anything is allocated.
-constexpr std::uintmax_t kMaxExpansion = 4096;
-
+// Pages and tiles that claim more than their files can hold are refused before allocation.
 void checkClaim(const std::string& where, std::uintmax_t claimedBytes, std::uintmax_t fileBytes)
 {
-    if (claimedBytes / kMaxExpansion > fileBytes)
-        throw core::InputError(where + ": declares " + std::to_string(claimedBytes) + " bytes of pixels, more than its " +
-                               std::to_string(fileBytes) + " bytes can hold (at most " + std::to_string(kMaxExpansion) +
-                               " times their size)");
+    core::checkClaimFits(where, "pixels", claimedBytes, fileBytes, core::kImageCodecMaxExpansion);
 }
 
 std::uintmax_t fileBytesOf(const fs::path& path)

@@ -107,9 +107,12 @@ template <> const std::vector<std::pair<gradients::GradientMethod, std::string>>
 }
 template <> const std::vector<std::pair<core::View, std::string>>& names()
 {
-    static const std::vector<std::pair<core::View, std::string>> n{
-        {core::View::Anterior, "anterior"}, {core::View::Posterior, "posterior"}, {core::View::Left, "left"},
-        {core::View::Right, "right"},       {core::View::Superior, "superior"},   {core::View::Inferior, "inferior"}};
+    static const auto n = [] {
+        std::vector<std::pair<core::View, std::string>> views;
+        for (const core::View view : core::kAllViews)
+            views.emplace_back(view, core::toString(view));
+        return views;
+    }();
     return n;
 }
 

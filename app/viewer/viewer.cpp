@@ -30,6 +30,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -644,11 +645,16 @@ void Viewer::panel()
     ImGui::Separator();
 
     // The camera, as the flags of `cornrow render` would set it.
-    static const char* const kViews[] = {"anterior", "posterior", "left", "right", "superior", "inferior"};
-    int view = static_cast<int>(f.camera.view);
+    static const auto kViews = [] {
+        std::array<const char*, core::kAllViews.size()> names{};
+        for (std::size_t i = 0; i < names.size(); ++i)
+            names[i] = core::toString(core::kAllViews[i]);
+        return names;
+    }();
+    int view = static_cast<int>(std::find(core::kAllViews.begin(), core::kAllViews.end(), f.camera.view) - core::kAllViews.begin());
     measureLabel("view", 0.0f);
-    if (ImGui::Combo("view", &view, kViews, 6)) {
-        f.camera.view = static_cast<core::View>(view);
+    if (ImGui::Combo("view", &view, kViews.data(), static_cast<int>(kViews.size()))) {
+        f.camera.view = core::kAllViews[static_cast<std::size_t>(view)];
         f.camera.azimuth = f.camera.elevation = 0.0;  // the named view itself
         change = true;
     }

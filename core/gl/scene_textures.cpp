@@ -10,16 +10,6 @@ namespace cornrow::core::gl {
 
 namespace {
 
-bool samePoints(const std::vector<TransferPoint>& a, const std::vector<TransferPoint>& b)
-{
-    if (a.size() != b.size())
-        return false;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        if (a[i].t != b[i].t || a[i].rgba != b[i].rgba)
-            return false;
-    return true;
-}
-
 TexelLayout gradientLayout(GradientPacking packing)
 {
     return packing == GradientPacking::Rgb8 ? TexelLayout{GL_RGB8, GL_RGB, GL_UNSIGNED_BYTE, 3}

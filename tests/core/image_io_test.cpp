@@ -120,7 +120,7 @@ TEST_CASE("image headers that claim more than their files hold are refused befor
         chunk(out, "IDAT", idat);
         chunk(out, "IEND", {});
     }
-    CHECK_THROWS_WITH(readImage(dir / "huge.png"), Catch::Contains("declares 30000x30000 pixels") && Catch::Contains("can hold"));
+    CHECK_THROWS_WITH(readImage(dir / "huge.png"), Catch::Contains("bytes of 30000x30000 pixels") && Catch::Contains("can hold"));
     // A TIFF declaring 65536 x 65536 with one short strip.
     {
         TIFF* tiff = TIFFOpen((dir / "huge.tif").c_str(), "w");
@@ -135,7 +135,7 @@ TEST_CASE("image headers that claim more than their files hold are refused befor
         TIFFWriteRawStrip(tiff, 0, const_cast<unsigned char*>(data), sizeof data);
         TIFFClose(tiff);
     }
-    CHECK_THROWS_WITH(readImage(dir / "huge.tif"), Catch::Contains("declares 65536x65536 pixels"));
+    CHECK_THROWS_WITH(readImage(dir / "huge.tif"), Catch::Contains("bytes of 65536x65536 pixels"));
     // A PNG cut before its IEND chunk.
     writePng(dir / "cut.png", gradientImage());
     std::filesystem::resize_file(dir / "cut.png", std::filesystem::file_size(dir / "cut.png") - 12);

@@ -84,7 +84,7 @@ TEST_CASE("bad files found by fuzzing: headers that overclaim, FIFOs, devices, f
         test::writeNiftiFile(dir / "claims.nii", h, small.bytes(), false, false);
         fails((dir / "claims.nii").string(), "truncated: expected 9000000000 bytes of voxel data, found 256");
         test::writeNiftiFile(dir / "claims.nii.gz", h, small.bytes(), true, false);
-        fails((dir / "claims.nii.gz").string(), "compressed bytes can hold");
+        fails((dir / "claims.nii.gz").string(), "bytes of voxels, more than its");
     }
     // A .nii.gz cut before its gzip trailer (CRC and length): the stream is incomplete.
     {
