@@ -16,6 +16,7 @@ option(CORNROW_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF
 option(CORNROW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CORNROW_BUILD_EGL "Build cornrow-egl, the headless executable on EGL (reaches a real GPU)" ON)
 option(CORNROW_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(CORNROW_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; use with CORNROW_SANITIZE)" OFF)
 
 # Every dependency is a Debian 12 package; nothing is downloaded or vendored.
 find_package(PkgConfig REQUIRED)
@@ -38,10 +39,20 @@ target_compile_definitions(cornrow_defaults INTERFACE GLM_FORCE_CXX17
   $<$<CONFIG:Debug>:CORNROW_GL_DEBUG=1>)
 target_include_directories(cornrow_defaults INTERFACE ${PROJECT_SOURCE_DIR})
 if(CORNROW_SANITIZE)
-  # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++'s <regex> once ASan instruments it.
   target_compile_options(cornrow_defaults INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-    -fno-sanitize-recover=undefined -Wno-maybe-uninitialized)
+    -fno-sanitize-recover=undefined)
   target_link_options(cornrow_defaults INTERFACE -fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++'s <regex> once ASan instruments it.
+    target_compile_options(cornrow_defaults INTERFACE -Wno-maybe-uninitialized)
+  endif()
+endif()
+if(CORNROW_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CORNROW_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
+  endif()
+  # Coverage feedback for libFuzzer in every project library; only the fuzz targets link its main.
+  target_compile_options(cornrow_defaults INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
 add_subdirectory(shaders)
@@ -57,4 +68,10 @@ add_subdirectory(app)
 if(CORNROW_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(CORNROW_FUZZ)
+  if(NOT CORNROW_BUILD_TESTS)
+    message(FATAL_ERROR "CORNROW_FUZZ needs CORNROW_BUILD_TESTS: the seeds come from the tests' writers")
+  endif()
+  add_subdirectory(fuzz)
 endif()

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 
+#include <filesystem>
 #include <iostream>
 #include <new>
 
@@ -58,6 +59,11 @@ int main(int argc, char** argv)
         throw cornrow::core::InputError("'" + command + "': unknown command (info, render, compare, bench, help)");
     } catch (const cornrow::core::InputError& e) {
         std::cerr << "cornrow " << command << ": " << e.what() << "\n";
+        return 2;
+    } catch (const std::filesystem::filesystem_error& e) {
+        // Only paths the user named reach the file system: a path that cannot be used is bad input.
+        std::cerr << "cornrow " << command << ": " << cornrow::core::oneLine(e.path1().string()) << ": "
+                  << e.code().message() << "\n";
         return 2;
     } catch (const std::bad_alloc&) {
         std::cerr << "cornrow " << command << ": out of memory\n";

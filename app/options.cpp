@@ -392,8 +392,9 @@ std::vector<Flag> makeTable()
                  false, false,
                  std::nullopt, all,
                  [](auto& f, auto& v) -> S {
-                     if (!std::filesystem::is_directory(v))
-                         throw InputError(f + ": '" + v + "' is not a folder");
+                     std::error_code error;  // a name too long or unreadable is not a folder either
+                     if (!std::filesystem::is_directory(v, error))
+                         throw InputError(f + ": '" + v + "' is not a folder" + (error ? " (" + error.message() + ")" : ""));
                      return [v](Options& o) { o.screenshotDir = v; };
                  }});
     for (Flag& f : t) {

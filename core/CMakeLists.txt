@@ -4,7 +4,9 @@ add_library(cornrow_core STATIC
   brick_ranges.cpp
   camera.cpp
   gradient_volume.cpp
+  image.cpp
   image_io.cpp
+  input_limits.cpp
   image_labels.cpp
   image_metrics.cpp
   orientation.cpp

@@ -8,9 +8,32 @@
 
 namespace cornrow::core {
 
+// `text` with its control characters written as escapes (\n, \t, \xNN), so that a message quoting
+// what a user or a file gave stays one line.
+inline std::string oneLine(const std::string& text)
+{
+    static constexpr char kHex[] = "0123456789abcdef";
+    std::string line;
+    line.reserve(text.size());
+    for (const char c : text) {
+        const auto u = static_cast<unsigned char>(c);
+        if (c == '\n')
+            line += "\\n";
+        else if (c == '\t')
+            line += "\\t";
+        else if (c == '\r')
+            line += "\\r";
+        else if (u < 0x20 || u == 0x7f)
+            line += std::string("\\x") + kHex[u >> 4] + kHex[u & 15];
+        else
+            line += c;
+    }
+    return line;
+}
+
 class InputError : public std::runtime_error {
 public:
-    explicit InputError(const std::string& message) : std::runtime_error(message) {}
+    explicit InputError(const std::string& message) : std::runtime_error(oneLine(message)) {}
 };
 
 // The settings of a frame that a refusal can name. The renderers speak of these concepts; app/

@@ -12,11 +12,8 @@ namespace cornrow::core {
 class Image {
 public:
     Image() = default;
-    Image(int width, int height, glm::vec4 fill = glm::vec4(0.0f))
-        : width_(width), height_(height),
-          pixels_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), fill)
-    {
-    }
+    // Throws InputError if the image would not fit in memory (core/input_limits.h).
+    Image(int width, int height, glm::vec4 fill = glm::vec4(0.0f));
 
     int width() const { return width_; }
     int height() const { return height_; }

@@ -2,7 +2,7 @@
 // The one rule every loader and reader applies before allocating what a header claims: the data
 // must fit in the bytes the file really holds, after at most `maxExpansion` times their size of
 // decompression. Deflate expands at most 1032 times; no PNG or TIFF codec (deflate, LZW,
-// PackBits) more than 4096 times. Header-only, GL-free.
+// PackBits) more than 4096 times. And the memory a single input may take. GL-free.
 
 #include "core/error.h"
 
@@ -23,5 +23,14 @@ inline void checkClaimFits(const std::string& where, const std::string& what, st
                          std::to_string(fileBytes) + " bytes can hold (at most " + std::to_string(maxExpansion) +
                          " times their size)");
 }
+
+// The bytes one input (a volume, an image) may take: half the physical memory (the texture copy
+// and the gradient volume need room beside it), no more than the memory available now, nor than
+// the process's address-space or data limit, nor CORNROW_MEMORY_LIMIT (MiB) when that is set.
+// Read once per process.
+std::uintmax_t memoryBudgetBytes();
+
+// Throws InputError "SUBJECT needs N MiB, more than this machine allows (M MiB: the reason)".
+void checkFitsMemory(const std::string& subject, std::uintmax_t bytes);
 
 }  // namespace cornrow::core

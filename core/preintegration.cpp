@@ -96,7 +96,9 @@ glm::dvec4 integratePiece(const glm::dvec4& rgba0, const glm::dvec4& rgba1, doub
         const double x0 = cuts[c], x1 = cuts[c + 1];
         if (!(x1 > x0))
             continue;
-        const int parts = std::clamp(static_cast<int>(std::ceil(depth(x1) - depth(x0))), 1, 40);
+        // Where a reaches 1 the depth is infinite (or 0 * inf at x = 0): the most parts.
+        const double span = depth(x1) - depth(x0);
+        const int parts = std::isfinite(span) ? std::clamp(static_cast<int>(std::ceil(span)), 1, 40) : 40;
         const double h = (x1 - x0) / parts;
         double sum = 0.0;
         for (int p = 0; p < parts; ++p)

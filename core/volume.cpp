@@ -1,8 +1,8 @@
 #include "core/volume.h"
 
 #include "core/error.h"
+#include "core/input_limits.h"
 
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -28,15 +28,6 @@ void assertVoxelType(VoxelType actual, VoxelType expected)
 
 namespace {
 
-std::size_t physicalMemoryBytes()
-{
-    const long pages = sysconf(_SC_PHYS_PAGES);
-    const long pageSize = sysconf(_SC_PAGESIZE);
-    if (pages <= 0 || pageSize <= 0)
-        return std::numeric_limits<std::size_t>::max();
-    return static_cast<std::size_t>(pages) * static_cast<std::size_t>(pageSize);
-}
-
 std::string dimsText(glm::ivec3 dims)
 {
     std::ostringstream s;
@@ -60,15 +51,7 @@ std::size_t checkedVoxelCount(const std::string& name, glm::ivec3 dims, VoxelTyp
     const std::size_t voxelBytes = bytesPerVoxel(type);
     if (count > std::numeric_limits<std::size_t>::max() / voxelBytes)
         throw InputError(name + ": dims " + dimsText(dims) + " overflow the byte size");
-    // Half the physical memory: the texture copy and the gradient volume need room beside it.
-    const std::size_t limit = physicalMemoryBytes() / 2;
-    if (count * voxelBytes > limit) {
-        std::ostringstream s;
-        s << name << ": dims " << dimsText(dims) << " of " << toString(type) << " need "
-          << (count * voxelBytes >> 20) << " MiB, more than this machine can hold ("
-          << (limit >> 20) << " MiB)";
-        throw InputError(s.str());
-    }
+    checkFitsMemory(name + ": dims " + dimsText(dims) + " of " + std::string(toString(type)), count * voxelBytes);
     return count;
 }
 

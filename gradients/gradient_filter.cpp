@@ -1,5 +1,7 @@
 #include "gradients/gradient_filter.h"
 
+#include "core/input_limits.h"
+
 #include "core/parallel.h"
 #include "core/volume_statistics.h"
 
@@ -32,6 +34,8 @@ core::GradientVolume computeGradients(const core::Volume& volume, GradientMethod
 {
     const glm::ivec3 d = volume.dims();
     const glm::dvec3 spacing = volume.spacing();
+    // The float copy of the values and the gradients themselves, beside the volume.
+    core::checkFitsMemory(volume.name() + ": its gradient volume", volume.voxelCount() * (sizeof(float) + sizeof(glm::vec3)));
     const std::vector<float> v = finiteValues(volume);
     const auto at = [&](int x, int y, int z) {
         return v[(static_cast<std::size_t>(z) * d.y + y) * d.x + x];

@@ -5,7 +5,10 @@
 # adds the data packages its tests read).
 #   CORNROW_WERROR=ON      warnings are errors (CI turns this on)
 #   CORNROW_SANITIZE=ON    AddressSanitizer + UndefinedBehaviorSanitizer (use another CORNROW_BUILD_DIR)
+#   CORNROW_FUZZ=ON        the libFuzzer targets of fuzz/ (needs CORNROW_CXX=clang++)
+#   CORNROW_CXX=compiler   the C++ compiler of a new build folder (default: the system's c++)
 #   CORNROW_BUILD_DIR=dir  build folder (default build)
+#   CORNROW_BUILD_TARGET=t one target and what it needs (default: everything)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -31,5 +34,7 @@ build=${CORNROW_BUILD_DIR:-build}
 options=()
 [ -z "${CORNROW_WERROR:-}" ] || options+=("-DCORNROW_WERROR=$CORNROW_WERROR")
 [ -z "${CORNROW_SANITIZE:-}" ] || options+=("-DCORNROW_SANITIZE=$CORNROW_SANITIZE")
+[ -z "${CORNROW_FUZZ:-}" ] || options+=("-DCORNROW_FUZZ=$CORNROW_FUZZ")
+[ -z "${CORNROW_CXX:-}" ] || options+=("-DCMAKE_CXX_COMPILER=$(command -v "$CORNROW_CXX")")
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "${options[@]}" >/dev/null
-cmake --build "$build" -j "$(nproc)"
+cmake --build "$build" -j "$(nproc)" ${CORNROW_BUILD_TARGET:+--target "$CORNROW_BUILD_TARGET"}

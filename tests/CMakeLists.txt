@@ -13,12 +13,19 @@ target_link_libraries(cornrow_test_support
   PRIVATE TIFF::TIFF ZLIB::ZLIB nlohmann_json::nlohmann_json)
 target_include_directories(cornrow_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
+# What scripts/sanitize.sh builds: the executables of the unit and app tests (and, with
+# CORNROW_FUZZ, the fuzz targets), not the GL-heavy quality, stability and viewer tests.
+add_custom_target(cornrow_sanitized_suite)
+
 function(cornrow_add_test source)
   cmake_parse_arguments(ARG "" "" "LABELS;LIBS" ${ARGN})
   string(REGEX REPLACE "_test\\.cpp$" "" stem "${source}")
   string(REPLACE "/" "_" target "test_${stem}")
   add_executable(${target} ${source} $<TARGET_OBJECTS:cornrow_catch_main>)
   target_link_libraries(${target} PRIVATE ${ARG_LIBS} cornrow_test_support Catch2::Catch2)
+  if(ARG_LABELS STREQUAL "unit" OR ARG_LABELS STREQUAL "app")
+    add_dependencies(cornrow_sanitized_suite ${target})
+  endif()
   # Catch's discovery writes a property's list as separate words, so a test carries one label
   # naming all of its kinds ("quality-slow"): `ctest -L slow` matches it as a regular expression.
   # Cases tagged [stability] in any file also get "-stability", so `ctest -L stability` finds

@@ -3,9 +3,24 @@
 #include "core/error.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <string>
 
 namespace cornrow::core::gl {
+
+std::string framebufferStatusName(GLenum status)
+{
+    switch (status) {
+    case GL_FRAMEBUFFER_UNDEFINED: return "GL_FRAMEBUFFER_UNDEFINED";
+    case GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT: return "GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT";
+    case GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT: return "GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT";
+    case GL_FRAMEBUFFER_UNSUPPORTED: return "GL_FRAMEBUFFER_UNSUPPORTED (this driver cannot render to the format)";
+    case GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE: return "GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE";
+    }
+    char hex[16];
+    std::snprintf(hex, sizeof hex, "status 0x%04x", status);
+    return hex;
+}
 
 Framebuffer::Framebuffer(glm::ivec2 size, ColorFormat format, DepthBuffer depth)
     : size_(size), format_(format), color_(makeTexture()), framebuffer_(makeFramebuffer())
@@ -20,6 +35,9 @@ Framebuffer::Framebuffer(glm::ivec2 size, ColorFormat format, DepthBuffer depth)
     const GLenum internalFormat = format == ColorFormat::RGBA8     ? GL_RGBA8
                                   : format == ColorFormat::RGBA16F ? GL_RGBA16F
                                                                    : GL_RGBA32F;
+    // Earlier errors are not this framebuffer's: clear them so that an out-of-memory below is.
+    for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {
+    }
     GLint previousTexture = 0;
     glGetIntegerv(GL_TEXTURE_BINDING_2D, &previousTexture);
     glBindTexture(GL_TEXTURE_2D, color_.name());
@@ -39,10 +57,12 @@ Framebuffer::Framebuffer(glm::ivec2 size, ColorFormat format, DepthBuffer depth)
         glBindRenderbuffer(GL_RENDERBUFFER, 0);
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.name());
     }
+    const std::string image = "an image of " + std::to_string(size.x) + "x" + std::to_string(size.y);
+    if (glGetError() == GL_OUT_OF_MEMORY)
+        throw InputError(image + ": the GL driver has no memory for its framebuffer");
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE)
-        throw InternalError("float framebuffer incomplete (status 0x" +
-                            std::to_string(status) + ")");
+        throw InternalError(image + ": the framebuffer is incomplete (" + framebufferStatusName(status) + ")");
 }
 
 void Framebuffer::bind() const

@@ -8,10 +8,15 @@
 
 #include <glm/glm.hpp>
 
+#include <string>
+
 namespace cornrow::core::gl {
 
 enum class ColorFormat { RGBA8, RGBA16F, RGBA32F };
 enum class DepthBuffer { None, Depth24 };  // a depth attachment for passes that keep the nearest or farthest surface
+
+// "GL_FRAMEBUFFER_UNSUPPORTED (...)", or the status in hex: for the message of an incomplete one.
+std::string framebufferStatusName(GLenum status);
 
 class Framebuffer {
 public:

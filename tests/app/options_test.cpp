@@ -91,6 +91,18 @@ TEST_CASE("malformed or unknown flags are named in the error", "[app]")
     CHECK(parseRenderOptions({"--compositing", "iso"}).scene.iso == std::nullopt);  // the window's centre
 }
 
+// Found by fuzz/options_fuzzer.cpp; each input is the finding's arguments.
+TEST_CASE("fuzz findings: a flag with newlines is named on one line; an unusable folder name is not a folder", "[app]")
+{
+    const std::string multiline = errorOf({"--f\n\n\nrames", "1"});
+    CHECK(multiline.find('\n') == std::string::npos);
+    CHECK_THAT(multiline, Catch::Contains("--f\\n\\n\\nrames") && Catch::Contains("unknown flag"));
+    // A name longer than the file system allows made std::filesystem throw (exit 1).
+    const std::string longName(300, 'x');
+    CHECK_THAT(cornrow::test::inputErrorText([&] { parseArgs(Command::View, {"--screenshot-dir", longName}); }),
+               Catch::Contains("--screenshot-dir") && Catch::Contains("is not a folder"));
+}
+
 TEST_CASE("flags a mode does not use are reported", "[app]")
 {
     const auto o = parseArgs(Command::Render, {"--mode", "slice", "--lighting", "--size", "8x8"});

@@ -98,7 +98,7 @@ TEST_CASE("segments across breakpoints, both directions, against brute force", "
         for (double length : {0.5, 1.0, 3.0}) {
             INFO("t " << t0 << " -> " << t1 << " over " << length);
             const glm::dvec4 exact = integrator.integrate(t0, t1, length);
-            const glm::dvec4 brute = bruteForce([&](double u) { return kBand.evaluate(t0 + (t1 - t0) * u); }, length);
+            const glm::dvec4 brute = bruteForce([&, t0 = t0, t1 = t1](double u) { return kBand.evaluate(t0 + (t1 - t0) * u); }, length);
             CHECK(largestDifference(exact, brute) < 2e-7);
         }
     }
@@ -149,7 +149,7 @@ TEST_CASE("the window's clamp and a zero-width window are integrated exactly", "
         INFO("v " << v0 << " -> " << v1);
         const glm::dvec4 exact = integrator.integrateValues(window, v0, v1, 2.0);
         const glm::dvec4 brute =
-            bruteForce([&](double u) { return ramp.evaluate(window.apply(v0 + (v1 - v0) * u)); }, 2.0);
+            bruteForce([&, v0 = v0, v1 = v1](double u) { return ramp.evaluate(window.apply(v0 + (v1 - v0) * u)); }, 2.0);
         CHECK(largestDifference(exact, brute) < 1e-6);
     }
     const TransferFunction half({{0.0, {1, 0, 0, 0.1}}, {1.0, {0, 1, 0, 0.5}}}, "two");

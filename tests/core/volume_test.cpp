@@ -88,5 +88,5 @@ TEST_CASE("bad dims and spacing are input errors naming the volume", "[core]")
                Catch::Contains("huge.raw") && Catch::Contains("overflow"));
     // 100000^3 bytes does not overflow but is far beyond this machine's memory.
     CHECK_THAT(message([] { Volume("big.raw", {100000, 100000, 100000}, glm::dvec3(1.0), VoxelType::UInt8); }),
-               Catch::Contains("big.raw") && Catch::Contains("more than this machine can hold"));
+               Catch::Contains("big.raw") && Catch::Contains("more than this machine allows"));
 }

@@ -424,7 +424,7 @@ TEST_CASE("loadNifti refuses bad input with one line naming the file", "[dataset
     {
         h.dim = {3, 30000, 30000, 30000, 1, 1, 1, 1};
         write(volume.bytes());
-        requireInputError(path, "more than this machine can hold");
+        requireInputError(path, "more than this machine allows");
     }
     SECTION("zero spacing")
     {

@@ -112,7 +112,7 @@ TEST_CASE("bad RAW input names the file and the problem", "[datasets]")
     CHECK_THAT(errorOf(raw("huge.raw", R"({"dims": [2000000000, 2000000000, 2000000000], "type": "float32"})")),
                Catch::Contains("huge.raw") && Catch::Contains("overflow"));
     CHECK_THAT(errorOf(raw("big.raw", R"({"dims": [100000, 100000, 100000], "type": "uint8"})")),
-               Catch::Contains("more than this machine can hold"));
+               Catch::Contains("more than this machine allows"));
     CHECK_THAT(errorOf(raw("json.raw", "{dims")), Catch::Contains("json.raw.json") && Catch::Contains("JSON"));
     CHECK_THAT(errorOf(raw("endian.raw", R"({"dims": [4, 4, 4], "type": "uint8", "endian": "middle"})")),
                Catch::Contains("endian"));

@@ -1,0 +1,149 @@
+// cornrow-fuzz-seeds OUTDIR: writes each fuzz target's seed corpus, OUTDIR/<target>/, from the
+// project's own writers (valid files of every voxel type, byte order and layout, which the fuzzer
+// then bends), and the options dictionary from the flag table, OUTDIR/options.dict. Generated, so
+// the repository keeps no binary seeds and the seeds follow the formats as they change.
+
+#include "app/options.h"
+#include "core/image_io.h"
+#include "core/transfer_function.h"
+#include "datasets/generators.h"
+#include "support/volume_writers.h"
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using namespace cornrow;
+
+namespace {
+
+std::string readAll(const fs::path& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+void write(const fs::path& path, const std::string& bytes)
+{
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out << bytes;
+    if (!out)
+        throw std::runtime_error(path.string() + ": cannot write");
+}
+
+constexpr core::VoxelType kTypes[] = {core::VoxelType::UInt8, core::VoxelType::UInt16, core::VoxelType::Int16,
+                                      core::VoxelType::Float32};
+
+void volumeSeeds(const fs::path& out, const fs::path& work)
+{
+    int n = 0;
+    for (core::VoxelType type : kTypes) {
+        const auto volume = test::makeTestVolume(type, {4, 3, 2});
+        const std::string name = std::string(core::toString(type));
+        for (bool big : {false, true}) {
+            const std::string order = big ? "_big" : "_little";
+            test::writeNifti(out / "nifti" / (name + order + ".nii"), volume, false, big);
+            test::writeNifti(out / "nifti" / (name + order + ".nii.gz"), volume, true, big);
+
+            const fs::path raw = work / "seed.raw";
+            test::writeRaw(raw, volume, big);
+            test::writeRawSidecar(raw, volume, big);
+            write(out / "raw_sidecar" / (name + order), readAll(fs::path(raw.string() + ".json")) + "\n--RAW--\n" + readAll(raw));
+        }
+        write(out / "raw_name" / name, "volume_4x3x2_" + name + "\n" + readAll(work / "seed.raw"));
+        test::TiffOptions plain, tiled, packed;
+        tiled.tiled = true;
+        tiled.bigEndian = true;
+        packed.deflate = true;
+        packed.imagejDescription = false;
+        packed.unit = test::TiffUnit::Inch;
+        for (const auto& options : {plain, tiled, packed})
+            test::writeTiffStack(out / "tiff_stack" / (name + "_" + std::to_string(n++) + ".tif"), volume, options);
+    }
+}
+
+void transferFunctionSeeds(const fs::path& out)
+{
+    for (const auto& name : core::TransferFunction::presetNames())
+        core::TransferFunction::preset(name).writeJsonFile(out / "transfer_function" / (name + ".json"));
+    write(out / "transfer_function" / "data_units.json",
+          R"({"units": "data", "points": [[-1000, 0, 0, 0, 0], [40, 1, 0.5, 0.2, 0.3], [3000, 1, 1, 1, 1]]})");
+    write(out / "transfer_function" / "window.json", R"({"window": [0.2, 0.8], "points": [[0, 0, 0, 0, 0], [1, 1, 1, 1, 1]]})");
+}
+
+void specSeeds(const fs::path& out)
+{
+    int n = 0;
+    for (const auto& generator : datasets::generatorNames()) {
+        write(out / "volume_spec" / std::to_string(n++), "synthetic:" + generator);
+        write(out / "volume_spec" / std::to_string(n++), "synthetic:" + generator + ":n=8,type=uint16,spacing=1,1,2");
+        write(out / "volume_spec" / std::to_string(n++), "synthetic:" + generator + ":dims=5x4x3,type=int16");
+    }
+    write(out / "volume_spec" / std::to_string(n++), "synthetic:marschner-lobb:n=8,fm=6,alpha=0.25");
+    write(out / "volume_spec" / std::to_string(n++), "synthetic:sphere:n=8,radius=0.3");
+}
+
+// One seed per flag of each command, with its default value (or a switch alone), and the
+// dictionary of every flag name and syntax word.
+void optionSeeds(const fs::path& out)
+{
+    const std::pair<app::Command, char> commands[] = {{app::Command::Render, 0}, {app::Command::Bench, 1}, {app::Command::View, 2}};
+    std::ofstream dict(out / "options.dict");
+    int n = 0;
+    for (const auto& flag : app::flagTable()) {
+        dict << "\"" << flag.name << "\"\n";
+        if (!flag.benchName.empty())
+            dict << "\"" << flag.benchName << "\"\n";
+        for (const auto& [command, byte] : commands) {
+            if (!flag.takes(command))
+                continue;
+            std::string args(1, byte);
+            args += flag.name;
+            if (!flag.isSwitch() && !flag.defaultText.empty())
+                args += std::string(1, '\0') + flag.defaultText;
+            write(out / "options" / std::to_string(n++), args);
+        }
+    }
+    for (const char* word : {"on", "off", "1/16", "512x512", "ct-bone", "superior", "1e308", "-0", "nan"})
+        dict << "\"" << word << "\"\n";
+}
+
+void imageSeeds(const fs::path& out)
+{
+    core::Image image(5, 3, glm::vec4(0.25f, 0.5f, 0.75f, 1.0f));
+    image.at(1, 1) = glm::vec4(1.0f, 0.0f, 0.0f, 0.5f);
+    core::writePng(out / "image_reader" / "rgb8.png", image);
+    core::writeFloatTiff(out / "image_reader" / "rgba32f.tif", image);
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    if (argc != 2) {
+        std::cerr << "usage: cornrow-fuzz-seeds OUTDIR\n";
+        return 2;
+    }
+    try {
+        const fs::path out = argv[1];
+        for (const char* target : {"nifti", "tiff_stack", "raw_sidecar", "raw_name", "transfer_function", "volume_spec",
+                                   "options", "image_reader"})
+            fs::create_directories(out / target);
+        const fs::path work = out / "work";
+        fs::create_directories(work);
+        volumeSeeds(out, work);
+        transferFunctionSeeds(out);
+        specSeeds(out);
+        optionSeeds(out);
+        imageSeeds(out);
+        fs::remove_all(work);
+    } catch (const std::exception& e) {
+        std::cerr << "cornrow-fuzz-seeds: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}
