@@ -42,6 +42,7 @@ if(CORNROW_SANITIZE)
   target_compile_options(cornrow_defaults INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
     -fno-sanitize-recover=undefined)
   target_link_options(cornrow_defaults INTERFACE -fsanitize=address,undefined)
+  target_compile_definitions(cornrow_defaults INTERFACE CORNROW_SANITIZED=1)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++'s <regex> once ASan instruments it.
     target_compile_options(cornrow_defaults INTERFACE -Wno-maybe-uninitialized)

@@ -13,6 +13,7 @@ add_library(cornrow_core STATIC
   preintegration.cpp
   render_scale.cpp
   shader_composer.cpp
+  text_file.cpp
   texture_data.cpp
   tiff_errors.cpp
   transfer_function.cpp

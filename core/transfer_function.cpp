@@ -2,6 +2,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/text_file.h"
 
 #include <nlohmann/json.hpp>
 
@@ -111,6 +112,9 @@ TransferFunction::TransferFunction(std::vector<TransferPoint> points, const std:
 {
     if (points_.empty())
         throw InputError(source + ": transfer function has no points");
+    if (points_.size() > kMaxTransferPoints)
+        throw InputError(source + ": a transfer function of " + std::to_string(points_.size()) + " points, more than the " +
+                         std::to_string(kMaxTransferPoints) + " cornrow takes");
     for (std::size_t i = 0; i < points_.size(); ++i) {
         const TransferPoint& p = points_[i];
         const auto bad = [&](const std::string& what) {
@@ -181,17 +185,11 @@ TransferFunction TransferFunction::inDataUnits(std::vector<TransferPoint> points
 
 TransferFunction TransferFunction::fromJsonFile(const std::filesystem::path& path)
 {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec))
-        throw InputError(path.string() + (std::filesystem::exists(path, ec) ? ": not a regular file (a folder, a FIFO or a device)"
-                                                                           : ": no such transfer function file"));
-    std::ifstream in(path);
-    if (!in)
-        throw InputError(path.string() + ": cannot open transfer function file");
+    const std::string text = readTextFile(path, "transfer function file");
     nlohmann::json json;
     try {
         // The whole file is one JSON value: text after it is an error, not ignored.
-        json = nlohmann::json::parse(std::string(std::istreambuf_iterator<char>(in), {}));
+        json = nlohmann::json::parse(text);
     } catch (const nlohmann::json::exception& e) {
         throw InputError(path.string() + ": not valid JSON (" + std::string(e.what()) + ")");
     }
@@ -200,6 +198,9 @@ TransferFunction TransferFunction::fromJsonFile(const std::filesystem::path& pat
     const std::string units = json.contains("units") && json["units"].is_string() ? json["units"].get<std::string>() : "window";
     if (units != "window" && units != "data")
         throw InputError(path.string() + ": \"units\" must be \"window\" (t in [0, 1] over the window) or \"data\" (t in data units)");
+    if (json["points"].size() > kMaxTransferPoints)
+        throw InputError(path.string() + ": a transfer function of " + std::to_string(json["points"].size()) +
+                         " points, more than the " + std::to_string(kMaxTransferPoints) + " cornrow takes");
     std::vector<TransferPoint> points;
     for (const auto& p : json["points"]) {
         if (!p.is_array() || p.size() != 5)

@@ -26,6 +26,10 @@ struct TransferPoint {
 // Whether two lists of points are the same, exactly (what a cache of tables keys on).
 bool samePoints(const std::vector<TransferPoint>& a, const std::vector<TransferPoint>& b);
 
+// Far more points than the renderers' lookup tables (1024 entries) can show: a bound on what
+// a file may ask the parser and the reference's per-sample evaluation to hold.
+inline constexpr std::size_t kMaxTransferPoints = 65536;
+
 class TransferFunction {
 public:
     // Throws InputError naming `source` if points are empty, t is not ascending in [0,1], or a

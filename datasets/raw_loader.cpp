@@ -1,6 +1,7 @@
 #include "datasets/raw_loader.h"
 
 #include "core/error.h"
+#include "core/text_file.h"
 #include "datasets/byte_order.h"
 
 #include <nlohmann/json.hpp>
@@ -29,16 +30,11 @@ struct RawLayout {
 RawLayout layoutFromSidecar(const std::filesystem::path& sidecar)
 {
     const std::string name = sidecar.string();
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(sidecar, ec))
-        throw core::InputError(name + ": the sidecar is not a regular file (a folder, a FIFO or a device)");
-    std::ifstream in(sidecar);
-    if (!in)
-        throw core::InputError(name + ": cannot open sidecar");
+    const std::string text = core::readTextFile(sidecar, "sidecar");
     nlohmann::json json;
     try {
         // The whole file is one JSON value: text after it is an error, not ignored.
-        json = nlohmann::json::parse(std::string(std::istreambuf_iterator<char>(in), {}));
+        json = nlohmann::json::parse(text);
     } catch (const nlohmann::json::exception& e) {
         throw core::InputError(name + ": not valid JSON (" + std::string(e.what()) + ")");
     }

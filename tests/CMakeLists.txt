@@ -7,7 +7,7 @@ include(Catch)
 add_library(cornrow_catch_main OBJECT support/catch_main.cpp)
 target_link_libraries(cornrow_catch_main PUBLIC Catch2::Catch2)
 
-add_library(cornrow_test_support STATIC support/volume_writers.cpp)
+add_library(cornrow_test_support STATIC support/volume_writers.cpp support/bad_files.cpp)
 target_link_libraries(cornrow_test_support
   PUBLIC cornrow_core Catch2::Catch2
   PRIVATE TIFF::TIFF ZLIB::ZLIB nlohmann_json::nlohmann_json)
@@ -94,6 +94,10 @@ add_dependencies(test_app_readme cornrow)
 if(CORNROW_BUILD_EGL)
   add_dependencies(test_app_readme cornrow-egl)
 endif()
+cornrow_add_test(app/bad_input_test.cpp LABELS app LIBS cornrow_core)
+target_compile_definitions(test_app_bad_input PRIVATE CORNROW_EXE="$<TARGET_FILE:cornrow>"
+  CORNROW_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CORNROW_BINARY_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(test_app_bad_input cornrow)
 cornrow_add_test(app/golden_test.cpp LABELS app LIBS cornrow_core)
 target_compile_definitions(test_app_golden PRIVATE CORNROW_EXE="$<TARGET_FILE:cornrow>"
   CORNROW_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")

@@ -4,6 +4,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/text_file.h"
 
 #include <nlohmann/json.hpp>
 
@@ -386,12 +387,7 @@ void writeViewState(const std::filesystem::path& path, const ViewState& state)
 
 ViewState readViewState(const std::filesystem::path& path, const ViewState& base)
 {
-    std::ifstream in(path);
-    if (!in)
-        throw core::InputError(path.string() + ": cannot open the view state file");
-    std::stringstream text;
-    text << in.rdbuf();
-    return parseViewState(text.str(), path.string(), base);
+    return parseViewState(core::readTextFile(path, "view state file"), path.string(), base);
 }
 
 }  // namespace cornrow::app::viewer

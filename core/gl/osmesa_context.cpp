@@ -9,7 +9,9 @@
 
 #include <GL/osmesa.h>
 
+#include <cstdlib>
 #include <cstring>
+#include <string>
 
 // Debian's GLEW loads every function with glXGetProcAddressARB, which under libglvnd hands out
 // dispatch stubs that do nothing for an OSMesa context (the first call segfaults). Defining the
@@ -32,13 +34,20 @@ class OsMesaContext final : public HeadlessContext {
 public:
     OsMesaContext()
     {
+        // Mesa 22's OSMesa dereferences a null screen when GALLIUM_DRIVER names a driver it lacks
+        // (zink, swr, d3d12, a typo): refuse before it can crash.
+        if (const char* driver = std::getenv("GALLIUM_DRIVER");
+            driver && *driver && std::strcmp(driver, "llvmpipe") != 0 && std::strcmp(driver, "softpipe") != 0)
+            throw InputError(std::string("osmesa: GALLIUM_DRIVER=") + driver +
+                             " is not a rasterizer OSMesa has (llvmpipe or softpipe; unset it for llvmpipe)");
         const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
                                   OSMESA_STENCIL_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                                   OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3,
                                   0};
         context_ = OSMesaCreateContextAttribs(attributes, nullptr);
         if (!context_)
-            throw InputError("osmesa: cannot create an OpenGL 3.3 core context");
+            throw InputError("osmesa: cannot create an OpenGL 3.3 core context (the driver offers less, or "
+                             "MESA_GL_VERSION_OVERRIDE asks for less)");
         if (!OSMesaMakeCurrent(context_, buffer_, GL_UNSIGNED_BYTE, 1, 1)) {
             OSMesaDestroyContext(context_);
             throw InputError("osmesa: cannot make the context current");

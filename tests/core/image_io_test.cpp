@@ -1,6 +1,7 @@
 #include "core/image_io.h"
 
 #include "core/error.h"
+#include "support/bad_files.h"
 #include "support/temp_dir.h"
 
 #include <catch2/catch.hpp>
@@ -85,56 +86,14 @@ TEST_CASE("a failed write leaves no file; unreadable images are input errors", "
     CHECK(files == 2);
 }
 
-namespace {
-
-// A PNG chunk: length, type, data, CRC over type and data.
-void chunk(std::ofstream& out, const char* type, const std::vector<unsigned char>& data)
-{
-    const auto be32 = [&](std::uint32_t v) {
-        const unsigned char b[4] = {static_cast<unsigned char>(v >> 24), static_cast<unsigned char>(v >> 16),
-                                    static_cast<unsigned char>(v >> 8), static_cast<unsigned char>(v)};
-        out.write(reinterpret_cast<const char*>(b), 4);
-    };
-    be32(static_cast<std::uint32_t>(data.size()));
-    std::vector<unsigned char> crcd(type, type + 4);
-    crcd.insert(crcd.end(), data.begin(), data.end());
-    out.write(reinterpret_cast<const char*>(crcd.data()), static_cast<std::streamsize>(crcd.size()));
-    be32(static_cast<std::uint32_t>(crc32(0, crcd.data(), static_cast<uInt>(crcd.size()))));
-}
-
-}  // namespace
-
 TEST_CASE("image headers that claim more than their files hold are refused before allocation (issue 15)", "[core]")
 {
     cornrow::test::TempDir dir;
-    // A 79-byte PNG declaring 30000 x 30000 RGBA: 3.6 GB it cannot hold.
-    {
-        std::ofstream out(dir / "huge.png", std::ios::binary);
-        out.write("\x89PNG\r\n\x1a\n", 8);
-        chunk(out, "IHDR", {0, 0, 0x75, 0x30, 0, 0, 0x75, 0x30, 8, 6, 0, 0, 0});
-        const unsigned char zeros[16] = {};
-        std::vector<unsigned char> idat(64);
-        uLongf length = static_cast<uLongf>(idat.size());
-        REQUIRE(compress(idat.data(), &length, zeros, sizeof zeros) == Z_OK);
-        idat.resize(length);
-        chunk(out, "IDAT", idat);
-        chunk(out, "IEND", {});
-    }
+    // A PNG of about 80 bytes declaring 30000 x 30000 RGBA: 3.6 GB it cannot hold.
+    cornrow::test::writeOverclaimingPng(dir / "huge.png");
     CHECK_THROWS_WITH(readImage(dir / "huge.png"), Catch::Contains("bytes of 30000x30000 pixels") && Catch::Contains("can hold"));
     // A TIFF declaring 65536 x 65536 with one short strip.
-    {
-        TIFF* tiff = TIFFOpen((dir / "huge.tif").c_str(), "w");
-        REQUIRE(tiff);
-        TIFFSetField(tiff, TIFFTAG_IMAGEWIDTH, 65536u);
-        TIFFSetField(tiff, TIFFTAG_IMAGELENGTH, 65536u);
-        TIFFSetField(tiff, TIFFTAG_SAMPLESPERPIXEL, 1);
-        TIFFSetField(tiff, TIFFTAG_BITSPERSAMPLE, 8);
-        TIFFSetField(tiff, TIFFTAG_PHOTOMETRIC, PHOTOMETRIC_MINISBLACK);
-        TIFFSetField(tiff, TIFFTAG_ROWSPERSTRIP, 65536u);
-        const unsigned char data[16] = {};
-        TIFFWriteRawStrip(tiff, 0, const_cast<unsigned char*>(data), sizeof data);
-        TIFFClose(tiff);
-    }
+    cornrow::test::writeOverclaimingTiff(dir / "huge.tif");
     CHECK_THROWS_WITH(readImage(dir / "huge.tif"), Catch::Contains("bytes of 65536x65536 pixels"));
     // A PNG cut before its IEND chunk.
     writePng(dir / "cut.png", gradientImage());
@@ -145,18 +104,6 @@ TEST_CASE("image headers that claim more than their files hold are refused befor
 TEST_CASE("a YCbCr TIFF with chroma subsampling is refused, not read past its rows (issue 15)", "[core]")
 {
     cornrow::test::TempDir dir;
-    TIFF* tiff = TIFFOpen((dir / "ycbcr.tif").c_str(), "w");
-    REQUIRE(tiff);
-    TIFFSetField(tiff, TIFFTAG_IMAGEWIDTH, 8u);
-    TIFFSetField(tiff, TIFFTAG_IMAGELENGTH, 8u);
-    TIFFSetField(tiff, TIFFTAG_SAMPLESPERPIXEL, 3);
-    TIFFSetField(tiff, TIFFTAG_BITSPERSAMPLE, 8);
-    TIFFSetField(tiff, TIFFTAG_PHOTOMETRIC, PHOTOMETRIC_YCBCR);
-    TIFFSetField(tiff, TIFFTAG_YCBCRSUBSAMPLING, 2, 2);
-    TIFFSetField(tiff, TIFFTAG_PLANARCONFIG, PLANARCONFIG_CONTIG);
-    TIFFSetField(tiff, TIFFTAG_ROWSPERSTRIP, 8u);
-    std::vector<unsigned char> data(4 * 4 * 6, 128);  // 4 x 4 blocks of 2x2 Y and one Cb, Cr
-    TIFFWriteRawStrip(tiff, 0, data.data(), static_cast<tmsize_t>(data.size()));
-    TIFFClose(tiff);
+    cornrow::test::writeSubsampledYCbCrTiff(dir / "ycbcr.tif");
     CHECK_THROWS_WITH(readImage(dir / "ycbcr.tif"), Catch::Contains("unsupported TIFF image"));
 }

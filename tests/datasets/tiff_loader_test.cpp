@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/tiff_errors.h"
+#include "support/bad_files.h"
 #include "support/temp_dir.h"
 #include "support/input_error.h"
 #include "support/volume_writers.h"
@@ -355,34 +356,9 @@ TEST_CASE("TIFF headers that claim more than their file holds are refused before
 {
     const cornrow::test::TempDir dir;
     // 65536 x 65536 (4 GiB) declared in a file of a few hundred bytes.
-    {
-        TIFF* tiff = TIFFOpen((dir / "huge.tif").c_str(), "w");
-        REQUIRE(tiff);
-        TIFFSetField(tiff, TIFFTAG_IMAGEWIDTH, 65536u);
-        TIFFSetField(tiff, TIFFTAG_IMAGELENGTH, 65536u);
-        TIFFSetField(tiff, TIFFTAG_SAMPLESPERPIXEL, 1);
-        TIFFSetField(tiff, TIFFTAG_BITSPERSAMPLE, 8);
-        TIFFSetField(tiff, TIFFTAG_PHOTOMETRIC, PHOTOMETRIC_MINISBLACK);
-        TIFFSetField(tiff, TIFFTAG_ROWSPERSTRIP, 65536u);
-        unsigned char data[16] = {};
-        TIFFWriteRawStrip(tiff, 0, data, sizeof data);
-        TIFFClose(tiff);
-    }
+    cornrow::test::writeOverclaimingTiff(dir / "huge.tif");
     CHECK_THROWS_WITH(cornrow::datasets::loadTiff(dir / "huge.tif"), Catch::Contains("can hold"));
     // An 8 x 8 image in tiles of 16 x 2^28: a tile buffer of 4 GiB for 64 pixels.
-    {
-        TIFF* tiff = TIFFOpen((dir / "tiles.tif").c_str(), "w");
-        REQUIRE(tiff);
-        TIFFSetField(tiff, TIFFTAG_IMAGEWIDTH, 8u);
-        TIFFSetField(tiff, TIFFTAG_IMAGELENGTH, 8u);
-        TIFFSetField(tiff, TIFFTAG_SAMPLESPERPIXEL, 1);
-        TIFFSetField(tiff, TIFFTAG_BITSPERSAMPLE, 8);
-        TIFFSetField(tiff, TIFFTAG_PHOTOMETRIC, PHOTOMETRIC_MINISBLACK);
-        TIFFSetField(tiff, TIFFTAG_TILEWIDTH, 16u);
-        TIFFSetField(tiff, TIFFTAG_TILELENGTH, 1u << 28);
-        unsigned char data[16] = {};
-        TIFFWriteRawTile(tiff, 0, data, sizeof data);
-        TIFFClose(tiff);
-    }
+    cornrow::test::writeOverclaimingTileTiff(dir / "tiles.tif");
     CHECK_THROWS_WITH(cornrow::datasets::loadTiff(dir / "tiles.tif"), Catch::Contains("one tile"));
 }

@@ -1,6 +1,7 @@
 #include "datasets/volume_spec.h"
 
 #include "core/error.h"
+#include "support/bad_files.h"
 #include "support/temp_dir.h"
 #include "support/volume_writers.h"
 
@@ -76,23 +77,14 @@ TEST_CASE("bad files found by fuzzing: headers that overclaim, FIFOs, devices, f
         INFO(spec);
         CHECK_THROWS_WITH(loadVolume(spec), Catch::Contains(expected));
     };
-    // A 416-byte NIfTI declaring 1500 x 1500 x 1000 float32 (9 GB): refused at once.
-    {
-        const auto small = test::makeTestVolume(VoxelType::Float32, {4, 4, 4});
-        test::NiftiHeader h = test::niftiHeaderFor(small);
-        h.dim = {3, 1500, 1500, 1000, 1, 1, 1, 1};
-        test::writeNiftiFile(dir / "claims.nii", h, small.bytes(), false, false);
-        fails((dir / "claims.nii").string(), "truncated: expected 9000000000 bytes of voxel data, found 256");
-        test::writeNiftiFile(dir / "claims.nii.gz", h, small.bytes(), true, false);
-        fails((dir / "claims.nii.gz").string(), "bytes of voxels, more than its");
-    }
+    // A NIfTI of a few hundred bytes declaring 1500 x 1500 x 1000 float32 (9 GB): refused at once.
+    test::writeOverclaimingNifti(dir / "claims.nii", false);
+    fails((dir / "claims.nii").string(), "truncated: expected 9000000000 bytes of voxel data, found 256");
+    test::writeOverclaimingNifti(dir / "claims.nii.gz", true);
+    fails((dir / "claims.nii.gz").string(), "bytes of voxels, more than its");
     // A .nii.gz cut before its gzip trailer (CRC and length): the stream is incomplete.
-    {
-        const auto v = test::makeTestVolume(VoxelType::Int16, {8, 8, 8});
-        test::writeNifti(dir / "cut.nii.gz", v, true, false);
-        std::filesystem::resize_file(dir / "cut.nii.gz", std::filesystem::file_size(dir / "cut.nii.gz") - 8);
-        fails((dir / "cut.nii.gz").string(), "the gzip stream ends before its trailer");
-    }
+    test::writeNiftiWithoutGzipTrailer(dir / "cut.nii.gz");
+    fails((dir / "cut.nii.gz").string(), "the gzip stream ends before its trailer");
     // A FIFO would block forever; a link to a device never ends.
     for (const char* name : {"fifo.nii", "fifo.nii.gz", "fifo.tif"}) {
         REQUIRE(mkfifo((dir / name).c_str(), 0600) == 0);

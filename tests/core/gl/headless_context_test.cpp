@@ -82,6 +82,10 @@ TEST_CASE("shader compile errors name the file and line", "[gl]")
     ComposedShader fs{"#version 330 core\nfloat f() { return 1.0; }\nvoid main() { oops; }",
                       {{"<defines>", 1}, {"broken.frag", 2}}};
     CHECK_THROWS_WITH(gl::Program(vs, fs, "test"), Catch::Contains("broken.frag:2"));
+    // The program cache labels each program with its stage and feature set (program_cache.cpp).
+    CHECK_THROWS_WITH(gl::Program(vs, fs, "raycaster_ray.frag [LIGHTING,MIP]"),
+                      Catch::StartsWith("raycaster_ray.frag [LIGHTING,MIP]: fragment shader does not compile") &&
+                          Catch::Contains("broken.frag:2"));
 }
 
 TEST_CASE("volume textures refuse dims beyond GL_MAX_3D_TEXTURE_SIZE", "[gl]")
@@ -102,6 +106,17 @@ TEST_CASE("framebuffer sizes beyond the driver's limits are input errors", "[gl]
     const auto context = gl::HeadlessContext::create();
     const int limit = context->info().maxTextureSize;
     CHECK_THROWS_WITH(gl::Framebuffer({limit + 1, 4}, gl::ColorFormat::RGBA32F), Catch::Contains("outside what this OpenGL can render"));
+    // At the limit a driver may run out of memory (llvmpipe does at 16384^2 RGBA32F, 4 GiB): then
+    // it is an input error that says so, and the next framebuffer is unaffected.
+    try {
+        const gl::Framebuffer huge({limit, limit}, gl::ColorFormat::RGBA32F);
+    } catch (const InputError& e) {
+        CHECK_THAT(e.what(), Catch::Contains("the GL driver has no memory for its framebuffer"));
+    }
+    const gl::Framebuffer small({4, 4}, gl::ColorFormat::RGBA32F);
+    CHECK(glGetError() == GL_NO_ERROR);
+    CHECK_THAT(gl::framebufferStatusName(GL_FRAMEBUFFER_UNSUPPORTED), Catch::Contains("GL_FRAMEBUFFER_UNSUPPORTED"));
+    CHECK(gl::framebufferStatusName(0x1234) == "status 0x1234");
 }
 
 TEST_CASE("CORNROW_GL_DEBUG=1 routes KHR_debug messages to the log", "[gl]")

@@ -1,0 +1,272 @@
+// The README's table of bad input, row by row: each row's files are made in a fresh folder, its
+// example runs there as a user would type it (through bash, with `cornrow` the built executable),
+// and the answer must be exit 2, nothing on stdout, one line on stderr that holds the row's
+// answer, no output file left behind, and a peak resident memory far below what the input claims
+// (the whole process, from wait4). The table in the README is generated from these rows
+// (scripts/bad_input_table.sh writes it; this test requires the two equal).
+
+#include "support/bad_files.h"
+#include "support/run_command.h"
+#include "support/temp_dir.h"
+#include "support/volume_writers.h"
+
+#include <catch2/catch.hpp>
+
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+namespace test = cornrow::test;
+using cornrow::core::VoxelType;
+
+namespace {
+
+struct Row {
+    std::string group;    // the table's section: files, JSON, flags, sizes, GL, outputs, compare
+    std::string input;    // what is wrong, in a user's words
+    std::string example;  // the command, as typed in the folder `make` fills ("cornrow ..." with env first)
+    std::string answer;   // what stderr must contain
+    std::function<void(const fs::path&)> make = nullptr;  // fills the folder (none: nothing to make)
+    std::vector<std::string> mustNotExist = {};  // outputs the command named
+};
+
+void text(const fs::path& path, const std::string& content) { std::ofstream(path, std::ios::binary) << content; }
+
+void rawWithSidecar(const fs::path& dir, const std::string& name, const std::string& sidecar)
+{
+    test::writeRaw(dir / name, test::makeTestVolume(VoxelType::UInt8, {4, 4, 4}));
+    text(dir / (name + ".json"), sidecar);
+}
+
+std::string manyPoints(int n)
+{
+    std::string points;
+    for (int i = 0; i < n; ++i)
+        points += (i ? "," : "") + std::string("[") + std::to_string(static_cast<double>(i) / (n - 1)) + ",1,1,1,0.5]";
+    return R"({"points": [)" + points + "]}";
+}
+
+void twoPngs(const fs::path& dir)
+{
+    const std::string cornrow = CORNROW_EXE;
+    REQUIRE(test::runCommand(cornrow, "render --size 32x32 --out " + (dir / "a.png").string()).exitCode == 0);
+    REQUIRE(test::runCommand(cornrow, "render --size 16x16 --out " + (dir / "b.png").string()).exitCode == 0);
+}
+
+const std::vector<Row>& rows()
+{
+    static const std::vector<Row> table = {
+        // Files
+        {"files", "a volume file that does not exist", "cornrow info missing.nii", "missing.nii: no such file or folder"},
+        {"files", "a FIFO, or a link to a device, named as a volume", "cornrow info fifo.nii", "fifo.nii: not a regular file",
+         [](const fs::path& d) { REQUIRE(mkfifo((d / "fifo.nii").c_str(), 0600) == 0); }},
+        {"files", "NIfTI: not a NIfTI-1 file", "cornrow info junk.nii", "junk.nii: not a NIfTI-1 file (sizeof_hdr is 2021161080, expected 348)",
+         [](const fs::path& d) { text(d / "junk.nii", std::string(400, 'x')); }},
+        {"files", "NIfTI: a header claiming 9 GB of voxels in a file of 608 bytes", "cornrow info claims.nii",
+         "truncated: expected 9000000000 bytes of voxel data, found 256",
+         [](const fs::path& d) { test::writeOverclaimingNifti(d / "claims.nii", false); }},
+        {"files", "NIfTI: a gzip stream claiming more than 1032 times its size (deflate's most)", "cornrow info claims.nii.gz",
+         "bytes of voxels, more than its",
+         [](const fs::path& d) { test::writeOverclaimingNifti(d / "claims.nii.gz", true); }},
+        {"files", "NIfTI: a .nii.gz cut before its gzip trailer", "cornrow info cut.nii.gz",
+         "truncated: the gzip stream ends before its trailer",
+         [](const fs::path& d) { test::writeNiftiWithoutGzipTrailer(d / "cut.nii.gz"); }},
+        {"files", "TIFF: not a TIFF", "cornrow info junk.tif", "junk.tif: not a TIFF file",
+         [](const fs::path& d) { text(d / "junk.tif", std::string("II*\0garbage", 11)); }},
+        {"files", "TIFF: a page claiming 65536 x 65536 pixels in a few hundred bytes", "cornrow info huge.tif",
+         "can hold", [](const fs::path& d) { test::writeOverclaimingTiff(d / "huge.tif"); }},
+        {"files", "TIFF: tiles of 16 x 2^28 pixels for an 8 x 8 page", "cornrow info tiles.tif", "one tile",
+         [](const fs::path& d) { test::writeOverclaimingTileTiff(d / "tiles.tif"); }},
+        {"files", "RAW: no sidecar, and a name without its dims and type", "cornrow info data.raw",
+         "no sidecar data.raw.json and the name does not follow name_WxHxD_TYPE.raw",
+         [](const fs::path& d) { text(d / "data.raw", std::string(64, '\0')); }},
+        {"files", "RAW: fewer bytes than the sidecar's dims need", "cornrow info short.raw", "truncated",
+         [](const fs::path& d) { rawWithSidecar(d, "short.raw", R"({"dims": [4, 4, 8], "type": "uint8"})"); }},
+        {"files", "RAW: a header_bytes near 2^64", "cornrow info wrap.raw",
+         "\"header_bytes\" 18446744073709551600 is more than the file's 64 bytes",
+         [](const fs::path& d) {
+             rawWithSidecar(d, "wrap.raw", R"({"dims": [4, 4, 4], "type": "uint8", "header_bytes": 18446744073709551600})");
+         }},
+        {"files", "RAW: a voxel type cornrow does not read", "cornrow info type.raw", "float64",
+         [](const fs::path& d) { rawWithSidecar(d, "type.raw", R"({"dims": [4, 4, 4], "type": "float64"})"); }},
+        // JSON
+        {"JSON", "a sidecar with text after its JSON object", "cornrow info trailing.raw", "not valid JSON",
+         [](const fs::path& d) { rawWithSidecar(d, "trailing.raw", R"({"dims": [4, 4, 4], "type": "uint8"} garbage)"); }},
+        {"JSON", "a sidecar that is a folder", "cornrow info folder.raw", "the sidecar is not a regular file",
+         [](const fs::path& d) {
+             test::writeRaw(d / "folder.raw", test::makeTestVolume(VoxelType::UInt8, {4, 4, 4}));
+             fs::create_directory(d / "folder.raw.json");
+         }},
+        {"JSON", "a transfer function that is not JSON", "cornrow render --tf broken.json --out a.png", "not valid JSON",
+         [](const fs::path& d) { text(d / "broken.json", R"({"points": [[0, 1, 1, 1, 1]})"); }, {"a.png"}},
+        {"JSON", "a transfer function whose points do not ascend", "cornrow render --tf descending.json --out a.png",
+         "point 1 has t smaller than the point before",
+         [](const fs::path& d) { text(d / "descending.json", R"({"points": [[0.5, 0, 0, 0, 0], [0.2, 1, 1, 1, 1]]})"); },
+         {"a.png"}},
+        {"JSON", "a transfer function of more than 65536 points", "cornrow render --tf many.json --out a.png",
+         "more than the 65536 cornrow takes", [](const fs::path& d) { text(d / "many.json", manyPoints(70000)); }, {"a.png"}},
+        {"JSON", "a transfer-function file over 16 MiB", "cornrow render --tf huge.json --out a.png",
+         "more than the 16 MiB such a file may have",
+         [](const fs::path& d) { text(d / "huge.json", R"({"points": [[0, 1, 1, 1, 1]]})" + std::string(17u << 20, ' ')); },
+         {"a.png"}},
+        {"JSON", "a transfer-function preset that does not exist", "cornrow render --tf rainbow",
+         "'rainbow': unknown transfer-function preset"},
+        // Flags and specs
+        {"flags", "an unknown flag", "cornrow render --bogus", "--bogus: unknown flag for render"},
+        {"flags", "a value outside its range", "cornrow render --size 0x10", "--size: expected an integer in 1..16384, got '0'"},
+        {"flags", "a flag given twice", "cornrow render --frames 2 --frames 3", "--frames: given twice"},
+        {"flags", "an argument holding control characters (written escaped, on one line)", "cornrow render $'--fr\\names'",
+         "--fr\\names: unknown flag"},
+        {"flags", "a combination a mode cannot render", "cornrow render --mode axis2d --compositing iso",
+         "--mode axis2d with --compositing iso"},
+        {"flags", "an unknown generator", "cornrow info synthetic:teapot", "unknown synthetic volume 'teapot'"},
+        {"flags", "a number no double holds", "cornrow info synthetic:sphere:spacing=1e400,1,1", "positive, finite numbers"},
+        // Sizes
+        {"sizes", "dims beyond the memory", "cornrow info synthetic:sphere:n=100000",
+         "needs 3814697265 MiB, more than this machine allows"},
+        {"sizes", "an image beyond the memory budget", "CORNROW_MEMORY_LIMIT=2 cornrow render --size 1024x1024 --out a.png",
+         "an image of 1024x1024 needs 16 MiB, more than this machine allows (2 MiB: CORNROW_MEMORY_LIMIT)", {}, {"a.png"}},
+        {"sizes", "a gradient volume beyond the memory budget",
+         "CORNROW_MEMORY_LIMIT=2 cornrow render --size 64x64 --lighting --out a.png",
+         "its gradient volume needs 4 MiB, more than this machine allows", {}, {"a.png"}},
+        {"sizes", "more planes than the slicers take",
+         "cornrow render --volume synthetic:constant:dims=2x2x2,spacing=1000,1000,1 --step 1/1024",
+         "2048000 planes, more than the slicers' 65536"},
+        // GL
+        {"GL", "dims beyond GL_MAX_3D_TEXTURE_SIZE", "cornrow render --volume synthetic:constant:dims=4096x1x1 --out a.png",
+         "exceed GL_MAX_3D_TEXTURE_SIZE", {}, {"a.png"}},
+        {"GL", "an image the GL driver has no memory for (llvmpipe: 16384 x 16384 RGBA32F)",
+         "cornrow render --size 16384x16384 --out a.png", "the GL driver has no memory for its framebuffer", {}, {"a.png"}},
+        {"GL", "no OpenGL 3.3 core context", "MESA_GL_VERSION_OVERRIDE=3.0 cornrow render --out a.png",
+         "osmesa: cannot create an OpenGL 3.3 core context", {}, {"a.png"}},
+        {"GL", "a Gallium driver OSMesa does not have (Mesa would crash)", "GALLIUM_DRIVER=zink cornrow render --out a.png",
+         "GALLIUM_DRIVER=zink is not a rasterizer OSMesa has", {}, {"a.png"}},
+        // Outputs
+        {"outputs", "an output in a folder that does not exist", "cornrow render --out nowhere/a.png",
+         "folder 'nowhere' does not exist"},
+        {"outputs", "one output a folder: no output is written", "cornrow render --out a.png --out-float folder.tif",
+         "folder.tif: is a folder, not a file to write", [](const fs::path& d) { fs::create_directory(d / "folder.tif"); }, {"a.png"}},
+        {"outputs", "a folder name longer than the file system allows", "cornrow render --out $(printf 'x%.0s' {1..300})/a.png",
+         "does not exist"},
+        {"outputs", "a bench whose volume does not load: no folder is made", "cornrow bench --out results --volume missing.nii",
+         "missing.nii: no such file or folder", {}, {"results"}},
+        // compare
+        {"compare", "images of different sizes", "cornrow compare a.png b.png", "sizes must match", twoPngs},
+        {"compare", "a PNG claiming 30000 x 30000 pixels in 80 bytes", "cornrow compare huge.png huge.png",
+         "bytes of 30000x30000 pixels", [](const fs::path& d) { test::writeOverclaimingPng(d / "huge.png"); }},
+        {"compare", "a PNG without its IEND chunk", "cornrow compare cut.png cut.png", "truncated PNG",
+         [](const fs::path& d) {
+             twoPngs(d);
+             fs::copy_file(d / "a.png", d / "cut.png");
+             fs::resize_file(d / "cut.png", fs::file_size(d / "cut.png") - 12);
+         }},
+        {"compare", "a YCbCr TIFF with subsampled chroma", "cornrow compare ycbcr.tif ycbcr.tif", "unsupported TIFF image",
+         [](const fs::path& d) { test::writeSubsampledYCbCrTiff(d / "ycbcr.tif"); }},
+    };
+    return table;
+}
+
+#ifdef CORNROW_SANITIZED
+constexpr long kPeakKiB = 2048 * 1024;
+#else
+constexpr long kPeakKiB = 400 * 1024;
+#endif
+
+struct Run {
+    int exitCode = -1;
+    bool signalled = false;
+    long peakKiB = 0;
+    double seconds = 0.0;
+    std::string out, err;
+};
+
+// The example through bash in `dir`, with `cornrow` a function calling the built executable.
+Run runExample(const fs::path& dir, const std::string& example)
+{
+    const std::string script = "cornrow() { '" + std::string(CORNROW_EXE) + "' \"$@\"; }\ncd '" + dir.string() + "' && " +
+                               example + " >'" + (dir / ".stdout").string() + "' 2>'" + (dir / ".stderr").string() + "'";
+    const auto start = std::chrono::steady_clock::now();
+    const pid_t pid = fork();
+    if (pid == 0) {
+        execl("/bin/bash", "bash", "-c", script.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    Run run;
+    int status = 0;
+    rusage usage{};
+    REQUIRE(wait4(pid, &status, 0, &usage) == pid);
+    run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    run.signalled = WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) > 128);
+    run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    run.peakKiB = usage.ru_maxrss;  // the largest of bash and what it waited for
+    run.out = test::slurp(dir / ".stdout");
+    run.err = test::slurp(dir / ".stderr");
+    fs::remove(dir / ".stdout");
+    fs::remove(dir / ".stderr");
+    return run;
+}
+
+std::string escapeCell(std::string cell)
+{
+    std::string out;
+    for (char c : cell)
+        out += c == '|' ? std::string("\\|") : std::string(1, c);
+    return out;
+}
+
+std::string tableMarkdown()
+{
+    std::string md = "| input | example | answer: exit 2 and one line holding |\n| --- | --- | --- |\n";
+    std::string group;
+    for (const Row& row : rows()) {
+        const std::string input = row.group != group ? "**" + row.group + "**: " + row.input : row.input;
+        group = row.group;
+        md += "| " + escapeCell(input) + " | `" + escapeCell(row.example) + "` | " + escapeCell(row.answer) + " |\n";
+    }
+    return md;
+}
+
+}  // namespace
+
+TEST_CASE("every row of the README's bad-input table: exit 2, one line, no output, bounded memory", "[app]")
+{
+    for (const Row& row : rows()) {
+        DYNAMIC_SECTION(row.example)
+        {
+            const test::TempDir dir;
+            if (row.make)
+                row.make(dir.path());
+            const Run run = runExample(dir.path(), row.example);
+            INFO("stderr: " << run.err);
+            INFO("peak " << run.peakKiB / 1024 << " MiB, " << run.seconds << " s");
+            CHECK_FALSE(run.signalled);
+            CHECK(run.exitCode == 2);
+            CHECK(run.out.empty());
+            CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
+            CHECK_THAT(run.err, Catch::Contains(row.answer));
+            for (const auto& output : row.mustNotExist)
+                CHECK_FALSE(fs::exists(dir / output));
+            // Headers claim gigabytes; the answer needs what the file holds and a GL context. The
+            // sanitizers' shadow memory takes several times more: a looser bound there.
+            CHECK(run.peakKiB < kPeakKiB);
+        }
+    }
+}
+
+TEST_CASE("the README's bad-input table is generated from these rows", "[app]")
+{
+    const std::string md = tableMarkdown();
+    std::ofstream(fs::path(CORNROW_BINARY_DIR) / "bad_input_table.md") << md;
+    const std::string readme = test::slurp(fs::path(CORNROW_SOURCE_DIR) / "README.md");
+    INFO("regenerate it: bash scripts/bad_input_table.sh");
+    CHECK(readme.find(md) != std::string::npos);
+}
