@@ -90,7 +90,7 @@ Image readTiff(const std::filesystem::path& path)
     TiffHandle tiff(TIFFOpen(path.c_str(), "r"));
     if (!tiff)
         throw InputError(path.string() + ": not a readable TIFF (" +
-                         errors.message("cannot open") + ")");
+                         errors.reason(path, "cannot open") + ")");
     std::uint32_t width = 0, height = 0;
     std::uint16_t samples = 1, bits = 8, format = SAMPLEFORMAT_UINT, planar = PLANARCONFIG_CONTIG;
     TIFFGetField(tiff.get(), TIFFTAG_IMAGEWIDTH, &width);
@@ -119,7 +119,7 @@ Image readTiff(const std::filesystem::path& path)
     for (std::uint32_t y = 0; y < height; ++y) {
         if (TIFFReadScanline(tiff.get(), row.data(), y, 0) < 0)
             throw InputError(path.string() + ": corrupt TIFF (" +
-                             errors.message("row " + std::to_string(y) + " unreadable") + ")");
+                             errors.reason(path, "row " + std::to_string(y) + " unreadable") + ")");
         for (std::uint32_t x = 0; x < width; ++x) {
             float v[4] = {0.0f, 0.0f, 0.0f, 1.0f};
             for (std::uint16_t s = 0; s < samples; ++s) {
@@ -174,7 +174,7 @@ void writeFloatTiff(const std::filesystem::path& path, const Image& image)
         TiffHandle tiff(TIFFOpen(temp.c_str(), "w"));
         if (!tiff)
             throw InputError(path.string() + ": cannot write TIFF (" +
-                             errors.message("cannot open") + ")");
+                             errors.reason(temp, "cannot open") + ")");
         const std::uint16_t extra[] = {EXTRASAMPLE_ASSOCALPHA};
         TIFFSetField(tiff.get(), TIFFTAG_IMAGEWIDTH, static_cast<std::uint32_t>(image.width()));
         TIFFSetField(tiff.get(), TIFFTAG_IMAGELENGTH, static_cast<std::uint32_t>(image.height()));
@@ -192,11 +192,11 @@ void writeFloatTiff(const std::filesystem::path& path, const Image& image)
                                        image.pixels().begin() + static_cast<std::ptrdiff_t>(y + 1) * image.width());
             if (TIFFWriteScanline(tiff.get(), row.data(), static_cast<std::uint32_t>(y), 0) < 0)
                 throw InputError(path.string() + ": cannot write TIFF (" +
-                                 errors.message("write failed") + ")");
+                                 errors.reason(temp, "write failed") + ")");
         }
         if (!TIFFFlush(tiff.get()))
             throw InputError(path.string() + ": cannot write TIFF (" +
-                             errors.message("flush failed") + ")");
+                             errors.reason(temp, "flush failed") + ")");
     });
 }
 

@@ -2,6 +2,7 @@
 
 #include <tiffio.h>
 
+#include <algorithm>
 #include <cstdarg>
 #include <cstdio>
 
@@ -40,6 +41,18 @@ TiffErrorCapture::~TiffErrorCapture()
 std::string TiffErrorCapture::message(const std::string& fallback) const
 {
     return firstError.empty() ? fallback : firstError;
+}
+
+std::string TiffErrorCapture::reason(const std::filesystem::path& file, const std::string& fallback) const
+{
+    std::string text = message(fallback);
+    const std::string prefix = file.string() + ": ";
+    for (std::size_t at = text.find(prefix); at != std::string::npos; at = text.find(prefix, at))
+        text.erase(at, prefix.size());
+    std::replace_if(text.begin(), text.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
+    while (!text.empty() && text.back() == ' ')
+        text.pop_back();
+    return text.empty() ? fallback : text;
 }
 
 }  // namespace cornrow::core

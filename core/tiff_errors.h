@@ -4,6 +4,7 @@
 // throw one InputError line that names the file. Not reentrant across threads: TIFF I/O in
 // cornrow happens on one thread.
 
+#include <filesystem>
 #include <string>
 
 namespace cornrow::core {
@@ -17,6 +18,9 @@ public:
 
     // The first error libtiff reported since construction, or `fallback` if none.
     std::string message(const std::string& fallback) const;
+    // The same, for a line that names `file` already: the file name dropped where libtiff repeats
+    // it, newlines flattened.
+    std::string reason(const std::filesystem::path& file, const std::string& fallback = "libtiff gave no reason") const;
 
 private:
     // Restored on destruction, so captures nest (an inner one restores the outer's collector).

@@ -24,22 +24,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// libtiff's first error since `capture` began, as the parenthesised reason of one InputError
-// line: newlines flattened, and the file name dropped where libtiff repeats it (the line names
-// the file already).
-std::string reason(const core::TiffErrorCapture& capture, const fs::path& file,
-                   const std::string& fallback = "libtiff gave no reason")
-{
-    std::string text = capture.message(fallback);
-    const std::string prefix = file.string() + ": ";
-    for (std::size_t at = text.find(prefix); at != std::string::npos; at = text.find(prefix, at))
-        text.erase(at, prefix.size());
-    std::replace_if(text.begin(), text.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
-    while (!text.empty() && text.back() == ' ')
-        text.pop_back();
-    return text.empty() ? fallback : text;
-}
-
 struct TiffCloser {
     void operator()(TIFF* tif) const { TIFFClose(tif); }
 };
@@ -51,7 +35,7 @@ TiffHandle openTiff(const fs::path& file, const core::TiffErrorCapture& capture)
     TiffHandle tif(TIFFOpen(file.c_str(), "r"));
     if (!tif)
         throw core::InputError(file.string() + ": not a TIFF file (" +
-                               reason(capture, file, "libtiff cannot open it") + ")");
+                               capture.reason(file, "libtiff cannot open it") + ")");
     return tif;
 }
 
@@ -148,7 +132,7 @@ void readPixels(TIFF* tif, const PageFormat& format, std::byte* dest, const fs::
     const std::size_t rowBytes = format.width * valueBytes;
     const auto fail = [&](const std::string& what) {
         throw core::InputError(where + ": " + what + " (" +
-                               reason(capture, file) + ")");
+                               capture.reason(file) + ")");
     };
 
     if (!TIFFIsTiled(tif)) {
@@ -330,18 +314,18 @@ core::Volume loadMultiPage(const fs::path& path)
     // TIFFReadDirectory answers 0 both at the last page and on a broken one: tell them apart.
     if (!capture.message("").empty())
         throw core::InputError(pageLabel(pages) + ": cannot read the page (" +
-                               reason(capture, path) + ")");
+                               capture.reason(path) + ")");
 
     checkClaim(name, static_cast<std::uintmax_t>(sliceBytes(first)) * pages, fileBytesOf(path));
     core::Volume volume = makeVolume(path, first, pages, calibration);
     const std::size_t slice = sliceBytes(first);
     if (!TIFFSetDirectory(tif.get(), 0))
         throw core::InputError(pageLabel(0) + ": cannot return to the page (" +
-                               reason(capture, path) + ")");
+                               capture.reason(path) + ")");
     for (std::size_t page = 0; page < pages; ++page) {
         if (page > 0 && !TIFFReadDirectory(tif.get()))
             throw core::InputError(pageLabel(page) + ": cannot read the page (" +
-                                   reason(capture, path) + ")");
+                                   capture.reason(path) + ")");
         readPixels(tif.get(), first, volume.bytes().data() + page * slice, path, pageLabel(page),
                    capture);
     }

@@ -21,6 +21,7 @@
 #include <chrono>
 #include <fstream>
 #include <functional>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -169,6 +170,9 @@ const std::vector<Row>& rows()
              fs::copy_file(d / "a.png", d / "cut.png");
              fs::resize_file(d / "cut.png", fs::file_size(d / "cut.png") - 12);
          }},
+        {"compare", "a file too short for a TIFF header (libtiff's reason, without the name it repeats)",
+         "cornrow compare short.tif short.tif", "short.tif: not a readable TIFF (Cannot read TIFF header)",
+         [](const fs::path& d) { text(d / "short.tif", "II"); }},
         {"compare", "a YCbCr TIFF with subsampled chroma", "cornrow compare ycbcr.tif ycbcr.tif", "unsupported TIFF image",
          [](const fs::path& d) { test::writeSubsampledYCbCrTiff(d / "ycbcr.tif"); }},
     };
@@ -253,6 +257,13 @@ TEST_CASE("every row of the README's bad-input table: exit 2, one line, no outpu
             CHECK(run.out.empty());
             CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
             CHECK_THAT(run.err, Catch::Contains(row.answer));
+            // The line names each file once (libtiff and others repeat the name in their reasons).
+            const std::regex fileName(R"([\w.-]+\.(nii\.gz|nii|tif|raw|json|png))");
+            std::vector<std::string> names;
+            for (std::sregex_iterator it(run.err.begin(), run.err.end(), fileName), end; it != end; ++it)
+                names.push_back(it->str());
+            std::sort(names.begin(), names.end());
+            CHECK(std::adjacent_find(names.begin(), names.end()) == names.end());
             for (const auto& output : row.mustNotExist)
                 CHECK_FALSE(fs::exists(dir / output));
             // Headers claim gigabytes; the answer needs what the file holds and a GL context. The
