@@ -89,7 +89,9 @@ TEST_CASE("bench renders each configuration at every render scale asked", "[app]
     CHECK(scales["ray"] == std::vector<double>{1.0, 0.25});
     const std::string report = slurp(dir / "bench" / "REPORT.md");
     CHECK(report.find("Fastest configuration of each mode") != std::string::npos);
-    CHECK(report.find("step 1.000, scale auto") != std::string::npos);
+    // Every row, the quarter-scale ones included, is in the report's table of all rows. (Whether
+    // "scale auto" is on the Pareto front depends on the frame times: not checked here.)
+    CHECK(report.find("| 1.000 | 0.250 |") != std::string::npos);
 }
 
 TEST_CASE("bench compares classifications and marks what the reference cannot back", "[app][bench]")
