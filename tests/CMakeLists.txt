@@ -96,8 +96,12 @@ if(CORNROW_BUILD_EGL)
 endif()
 cornrow_add_test(app/bad_input_test.cpp LABELS app LIBS cornrow_core)
 target_compile_definitions(test_app_bad_input PRIVATE CORNROW_EXE="$<TARGET_FILE:cornrow>"
-  CORNROW_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CORNROW_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  CORNROW_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CORNROW_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  CORNROW_EGL_EXE="$<IF:$<BOOL:${CORNROW_BUILD_EGL}>,$<TARGET_FILE_DIR:cornrow>/cornrow-egl,>")
 add_dependencies(test_app_bad_input cornrow)
+if(CORNROW_BUILD_EGL)
+  add_dependencies(test_app_bad_input cornrow-egl)
+endif()
 cornrow_add_test(app/golden_test.cpp LABELS app LIBS cornrow_core)
 target_compile_definitions(test_app_golden PRIVATE CORNROW_EXE="$<TARGET_FILE:cornrow>"
   CORNROW_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")

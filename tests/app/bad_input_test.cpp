@@ -151,6 +151,9 @@ const std::vector<Row>& rows()
          "osmesa: cannot create an OpenGL 3.3 core context", {}, {"a.png"}},
         {"GL", "a Gallium driver OSMesa does not have (Mesa would crash)", "GALLIUM_DRIVER=zink cornrow render --out a.png",
          "GALLIUM_DRIVER=zink is not a rasterizer OSMesa has", {}, {"a.png"}},
+        {"GL", "no EGL display with an OpenGL 3.3 core context (`cornrow-egl`)",
+         "__EGL_VENDOR_LIBRARY_FILENAMES=/none.json cornrow-egl render --out a.png",
+         "egl: no EGL display gives an OpenGL 3.3 core surfaceless context", {}, {"a.png"}},
         // Outputs
         {"outputs", "an output in a folder that does not exist", "cornrow render --out nowhere/a.png",
          "folder 'nowhere' does not exist"},
@@ -196,7 +199,9 @@ struct Run {
 // The example through bash in `dir`, with `cornrow` a function calling the built executable.
 Run runExample(const fs::path& dir, const std::string& example)
 {
-    const std::string script = "cornrow() { '" + std::string(CORNROW_EXE) + "' \"$@\"; }\ncd '" + dir.string() + "' && " +
+    const std::string egl = CORNROW_EGL_EXE;
+    const std::string script = "cornrow() { '" + std::string(CORNROW_EXE) + "' \"$@\"; }\n" +
+                               (egl.empty() ? "" : "cornrow-egl() { '" + egl + "' \"$@\"; }\n") + "cd '" + dir.string() + "' && " +
                                example + " >'" + (dir / ".stdout").string() + "' 2>'" + (dir / ".stderr").string() + "'";
     const auto start = std::chrono::steady_clock::now();
     const pid_t pid = fork();
@@ -246,6 +251,10 @@ TEST_CASE("every row of the README's bad-input table: exit 2, one line, no outpu
     for (const Row& row : rows()) {
         DYNAMIC_SECTION(row.example)
         {
+            if (row.example.find("cornrow-egl") != std::string::npos && std::string(CORNROW_EGL_EXE).empty()) {
+                WARN("built without EGL: " << row.example);
+                continue;
+            }
             const test::TempDir dir;
             if (row.make)
                 row.make(dir.path());
