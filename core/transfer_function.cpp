@@ -174,12 +174,17 @@ TransferFunction TransferFunction::inDataUnits(std::vector<TransferPoint> points
         !(points.back().t > points.front().t))
         throw InputError(source + ": a transfer function in data units needs at least two points with rising values");
     const IntensityWindow window = IntensityWindow::fromRange(points.front().t, points.back().t);
-    for (auto& p : points)
+    std::vector<double> dataValues;
+    dataValues.reserve(points.size());
+    for (auto& p : points) {
+        dataValues.push_back(p.t);
         p.t = (p.t - window.lower()) / window.width;
+    }
     points.front().t = 0.0;
     points.back().t = 1.0;
     TransferFunction tf(std::move(points), source);
     tf.dataWindow_ = window;
+    tf.dataValues_ = std::move(dataValues);
     return tf;
 }
 
@@ -217,10 +222,11 @@ TransferFunction TransferFunction::fromJsonFile(const std::filesystem::path& pat
 
 void TransferFunction::writeJsonFile(const std::filesystem::path& path) const
 {
-    // In data units where the function is: its t back to data values, so the file brings the window.
+    // In data units where the function is (its t as they were given), so the file brings the window.
     nlohmann::json points = nlohmann::json::array();
-    for (const TransferPoint& p : points_) {
-        const double t = dataWindow_ ? dataWindow_->lower() + p.t * dataWindow_->width : p.t;
+    for (std::size_t i = 0; i < points_.size(); ++i) {
+        const TransferPoint& p = points_[i];
+        const double t = dataWindow_ ? dataValues_[i] : p.t;
         points.push_back({t, p.rgba.r, p.rgba.g, p.rgba.b, p.rgba.a});
     }
     nlohmann::json file{{"points", points}};

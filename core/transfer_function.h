@@ -68,6 +68,9 @@ private:
     std::vector<TransferPoint> points_;
     std::string name_;
     std::optional<IntensityWindow> dataWindow_;
+    // inDataUnits: the t as given, in data units, so that the file writes them back exactly
+    // (mapping [0,1] back through the window would round them).
+    std::vector<double> dataValues_;
 };
 
 }  // namespace cornrow::core

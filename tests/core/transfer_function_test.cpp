@@ -101,3 +101,21 @@ TEST_CASE("a transfer-function path that is a folder, or a file with text after 
     std::ofstream(dir / "trailing.json") << R"({"points": [[0, 0, 0, 0, 0], [1, 1, 1, 1, 1]]} {"points": []})";
     CHECK_THROWS_WITH(cornrow::core::TransferFunction::fromSpec((dir / "trailing.json").string()), Catch::Contains("not valid JSON"));
 }
+
+// Found by fuzz/transfer_function_fuzzer.cpp: a function in data units came back from its own
+// file with t differing in the last bits (its [0,1] points were mapped back through the window).
+TEST_CASE("fuzz finding: a function in data units reads back from its file to the same points", "[core]")
+{
+    cornrow::test::TempDir dir;
+    std::ofstream(dir / "found.json")
+        << R"({"points":[[-2000.1,0.0,0.0,0.0,0.0],[-200.0,0.5,0.3,0.2,0.0],[-80.0,0.9,0.75,0.45,0.02],)"
+           R"([40.42949672960,0.85,0.35,0.3,0.08],[120.0,0.95,0.6,0.5,0.1],[400.1,1.0,0.95,0.85,0.3],)"
+           R"([3000.0,1.0,1.0,1.0,0.4]],"units":"data"})";
+    const auto tf = TransferFunction::fromJsonFile(dir / "found.json");
+    tf.writeJsonFile(dir / "again.json");
+    const auto again = TransferFunction::fromJsonFile(dir / "again.json");
+    CHECK(samePoints(tf.points(), again.points()));
+    REQUIRE(again.dataWindow());
+    CHECK(again.dataWindow()->lower() == tf.dataWindow()->lower());
+    CHECK(again.dataWindow()->width == tf.dataWindow()->width);
+}
