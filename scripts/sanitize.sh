@@ -14,7 +14,7 @@ export CORNROW_BUILD_DIR=build-sanitize CORNROW_SANITIZE=ON
 if command -v clang++ >/dev/null && [ -n "$(find /usr/lib/llvm-*/lib/clang -name 'libclang_rt.fuzzer-x86_64.a' 2>/dev/null | head -1)" ]; then
   export CORNROW_CXX=clang++ CORNROW_FUZZ=ON
 fi
-if [ -f build-sanitize/CMakeCache.txt ] && ! grep -q "CMAKE_CXX_COMPILER:FILEPATH=$(command -v "${CORNROW_CXX:-c++}")\$" build-sanitize/CMakeCache.txt; then
+if [ -f build-sanitize/CMakeCache.txt ] && ! grep -q "^CMAKE_CXX_COMPILER:[A-Z]*=$(command -v "${CORNROW_CXX:-c++}")\$" build-sanitize/CMakeCache.txt; then
   rm -rf build-sanitize  # another compiler's build: CMake cannot switch in place
 fi
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
