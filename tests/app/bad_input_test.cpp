@@ -68,7 +68,7 @@ const std::vector<Row>& rows()
     static const std::vector<Row> table = {
         // Files
         {"files", "a volume file that does not exist", "cornrow info missing.nii", "missing.nii: no such file or folder"},
-        {"files", "a FIFO, or a link to a device, named as a volume", "cornrow info fifo.nii", "fifo.nii: not a regular file",
+        {"files", "a FIFO, or a link to a device, named as a volume", "cornrow info fifo.nii", "fifo.nii: not a regular file (a FIFO, a device",
          [](const fs::path& d) { REQUIRE(mkfifo((d / "fifo.nii").c_str(), 0600) == 0); }},
         {"files", "NIfTI: not a NIfTI-1 file", "cornrow info junk.nii", "junk.nii: not a NIfTI-1 file (sizeof_hdr is 2021161080, expected 348)",
          [](const fs::path& d) { text(d / "junk.nii", std::string(400, 'x')); }},
@@ -76,7 +76,7 @@ const std::vector<Row>& rows()
          "truncated: expected 9000000000 bytes of voxel data, found 256",
          [](const fs::path& d) { test::writeOverclaimingNifti(d / "claims.nii", false); }},
         {"files", "NIfTI: a gzip stream claiming more than 1032 times its size (deflate's most)", "cornrow info claims.nii.gz",
-         "bytes of voxels, more than its",
+         "claims.nii.gz: declares 9000000352 bytes of voxels, more than its",
          [](const fs::path& d) { test::writeOverclaimingNifti(d / "claims.nii.gz", true); }},
         {"files", "NIfTI: a .nii.gz cut before its gzip trailer", "cornrow info cut.nii.gz",
          "truncated: the gzip stream ends before its trailer",
@@ -84,20 +84,23 @@ const std::vector<Row>& rows()
         {"files", "TIFF: not a TIFF", "cornrow info junk.tif", "junk.tif: not a TIFF file",
          [](const fs::path& d) { text(d / "junk.tif", std::string("II*\0garbage", 11)); }},
         {"files", "TIFF: a page claiming 65536 x 65536 pixels in a few hundred bytes", "cornrow info huge.tif",
-         "can hold", [](const fs::path& d) { test::writeOverclaimingTiff(d / "huge.tif"); }},
-        {"files", "TIFF: tiles of 16 x 2^28 pixels for an 8 x 8 page", "cornrow info tiles.tif", "one tile",
+         "huge.tif: declares 4294967296 bytes of pixels, more than its", [](const fs::path& d) { test::writeOverclaimingTiff(d / "huge.tif"); }},
+        {"files", "TIFF: tiles of 16 x 2^28 pixels for an 8 x 8 page", "cornrow info tiles.tif",
+         "tiles.tif: page 1: one tile: declares 4294967296 bytes",
          [](const fs::path& d) { test::writeOverclaimingTileTiff(d / "tiles.tif"); }},
         {"files", "RAW: no sidecar, and a name without its dims and type", "cornrow info data.raw",
          "no sidecar data.raw.json and the name does not follow name_WxHxD_TYPE.raw",
          [](const fs::path& d) { text(d / "data.raw", std::string(64, '\0')); }},
-        {"files", "RAW: fewer bytes than the sidecar's dims need", "cornrow info short.raw", "truncated",
+        {"files", "RAW: fewer bytes than the sidecar's dims need", "cornrow info short.raw",
+         "short.raw: file has 64 bytes, but dims 4x4x8 of uint8",
          [](const fs::path& d) { rawWithSidecar(d, "short.raw", R"({"dims": [4, 4, 8], "type": "uint8"})"); }},
         {"files", "RAW: a header_bytes near 2^64", "cornrow info wrap.raw",
          "\"header_bytes\" 18446744073709551600 is more than the file's 64 bytes",
          [](const fs::path& d) {
              rawWithSidecar(d, "wrap.raw", R"({"dims": [4, 4, 4], "type": "uint8", "header_bytes": 18446744073709551600})");
          }},
-        {"files", "RAW: a voxel type cornrow does not read", "cornrow info type.raw", "float64",
+        {"files", "RAW: a voxel type cornrow does not read", "cornrow info type.raw",
+         "type.raw.json: unsupported voxel type \"float64\"",
          [](const fs::path& d) { rawWithSidecar(d, "type.raw", R"({"dims": [4, 4, 4], "type": "float64"})"); }},
         // JSON
         {"JSON", "a sidecar with text after its JSON object", "cornrow info trailing.raw", "not valid JSON",
@@ -110,7 +113,7 @@ const std::vector<Row>& rows()
         {"JSON", "a transfer function that is not JSON", "cornrow render --tf broken.json --out a.png", "not valid JSON",
          [](const fs::path& d) { text(d / "broken.json", R"({"points": [[0, 1, 1, 1, 1]})"); }, {"a.png"}},
         {"JSON", "a transfer function whose points do not ascend", "cornrow render --tf descending.json --out a.png",
-         "point 1 has t smaller than the point before",
+         "descending.json: transfer function point 1 has t smaller than the point before",
          [](const fs::path& d) { text(d / "descending.json", R"({"points": [[0.5, 0, 0, 0, 0], [0.2, 1, 1, 1, 1]]})"); },
          {"a.png"}},
         {"JSON", "a transfer function of more than 65536 points", "cornrow render --tf many.json --out a.png",
@@ -164,10 +167,12 @@ const std::vector<Row>& rows()
         {"outputs", "a bench whose volume does not load: no folder is made", "cornrow bench --out results --volume missing.nii",
          "missing.nii: no such file or folder", {}, {"results"}},
         // compare
-        {"compare", "images of different sizes", "cornrow compare a.png b.png", "sizes must match", twoPngs},
+        {"compare", "images of different sizes", "cornrow compare a.png b.png",
+         "a.png is 32x32, b.png is 16x16: sizes must match", twoPngs},
         {"compare", "a PNG claiming 30000 x 30000 pixels in 80 bytes", "cornrow compare huge.png huge.png",
-         "bytes of 30000x30000 pixels", [](const fs::path& d) { test::writeOverclaimingPng(d / "huge.png"); }},
-        {"compare", "a PNG without its IEND chunk", "cornrow compare cut.png cut.png", "truncated PNG",
+         "huge.png: declares 3600000000 bytes of 30000x30000 pixels", [](const fs::path& d) { test::writeOverclaimingPng(d / "huge.png"); }},
+        {"compare", "a PNG without its IEND chunk", "cornrow compare cut.png cut.png",
+         "cut.png: truncated PNG (it does not end with an IEND",
          [](const fs::path& d) {
              twoPngs(d);
              fs::copy_file(d / "a.png", d / "cut.png");
@@ -176,7 +181,8 @@ const std::vector<Row>& rows()
         {"compare", "a file too short for a TIFF header (libtiff's reason, without the name it repeats)",
          "cornrow compare short.tif short.tif", "short.tif: not a readable TIFF (Cannot read TIFF header)",
          [](const fs::path& d) { text(d / "short.tif", "II"); }},
-        {"compare", "a YCbCr TIFF with subsampled chroma", "cornrow compare ycbcr.tif ycbcr.tif", "unsupported TIFF image",
+        {"compare", "a YCbCr TIFF with subsampled chroma", "cornrow compare ycbcr.tif ycbcr.tif",
+         "ycbcr.tif: unsupported TIFF image",
          [](const fs::path& d) { test::writeSubsampledYCbCrTiff(d / "ycbcr.tif"); }},
     };
     return table;
