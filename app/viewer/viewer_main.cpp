@@ -6,6 +6,7 @@
 #include "app/viewer/viewer.h"
 #include "core/error.h"
 
+#include <filesystem>
 #include <iostream>
 
 namespace {
@@ -36,6 +37,10 @@ int main(int argc, char** argv)
         return run(argc, argv);
     } catch (const cornrow::core::InputError& e) {
         std::cerr << "cornrow-view: " << e.what() << "\n";
+        return 2;
+    } catch (const std::filesystem::filesystem_error& e) {
+        // As in cornrow: only paths the user named reach the file system.
+        std::cerr << "cornrow-view: " << cornrow::core::oneLine(e.path1().string()) << ": " << e.code().message() << "\n";
         return 2;
     } catch (const std::exception& e) {
         std::cerr << "cornrow-view: internal error (a bug, please report): " << e.what() << "\n";
