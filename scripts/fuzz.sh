@@ -13,9 +13,11 @@ seconds=${1:-600}
 shift || true
 targets=$(IFS='|'; echo "${*:-.*}")
 command -v clang++ >/dev/null || { echo "fuzz.sh: needs clang (apt-get install clang libclang-rt-dev)"; exit 2; }
-CORNROW_FUZZ_SECONDS=$seconds bash scripts/sanitize.sh -R "^fuzz: (seed corpora|($targets) for)"
-for log in build-sanitize/fuzz/*.log; do
-  name=$(basename "$log" .log)
+CORNROW_FUZZ_SECONDS=$seconds bash scripts/sanitize.sh -R "^fuzz: (seed corpora|($targets) for)" --timeout $((seconds + 300))
+names=("$@")
+((${#names[@]})) || names=($(cd build-sanitize/fuzz && ls -- *.log | sed 's/\.log$//'))
+for name in "${names[@]}"; do
+  log=build-sanitize/fuzz/$name.log
   printf '%-18s %s exec/s, corpus %s files\n' "$name" \
     "$(grep -m1 '^stat::average_exec_per_sec' "$log" | awk '{print $2}')" \
     "$(find "build-sanitize/fuzz/corpus/$name" -type f | wc -l)"
