@@ -3,7 +3,8 @@
 // does), and the one rule a target checks. A parser may refuse an input only with
 // core::InputError, whose message is one non-empty line; anything else escaping (InternalError,
 // std::out_of_range, bad_alloc) is a finding, reported by libFuzzer as a crash. Memory is held to
-// a small budget (CORNROW_MEMORY_LIMIT) so that a header may claim a lot but never get it.
+// a small budget (CORNROW_MEMORY_LIMIT, set in LLVMFuzzerInitialize below) so that a header may
+// claim a lot but never get it.
 
 #include "core/error.h"
 
@@ -59,7 +60,12 @@ template <typename F> void expectAnswer(F&& parse)
     }
 }
 
-// The budget every target runs under, set before the first input.
-inline void limitMemory() { setenv("CORNROW_MEMORY_LIMIT", "64", 1); }
-
 }  // namespace cornrow::fuzz
+
+// Every target is one source file including this header: the budget each runs under, set before
+// the first input (libFuzzer calls this once at start).
+extern "C" int LLVMFuzzerInitialize(int*, char***)
+{
+    setenv("CORNROW_MEMORY_LIMIT", "64", 1);
+    return 0;
+}

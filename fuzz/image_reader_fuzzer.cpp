@@ -3,12 +3,6 @@
 #include "core/image_io.h"
 #include "fuzz/fuzz_input.h"
 
-extern "C" int LLVMFuzzerInitialize(int*, char***)
-{
-    cornrow::fuzz::limitMemory();
-    return 0;
-}
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
     using namespace cornrow;

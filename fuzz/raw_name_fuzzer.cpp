@@ -5,12 +5,6 @@
 
 #include <cctype>
 
-extern "C" int LLVMFuzzerInitialize(int*, char***)
-{
-    cornrow::fuzz::limitMemory();
-    return 0;
-}
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
     using namespace cornrow;
