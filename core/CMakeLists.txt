@@ -36,6 +36,7 @@ add_library(cornrow_gl STATIC
   gl/sampling_roofline.cpp
   gl/scene_textures.cpp
   gl/scoped_render_state.cpp
+  gl/stage_clock.cpp
   gl/texture_upload.cpp
   gl/volume_texture.cpp)
 target_link_libraries(cornrow_gl PUBLIC cornrow_core GLEW::GLEW)

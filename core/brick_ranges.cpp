@@ -122,4 +122,100 @@ bool fillsBounds(const BrickRanges& ranges, const std::vector<bool>& visible, co
     return true;
 }
 
+std::vector<Box> visibleBoxes(const BrickRanges& ranges, const std::vector<bool>& visible, const Box& box, glm::dvec3 spacing,
+                              const Box& clip)
+{
+    const glm::ivec3 n = ranges.bricks;
+    std::vector<bool> taken(visible.size(), false);
+    const auto free = [&](int x, int y, int z) {
+        const std::size_t i = ranges.index({x, y, z});
+        return visible[i] && !taken[i];
+    };
+    std::vector<Box> boxes;
+    for (int z = 0; z < n.z; ++z)
+        for (int y = 0; y < n.y; ++y)
+            for (int x = 0; x < n.x; ++x) {
+                if (!free(x, y, z))
+                    continue;
+                // Grow along x, then the whole row along y, then the whole rectangle along z.
+                int x1 = x + 1;
+                while (x1 < n.x && free(x1, y, z))
+                    ++x1;
+                const auto rowFree = [&](int yy, int zz) {
+                    for (int xx = x; xx < x1; ++xx)
+                        if (!free(xx, yy, zz))
+                            return false;
+                    return true;
+                };
+                int y1 = y + 1;
+                while (y1 < n.y && rowFree(y1, z))
+                    ++y1;
+                int z1 = z + 1;
+                const auto layerFree = [&](int zz) {
+                    for (int yy = y; yy < y1; ++yy)
+                        if (!rowFree(yy, zz))
+                            return false;
+                    return true;
+                };
+                while (z1 < n.z && layerFree(z1))
+                    ++z1;
+                for (int zz = z; zz < z1; ++zz)
+                    for (int yy = y; yy < y1; ++yy)
+                        for (int xx = x; xx < x1; ++xx)
+                            taken[ranges.index({xx, yy, zz})] = true;
+                const Box merged{brickBox(ranges, {x, y, z}, box, spacing).min, brickBox(ranges, {x1 - 1, y1 - 1, z1 - 1}, box, spacing).max};
+                const Box cut{glm::max(merged.min, clip.min), glm::min(merged.max, clip.max)};
+                if (!cut.empty())
+                    boxes.push_back(cut);
+            }
+    return boxes;
+}
+
+std::vector<std::vector<Box>> visibleLayers(const BrickRanges& ranges, const std::vector<bool>& visible, const Box& box,
+                                            glm::dvec3 spacing, const Box& clip, int axis)
+{
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    const glm::ivec3 n = ranges.bricks;
+    std::vector<std::vector<Box>> layers(static_cast<std::size_t>(n[axis]));
+    std::vector<bool> taken(static_cast<std::size_t>(n[u]) * n[v]);
+    for (int layer = 0; layer < n[axis]; ++layer) {
+        const auto brick = [&](int i, int j) {
+            glm::ivec3 b;
+            b[axis] = layer;
+            b[u] = i;
+            b[v] = j;
+            return b;
+        };
+        std::fill(taken.begin(), taken.end(), false);
+        const auto free = [&](int i, int j) {
+            return visible[ranges.index(brick(i, j))] && !taken[static_cast<std::size_t>(j) * n[u] + i];
+        };
+        for (int j = 0; j < n[v]; ++j)
+            for (int i = 0; i < n[u]; ++i) {
+                if (!free(i, j))
+                    continue;
+                int i1 = i + 1;
+                while (i1 < n[u] && free(i1, j))
+                    ++i1;
+                int j1 = j + 1;
+                const auto runFree = [&](int jj) {
+                    for (int ii = i; ii < i1; ++ii)
+                        if (!free(ii, jj))
+                            return false;
+                    return true;
+                };
+                while (j1 < n[v] && runFree(j1))
+                    ++j1;
+                for (int jj = j; jj < j1; ++jj)
+                    for (int ii = i; ii < i1; ++ii)
+                        taken[static_cast<std::size_t>(jj) * n[u] + ii] = true;
+                const Box merged{brickBox(ranges, brick(i, j), box, spacing).min, brickBox(ranges, brick(i1 - 1, j1 - 1), box, spacing).max};
+                const Box cut{glm::max(merged.min, clip.min), glm::min(merged.max, clip.max)};
+                if (!cut.empty())
+                    layers[static_cast<std::size_t>(layer)].push_back(cut);
+            }
+    }
+    return layers;
+}
+
 }  // namespace cornrow::core

@@ -11,6 +11,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <vector>
 
 namespace cornrow::core {
@@ -52,12 +53,28 @@ Box visibleBounds(const BrickRanges& ranges, const std::vector<bool>& visible, c
 bool fillsBounds(const BrickRanges& ranges, const std::vector<bool>& visible, const Box& box, glm::dvec3 spacing,
                  const Box& bounds);
 
+// The visible bricks as few disjoint boxes (runs along x merged over y, then over z, greedily),
+// each cut to `clip`: the slicers cut their planes to each, so a plane covers only where
+// something can be seen.
+std::vector<Box> visibleBoxes(const BrickRanges& ranges, const std::vector<bool>& visible, const Box& box, glm::dvec3 spacing,
+                              const Box& clip);
+
+// Per layer of bricks across `axis`, its visible bricks merged into rectangles (greedily, runs
+// along the next axis grown over the one after), one brick layer thick and cut to `clip`:
+// axis-aligned planes through a layer are cut to these, which hug the visible part closer than
+// slices of the 3D boxes do.
+std::vector<std::vector<Box>> visibleLayers(const BrickRanges& ranges, const std::vector<bool>& visible, const Box& box,
+                                            glm::dvec3 spacing, const Box& clip, int axis);
+
 // What one classifier and clip box leave of a volume: per brick whether it is visible, the
 // visible bricks' bounds in the clip box, and whether they fill them. `generation` changes
 // whenever the rest does, so users can cache what they build from it.
 struct EmptySpace {
     std::vector<bool> visible;
+    int brickSize = 8;  // voxels per brick edge
     Box bounds;
+    std::vector<Box> boxes;  // visibleBoxes: disjoint, inside the bounds
+    std::array<std::vector<std::vector<Box>>, 3> layers;  // visibleLayers across x, y and z
     bool fillsBounds = true;
     unsigned generation = 0;
 };

@@ -70,11 +70,13 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
 
     if (countSamples_ && (!samples_ || samples_->size() != size))
         samples_ = std::make_unique<core::gl::Framebuffer>(size, core::gl::ColorFormat::RGBA32F);
+    core::gl::lap(clock_, core::gl::Stage::Setup);
     if (rayBox.empty()) {
         // Nothing the classifier can show: no ray to cast.
         target.clear(glm::vec4(0.0f));
         if (countSamples_)
             samples_->clear(glm::vec4(0.0f));
+        core::gl::lap(clock_, core::gl::Stage::Clear);
         return;
     }
     if (useProxy) {
@@ -121,6 +123,7 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
         glClearDepth(1.0);
         glDisable(GL_DEPTH_TEST);
         glDisable(GL_CULL_FACE);
+        core::gl::lap(clock_, core::gl::Stage::Proxy);
     }
 
     // The colour target, and the sample counter when counting.
@@ -172,7 +175,7 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     caster.set("uDataScale", static_cast<float>(mapping.scale()));
     glBindVertexArray(emptyArray_.name());
     glDrawArrays(GL_TRIANGLES, 0, 3);
-
+    core::gl::lap(clock_, core::gl::Stage::Sampling);
 }
 
 double RayCaster::totalSamples() const

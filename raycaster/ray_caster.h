@@ -15,6 +15,7 @@
 #include "core/gl/framebuffer.h"
 #include "core/gl/program_cache.h"
 #include "core/gl/scene_textures.h"
+#include "core/gl/stage_clock.h"
 #include "core/scene.h"
 
 #include <memory>
@@ -46,6 +47,8 @@ public:
     // Counts the samples each ray takes in the following draws, into a second target read back
     // by the functions below (a write a pixel, and a stall to read: use it outside timed frames).
     void setCountSamples(bool count) { countSamples_ = count; }
+    // Books the following draws' stages to `clock` (null: none), for the bench's profiled frames.
+    void setStageClock(core::gl::StageClock* clock) { clock_ = clock; }
     // Samples per ray of the last counted draw, averaged over the pixels whose ray took any (so
     // the saving of early termination is visible).
     double meanSamplesPerRay() const;
@@ -57,6 +60,7 @@ private:
     // (only when counting), kept between frames of one size.
     std::unique_ptr<core::gl::Framebuffer> entry_, exit_, samples_;
     bool countSamples_ = false;
+    core::gl::StageClock* clock_ = nullptr;
     // The proxy of the last draw that skipped empty space, rebuilt when visibility or clip change:
     // its triangles wait in proxy_ until uploaded to proxyVertices_.
     unsigned proxyGeneration_ = 0;  // of the textures' EmptySpace it was built from

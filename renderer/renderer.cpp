@@ -16,7 +16,7 @@ slicer::SlicingMethod slicingMethod(Mode mode)
 }
 
 Renderer::Gpu::Gpu(const core::Volume& volume)
-    : textures(volume), slicer(programs, textures), caster(programs, textures), sliceView(programs)
+    : textures(volume), slicer(programs, textures), caster(programs, textures), sliceView(programs), reduced(programs)
 {
 }
 
@@ -28,6 +28,8 @@ Renderer::Gpu& Renderer::gpu()
         gpu_ = std::make_unique<Gpu>(volume_);
         gpu_->slicer.setCountSamples(countSamples_);
         gpu_->caster.setCountSamples(countSamples_);
+        gpu_->slicer.setStageClock(clock_);
+        gpu_->caster.setStageClock(clock_);
     }
     return *gpu_;
 }
@@ -54,15 +56,15 @@ FrameFacts Renderer::draw(Mode mode, const core::Scene& scene, const core::Camer
     facts.renderSize = core::gl::reducedSize(target.size(), scale);
     if (mode == Mode::Ray) {
         const raycaster::RayCastSettings settings{s.stepFor(mode), s.jitter, s.earlyExit, s.skipEmptySpace};
-        g.reduced.render(target, scale, [&](const auto& into) { g.caster.draw(scene, camera, settings, into); });
+        g.reduced.render(target, scale, [&](const auto& into) { g.caster.draw(scene, camera, settings, into); }, clock_);
         facts.step = facts.sampleDistance = settings.step;
     } else {
         // Without a step the plan's own default: one plane per voxel layer along the axis
         // (axis-aligned), one voxel apart (view-aligned).
         const slicer::SlicingSettings settings{slicingMethod(mode), s.slices, s.slices ? std::nullopt : s.step,
-                                               s.skipEmptySpace};
+                                               s.skipEmptySpace, s.earlyExit};
         slicer::SlicePlan plan;
-        g.reduced.render(target, scale, [&](const auto& into) { plan = g.slicer.draw(scene, camera, settings, into); });
+        g.reduced.render(target, scale, [&](const auto& into) { plan = g.slicer.draw(scene, camera, settings, into); }, clock_);
         facts.slices = plan.count();
         facts.step = plan.step();
         facts.sampleDistance = plan.sampleDistance(camera.forward);
@@ -87,6 +89,15 @@ void Renderer::setCountSamples(bool count)
     if (gpu_) {
         gpu_->slicer.setCountSamples(count);
         gpu_->caster.setCountSamples(count);
+    }
+}
+
+void Renderer::setStageClock(core::gl::StageClock* clock)
+{
+    clock_ = clock;
+    if (gpu_) {
+        gpu_->slicer.setStageClock(clock);
+        gpu_->caster.setStageClock(clock);
     }
 }
 

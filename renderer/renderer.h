@@ -52,6 +52,8 @@ public:
 
     // Counting the samples of the following GPU draws (a stall each: outside timed frames).
     void setCountSamples(bool count);
+    // Books the following GPU draws' stages to `clock` (null: none): the bench's profiled frames.
+    void setStageClock(core::gl::StageClock* clock);
     double lastSampleCount() const;       // all samples of the last counted draw
     double meanSamplesPerRay() const;     // ray: per pixel whose ray took any
 
@@ -75,6 +77,7 @@ private:
     std::unique_ptr<Gpu> gpu_;
     std::optional<Mode> counted_;  // the mode of the last counted draw
     bool countSamples_ = false;
+    core::gl::StageClock* clock_ = nullptr;
 };
 
 }  // namespace cornrow::renderer

@@ -129,35 +129,58 @@ def reference(args, out):
     return path
 
 
-def vtk_side(vtk, numpy_support, args, out, ref):
-    # Pad by one voxel with edge replication: VTK's box spans the sample points, cornrow's the
-    # voxel cells. With the original centres at cornrow's places ((i + 0.5) - 128) and clipping
-    # to cornrow's box, trilinear sampling in the outer half voxel is cornrow's clamp-to-edge.
+def point_image(vtk, numpy_support):
+    """For the fixed-point mapper, which takes point data: padded by one voxel with edge
+    replication. VTK's box spans the sample points, cornrow's the voxel cells; with the original
+    centres at cornrow's places ((i + 0.5) - 128) and clipping to cornrow's box, trilinear sampling
+    in the outer half voxel is cornrow's clamp-to-edge."""
     padded = np.pad(marschner_lobb_uint8(N), 1, mode="edge")
     image = vtk.vtkImageData()
     image.SetDimensions(N + 2, N + 2, N + 2)
     image.SetOrigin(*([-N / 2 - 0.5] * 3))
     image.SetSpacing(1, 1, 1)
     image.GetPointData().SetScalars(numpy_support.numpy_to_vtk(padded.ravel(), deep=True))
+    return image
 
+
+def cell_image(vtk, numpy_support):
+    """For the GPU mapper: the voxels as cell data, so its box is the cells' box, cornrow's, and its
+    3D texture holds the voxels themselves, sampled linearly between their centres and clamped at
+    the edge, as cornrow's is. No padding and no clipping planes: each plane costs the GPU mapper
+    a test per sample (measured: 8.2 against 7.3 ms at sample distance 8, image sample distance 4)."""
+    image = vtk.vtkImageData()
+    image.SetDimensions(N + 1, N + 1, N + 1)
+    image.SetOrigin(*([-N / 2] * 3))
+    image.SetSpacing(1, 1, 1)
+    image.GetCellData().SetScalars(numpy_support.numpy_to_vtk(marschner_lobb_uint8(N).ravel(), deep=True))
+    return image
+
+
+def clip_to_cornrow_box(vtk, mapper):
+    for axis in range(3):
+        for side in (-1, 1):
+            plane = vtk.vtkPlane()
+            origin, normal = [0, 0, 0], [0, 0, 0]
+            origin[axis], normal[axis] = side * N / 2, -side  # the normal points inside
+            plane.SetOrigin(origin)
+            plane.SetNormal(normal)
+            mapper.AddClippingPlane(plane)
+
+
+def vtk_side(vtk, numpy_support, args, out, ref):
     fixed = vtk.vtkFixedPointVolumeRayCastMapper()
     fixed.SetNumberOfThreads(2)
     fixed.SetImageSampleDistance(1)
     fixed.SetInteractiveSampleDistance(1)
-    mappers = {"vtkFixedPointVolumeRayCastMapper": fixed, "vtkGPUVolumeRayCastMapper": vtk.vtkGPUVolumeRayCastMapper()}
+    fixed.SetInputData(point_image(vtk, numpy_support))
+    clip_to_cornrow_box(vtk, fixed)
+    gpu = vtk.vtkGPUVolumeRayCastMapper()
+    gpu.SetInputData(cell_image(vtk, numpy_support))
+    mappers = {"vtkFixedPointVolumeRayCastMapper": fixed, "vtkGPUVolumeRayCastMapper": gpu}
 
     rows = []
     for name, mapper in mappers.items():
-        mapper.SetInputData(image)
         mapper.AutoAdjustSampleDistancesOff()
-        for axis in range(3):
-            for side in (-1, 1):
-                plane = vtk.vtkPlane()
-                origin, normal = [0, 0, 0], [0, 0, 0]
-                origin[axis], normal[axis] = side * N / 2, -side  # the normal points inside
-                plane.SetOrigin(origin)
-                plane.SetNormal(normal)
-                mapper.AddClippingPlane(plane)
         volume = vtk.vtkVolume()
         volume.SetMapper(mapper)
         volume.SetProperty(volume_property(vtk))
@@ -219,6 +242,11 @@ def render_window(vtk, volume):
     window = vtk.vtkRenderWindow()
     window.SetOffScreenRendering(1)
     window.SetAlphaBitPlanes(1)
+    # VTK 9.1's windows ask for 4x multisampling by default (GetMultiSamples() is 4 here): every
+    # pass then runs on a 4-sample buffer that is resolved at the end. A volume needs none, and it
+    # doubled the GPU mapper's frame (17.4 against 8.9 ms at sample distance 8, image sample
+    # distance 4).
+    window.SetMultiSamples(0)
     window.SetSize(SIZE, SIZE)
     window.AddRenderer(renderer)
     camera = renderer.GetActiveCamera()

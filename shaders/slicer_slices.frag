@@ -116,25 +116,30 @@ void main()
     vec3 along = ray / uBoxSize;  // texture coordinates per world unit along the ray
     vec4 c = preintegrate(sampleScalar(vTexture), sampleScalar(vTexture + along * segment), segment / uReferenceDistance);
 #if defined(LIGHTING) || defined(SHOW_GRADIENTS)
-    vec3 gradient = sampleGradient(vTexture + along * (0.5 * segment));
-#endif
+    if (c.a > 0.0) {
+        vec3 gradient = sampleGradient(vTexture + along * (0.5 * segment));
 #ifdef SHOW_GRADIENTS
-    c.rgb = gradientColour(gradient) * c.a;
+        c.rgb = gradientColour(gradient) * c.a;
 #endif
 #ifdef LIGHTING
-    c = shadePremultiplied(c, gradient, -ray);
+        c = shadePremultiplied(c, gradient, -ray);
+#endif
+    }
 #endif
     fragColor = c;
 #else
     vec4 c = classify(sampleScalar(vTexture), distanceRatio(ray));
 #if defined(LIGHTING) || defined(SHOW_GRADIENTS)
-    vec3 gradient = sampleGradient(vTexture);
-#endif
+    // A transparent sample adds nothing: no gradient fetch, no shading (as in the ray caster).
+    if (c.a > 0.0) {
+        vec3 gradient = sampleGradient(vTexture);
 #ifdef SHOW_GRADIENTS
-    c.rgb = gradientColour(gradient);
+        c.rgb = gradientColour(gradient);
 #endif
 #ifdef LIGHTING
-    c.rgb = shade(c.rgb, gradient, -ray);
+        c.rgb = shade(c.rgb, gradient, -ray);
+#endif
+    }
 #endif
     fragColor = premultiply(c);
 #endif

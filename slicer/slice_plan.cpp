@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace cornrow::slicer {
 
@@ -28,7 +29,7 @@ double segmentCosine(const core::Box& clip, const core::Camera& camera, const gl
 }  // namespace
 
 SlicePlan planSlices(const core::Scene& scene, const core::Camera& camera, const SlicingSettings& s,
-                     const std::optional<core::Box>& visible)
+                     const core::EmptySpace* empty)
 {
     const core::Volume& volume = *scene.volume;
     const core::Box clip = scene.worldClipBox();
@@ -64,9 +65,10 @@ SlicePlan planSlices(const core::Scene& scene, const core::Camera& camera, const
     plan.planned = count;
     const double centre = glm::dot(clip.centre(), plan.normal);
     core::Box cut = clip;
-    if (visible) {
-        core::Box reach = *visible;
-        if (scene.classifier.classification == core::Classification::Preintegrated && !reach.empty()) {
+    const bool preintegrated = scene.classifier.classification == core::Classification::Preintegrated;
+    if (empty) {
+        core::Box reach = empty->bounds;
+        if (preintegrated && !reach.empty()) {
             // A plane's segment runs to the next plane along each ray, so a plane whose segment
             // reaches into the visible box may lie outside it: the box grows by the longest such
             // segment, the spacing over the smallest cosine between a ray and the normal (at a
@@ -81,12 +83,57 @@ SlicePlan planSlices(const core::Scene& scene, const core::Camera& camera, const
     if (scene.classifier.classification == core::Classification::Preintegrated && !cut.empty())
         plan.entryFaces = entryFaces(clip, camera.projection == core::Projection::Ortho,
                                      camera.projection == core::Projection::Ortho ? camera.forward : camera.eye, cut);
+    // Per visible box where the boxes leave holes in their bounds (post-classification only).
+    const bool perBox = empty && !preintegrated && !empty->fillsBounds;
+    struct Slab {
+        const core::Box* box;
+        double lo, hi;  // the box's extent along the normal
+    };
+    const std::vector<core::Box> whole{cut};
+    const std::vector<core::Box>& boxes = perBox ? empty->boxes : whole;
+    std::vector<Slab> slabs;
+    for (const core::Box& b : boxes) {
+        const double centreAlong = glm::dot(b.centre(), plan.normal);
+        const double half = 0.5 * glm::dot(glm::abs(plan.normal), b.size());
+        slabs.push_back({&b, centreAlong - half, centreAlong + half});
+    }
+    // Axis-aligned planes through a layer of bricks take that layer's rectangles instead.
+    std::vector<std::vector<Slab>> layerSlabs;
+    double layerStart = 0.0, layerThickness = 1.0;
+    if (perBox && plan.stackAxis >= 0) {
+        const int axis = plan.stackAxis;
+        for (const auto& layer : empty->layers[static_cast<std::size_t>(axis)]) {
+            layerSlabs.emplace_back();
+            for (const core::Box& b : layer)
+                layerSlabs.back().push_back({&b, -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()});
+        }
+        layerStart = -0.5 * volume.extent()[axis];
+        layerThickness = empty->brickSize * spacing[axis];
+    }
     for (double offset : offsets) {
         if (cut.empty())
             break;
-        Polygon polygon = intersectPlaneWithBox(cut, plan.normal, offset);
-        if (!polygon.empty())
-            plan.polygons.push_back(std::move(polygon));
+        const std::vector<Slab>* candidates = &slabs;
+        if (!layerSlabs.empty()) {
+            // The layer holding the plane's position, half open as below: its rectangles take it.
+            const double position = offset * plan.normal[plan.stackAxis];
+            const auto layer = static_cast<long>(std::floor((position - layerStart) / layerThickness));
+            if (layer < 0 || layer >= static_cast<long>(layerSlabs.size()))
+                continue;
+            candidates = &layerSlabs[static_cast<std::size_t>(layer)];
+        }
+        for (const Slab& slab : *candidates) {
+            // Half open: a plane on the face between two boxes is drawn once. On a face with
+            // nothing visible beyond it the plane's points lie in an empty brick too (bricks are
+            // closed: their ranges include their faces), so it may be left out.
+            if (offset < slab.lo || (perBox ? offset >= slab.hi : offset > slab.hi))
+                continue;
+            Polygon polygon = intersectPlaneWithBox(*slab.box, plan.normal, offset);
+            if (!polygon.empty())
+                plan.polygons.push_back(std::move(polygon));
+        }
+        if (plan.polygons.size() > (plan.planeEnds.empty() ? 0 : plan.planeEnds.back()))
+            plan.planeEnds.push_back(plan.polygons.size());
     }
     if (s.method == SlicingMethod::Axis2D) {
         // Planes on voxel-layer centres need one layer; any others blend two.

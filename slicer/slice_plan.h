@@ -8,6 +8,7 @@
 // the smallest spacing) sets the spacing. Planes are centred on the clip box, so axis3d and view
 // cut the same planes at azimuth 0.
 
+#include "core/brick_ranges.h"
 #include "core/camera.h"
 #include "core/scene.h"
 #include "slicer/slice_geometry.h"
@@ -24,6 +25,8 @@ struct SlicingSettings {
     std::optional<double> step;  // voxels
     // DVR: cut the planes to the bounds of what the classifier can make visible (the renderer).
     bool skipEmptySpace = true;
+    // DVR: a pixel whose opacity has reached this takes no more planes (1: every plane is drawn).
+    double earlyExit = core::kDefaultEarlyExit;
 };
 
 struct SlicePlan {
@@ -35,6 +38,9 @@ struct SlicePlan {
     bool intermediate = false; // axis2d planes that fall between voxel layers
     int planned = 0;           // the planes the settings ask for
     std::vector<Polygon> polygons;  // front to back: those that meet the visible part of the box
+    // Where each drawn plane's polygons end in `polygons` (a plane cut to several visible boxes
+    // has several; planes that meet nothing visible are left out).
+    std::vector<std::size_t> planeEnds;
     // Pre-integration: the clip box's entry faces (cut as the planes are), drawn before the planes;
     // their fragments own the stretch from where a ray enters the box to the first plane.
     std::vector<Polygon> entryFaces;
@@ -49,11 +55,13 @@ struct SlicePlan {
     }
 };
 
-// Throws InputError when the settings ask for more planes than kMaxSlices. With `visible` (a box
-// outside which every sample is transparent: core::visibleBounds) the polygons are cut to it; the
-// planes stay where the clip box puts them, so the image is the same, with fewer fragments.
+// Throws InputError when the settings ask for more planes than kMaxSlices. With `empty` (what the
+// classifier leaves visible: core::EmptySpace) the polygons are cut to the visible bricks: to each
+// of its disjoint boxes, or for pre-integration (whose segments cross brick faces) to their
+// bounds. The planes stay where the clip box puts them, so the image is the same, with fewer
+// fragments.
 SlicePlan planSlices(const core::Scene& scene, const core::Camera& camera, const SlicingSettings& settings,
-                     const std::optional<core::Box>& visible = std::nullopt);
+                     const core::EmptySpace* empty = nullptr);
 
 inline constexpr int kMaxSlices = 1 << 16;
 

@@ -6,7 +6,69 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
+#include <cstdlib>
+#include <string>
+
 namespace cornrow::slicer {
+
+namespace {
+
+// Planes between two saturation passes: a pass costs about what one full-screen plane does, so
+// one every 16 planes adds a few percent where nothing saturates.
+std::size_t planesPerSaturationCheck(const core::gl::Framebuffer&)
+{
+    static const std::size_t batch = std::getenv("CORNROW_BATCH") ? std::stoul(std::getenv("CORNROW_BATCH")) : 16;
+    return batch;
+}
+
+}  // namespace
+
+void SliceRenderer::prepareEarlyTermination(const core::gl::Framebuffer& target)
+{
+    const core::gl::ScopedFramebufferBinding restore;
+    if (stencilSize_ != target.size()) {
+        stencil_ = core::gl::makeRenderbuffer();
+        glBindRenderbuffer(GL_RENDERBUFFER, stencil_.name());
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, target.size().x, target.size().y);
+        glBindRenderbuffer(GL_RENDERBUFFER, 0);
+        saturation_ = core::gl::makeFramebuffer();
+        glBindFramebuffer(GL_FRAMEBUFFER, saturation_.name());
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, stencil_.name());
+        glDrawBuffer(GL_NONE);
+        glReadBuffer(GL_NONE);
+        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+            throw core::InternalError("slicer saturation framebuffer incomplete");
+        stencilSize_ = target.size();
+        composite_ = {};
+    }
+    // The target's colour may be another texture from frame to frame: attached every time.
+    if (!composite_.name())
+        composite_ = core::gl::makeFramebuffer();
+    glBindFramebuffer(GL_FRAMEBUFFER, composite_.name());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target.colorTexture(), 0);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, stencil_.name());
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw core::InternalError("slicer composite framebuffer incomplete");
+}
+
+void SliceRenderer::markSaturated(const core::gl::Framebuffer& target, float earlyExit)
+{
+    const core::gl::Program& saturated = programs_.get(
+        {.vertexStage = "common_fullscreen.vert", .fragmentStage = "slicer_saturated.frag", .chunks = {}, .features = {}});
+    glBindFramebuffer(GL_FRAMEBUFFER, saturation_.name());
+    glDisable(GL_BLEND);
+    glStencilFunc(GL_ALWAYS, 1, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    constexpr int compositeUnit = core::gl::kFirstRendererUnit + 1;
+    glActiveTexture(GL_TEXTURE0 + compositeUnit);
+    glBindTexture(GL_TEXTURE_2D, target.colorTexture());
+    saturated.use();
+    saturated.set("uComposite", compositeUnit);
+    saturated.set("uEarlyExit", earlyExit);
+    glBindVertexArray(emptyArray_.name());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+}
 
 SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& camera, const SlicingSettings& settings,
                               const core::gl::Framebuffer& target)
@@ -14,10 +76,10 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     checkDrawable(scene);
     const bool preintegrated = scene.classifier.classification == core::Classification::Preintegrated;
     // DVR skips empty space: planes are cut to the bounds of the bricks the classifier can show.
-    std::optional<core::Box> visible;
-    if (scene.compositing == core::Compositing::Dvr && settings.skipEmptySpace)
-        visible = textures_.emptySpace(scene.classifier, scene.worldClipBox()).bounds;
-    const SlicePlan plan = planSlices(scene, camera, settings, visible);
+    const core::EmptySpace* empty = scene.compositing == core::Compositing::Dvr && settings.skipEmptySpace
+                                        ? &textures_.emptySpace(scene.classifier, scene.worldClipBox())
+                                        : nullptr;
+    const SlicePlan plan = planSlices(scene, camera, settings, empty);
     const bool stacks = settings.method == SlicingMethod::Axis2D;
     const bool mip = scene.compositing == core::Compositing::Mip;
     // The shared chunks. No preclassified table: a fragment's distance along its ray varies. The
@@ -54,8 +116,8 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     // Pre-integrated, the box's entry faces first (the stretch before the first plane), then the planes.
     std::vector<glm::vec3> vertices = triangulate(plan.entryFaces);
     const auto entryVertices = static_cast<GLsizei>(vertices.size());
-    const std::vector<glm::vec3> planes = triangulate(plan.polygons);
-    vertices.insert(vertices.end(), planes.begin(), planes.end());
+    const std::vector<glm::vec3> planeVertices = triangulate(plan.polygons);
+    vertices.insert(vertices.end(), planeVertices.begin(), planeVertices.end());
     const core::gl::ScopedRenderState restore;
 
     // The slicer's own texture, the scalar (a stack or the 3D texture), after the chunks' units.
@@ -91,45 +153,92 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     if (stacks)
         program.set("uLayers", static_cast<float>(volume.dims()[plan.stackAxis]));
 
-    target.bind();
+    // Early termination (DVR): every few planes the pixels that have saturated are marked in the
+    // stencil, and later planes skip them; what they would have added is at most 1 - earlyExit.
+    const std::size_t planes = plan.planeEnds.size();
+    const bool terminate = !mip && settings.earlyExit < 1.0 && planes > planesPerSaturationCheck(target);
+    core::gl::lap(clock_, core::gl::Stage::Setup);
     glClearColor(0, 0, 0, 0);
-    glClear(GL_COLOR_BUFFER_BIT);
+    if (terminate) {
+        prepareEarlyTermination(target);
+        glBindFramebuffer(GL_FRAMEBUFFER, composite_.name());
+        glViewport(0, 0, target.size().x, target.size().y);
+        glClearStencil(0);
+        glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+        glEnable(GL_STENCIL_TEST);
+        glStencilFunc(GL_EQUAL, 0, 0xFF);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    } else {
+        target.bind();
+        glClear(GL_COLOR_BUFFER_BIT);
+    }
+    core::gl::lap(clock_, core::gl::Stage::Clear);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
-    glEnable(GL_BLEND);
-    if (mip) {
-        glBlendEquation(GL_MAX);
-        glBlendFunc(GL_ONE, GL_ONE);
-    } else {
-        // Front to back, premultiplied: dst += (1 - dst.a) * src.
-        glBlendEquation(GL_FUNC_ADD);
-        glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);
-    }
+    const auto blendSlices = [&] {
+        glEnable(GL_BLEND);
+        if (mip) {
+            glBlendEquation(GL_MAX);
+            glBlendFunc(GL_ONE, GL_ONE);
+        } else {
+            // Front to back, premultiplied: dst += (1 - dst.a) * src.
+            glBlendEquation(GL_FUNC_ADD);
+            glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);
+        }
+    };
+    blendSlices();
     glBindVertexArray(vertexArray_.name());
     glBindBuffer(GL_ARRAY_BUFFER, vertices_.name());
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(glm::vec3)), vertices.data(),
                  GL_STREAM_DRAW);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
-    GLuint query = 0;
-    if (countSamples_) {
-        glGenQueries(1, &query);
-        glBeginQuery(GL_SAMPLES_PASSED, query);
-    }
+    // Counting, one occlusion query per run of draws between saturation passes.
+    std::vector<GLuint> queries;
+    const auto draw = [&](GLint first, GLsizei count) {
+        if (countSamples_) {
+            queries.push_back(0);
+            glGenQueries(1, &queries.back());
+            glBeginQuery(GL_SAMPLES_PASSED, queries.back());
+        }
+        glDrawArrays(GL_TRIANGLES, first, count);
+        if (countSamples_)
+            glEndQuery(GL_SAMPLES_PASSED);
+    };
     if (entryVertices > 0) {
         program.set("uEntryFaces", 1.0f);
-        glDrawArrays(GL_TRIANGLES, 0, entryVertices);
+        draw(0, entryVertices);
     }
     if (preintegrated)
         program.set("uEntryFaces", 0.0f);
-    glDrawArrays(GL_TRIANGLES, entryVertices, static_cast<GLsizei>(vertices.size()) - entryVertices);
-    if (query) {
-        glEndQuery(GL_SAMPLES_PASSED);
+    // Each polygon's first vertex: a fan of n vertices is n - 2 triangles.
+    std::vector<GLint> starts{entryVertices};
+    for (const Polygon& p : plan.polygons)
+        starts.push_back(starts.back() + 3 * (static_cast<GLint>(p.size()) - 2));
+    const std::size_t batch = terminate ? planesPerSaturationCheck(target) : std::max<std::size_t>(planes, 1);
+    for (std::size_t i = 0; i < planes; i += batch) {
+        const std::size_t first = i == 0 ? 0 : plan.planeEnds[i - 1];
+        const std::size_t end = plan.planeEnds[std::min(i + batch, planes) - 1];
+        if (i > 0) {
+            markSaturated(target, static_cast<float>(settings.earlyExit));
+            glBindFramebuffer(GL_FRAMEBUFFER, composite_.name());
+            program.use();
+            glBindVertexArray(vertexArray_.name());
+            blendSlices();
+            glStencilFunc(GL_EQUAL, 0, 0xFF);
+            glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+        }
+        draw(starts[first], starts[end] - starts[first]);
+    }
+    glDisable(GL_STENCIL_TEST);
+    samples_ = 0;
+    for (GLuint query : queries) {
         GLuint64 count = 0;
         glGetQueryObjectui64v(query, GL_QUERY_RESULT, &count);
         glDeleteQueries(1, &query);
-        samples_ = count;
+        samples_ += count;
     }
+    core::gl::lap(clock_, core::gl::Stage::Sampling);
     return plan;
 }
 

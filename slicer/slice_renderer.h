@@ -16,6 +16,7 @@
 #include "core/gl/framebuffer.h"
 #include "core/gl/program_cache.h"
 #include "core/gl/scene_textures.h"
+#include "core/gl/stage_clock.h"
 #include "core/scene.h"
 #include "slicer/slice_plan.h"
 
@@ -36,10 +37,23 @@ public:
     // Counts the fragments (samples) of the following draws with an occlusion query. The count
     // is read back at the end of each draw, which stalls: use it outside timed frames.
     void setCountSamples(bool count) { countSamples_ = count; }
+    // Books the following draws' stages to `clock` (null: none), for the bench's profiled frames.
+    void setStageClock(core::gl::StageClock* clock) { clock_ = clock; }
     std::uint64_t lastSampleCount() const { return samples_; }
 
 private:
+    // Early termination: a depth-stencil buffer of the target's size, attached beside the target's
+    // colour (composite_) and alone (saturation_, so the pass that marks saturated pixels can read
+    // the colour as a texture).
+    void prepareEarlyTermination(const core::gl::Framebuffer& target);
+    void markSaturated(const core::gl::Framebuffer& target, float earlyExit);
+
     bool countSamples_ = false;
+    core::gl::StageClock* clock_ = nullptr;
+    glm::ivec2 stencilSize_{0};
+    core::gl::RenderbufferName stencil_;
+    core::gl::FramebufferName composite_, saturation_;
+    core::gl::VertexArrayName emptyArray_ = core::gl::makeVertexArray();
     std::uint64_t samples_ = 0;
     core::gl::ProgramCache& programs_;
     core::gl::SceneTextures& textures_;

@@ -132,6 +132,27 @@ std::string varying(const std::vector<Lever>& levers, const std::vector<const Va
 }
 
 // Everything the reference's picture depends on, from the resolved scene and camera.
+// The stages of `frames` profiled frames (after the timed ones, so their waits time nothing
+// reported), each stage's median into the row.
+void profileStages(bench::Row& row, int frames, const std::function<void()>& drawFrame, renderer::Renderer& renderer)
+{
+    core::gl::StageClock clock;
+    std::array<std::vector<double>, core::gl::kStageCount> laps;
+    std::vector<double> fixed;
+    renderer.setStageClock(&clock);
+    for (int i = 0; i < std::max(frames, 1); ++i) {
+        clock.start();
+        drawFrame();
+        for (int s = 0; s < core::gl::kStageCount; ++s)
+            laps[s].push_back(clock.ms(static_cast<core::gl::Stage>(s)));
+        fixed.push_back(clock.fixedMs());
+    }
+    renderer.setStageClock(nullptr);
+    for (int s = 0; s < core::gl::kStageCount; ++s)
+        row.stageMs[s] = core::gl::percentile(laps[s], 0.5);
+    row.fixedMs = core::gl::percentile(fixed, 0.5);
+}
+
 std::string pictureKey(const core::Scene& scene, const core::Camera& camera, const FrameOptions& o, double referenceStep)
 {
     std::ostringstream key;
@@ -287,6 +308,7 @@ int runBench(const std::vector<std::string>& args)
                         r.times = core::gl::timeFrames(o.frames, gl.timerQueriesTrusted,
                                                        [&] { frameFacts = renderer.draw(mode, scene, camera, o.sampling, *target); },
                                                        core::gl::WarmUp::None);
+                        profileStages(r, o.frames, [&] { renderer.draw(mode, scene, camera, o.sampling, *target); }, renderer);
                         renderer.setCountSamples(true);
                         renderer.draw(mode, scene, camera, o.sampling, *target);
                         renderer.setCountSamples(false);

@@ -228,7 +228,10 @@ void writeResults(const fs::path& dir, const std::vector<Row>& rows, const std::
     std::ostringstream csv;
     csv << "volume,mode,compositing,slices,step,azimuth,frame_ms_median,frame_ms_p90,frame_ms_min,gpu_ms_median,"
            "rmse,psnr,ssim,cornrow,samples_per_pixel,samples_per_second,roofline_fraction,texture_bytes,render_scale,"
-           "classification,reference_rmse,psnr_backed,psnr_claimed,scene,settings,image\n";
+           "classification,reference_rmse,psnr_backed,psnr_claimed,scene,settings,image,fixed_ms";
+    for (int st = 0; st < core::gl::kStageCount; ++st)
+        csv << "," << core::gl::toString(static_cast<core::gl::Stage>(st)) << "_ms";
+    csv << "\n";
     nlohmann::json jsonRows = nlohmann::json::array();
     for (const Row& r : rows) {
         const std::string gpu = r.times.gpuMedianMs ? std::to_string(*r.times.gpuMedianMs) : "";
@@ -239,7 +242,13 @@ void writeResults(const fs::path& dir, const std::vector<Row>& rows, const std::
             << r.rooflineFraction << "," << r.textureBytes << "," << r.renderScale << "," << toString(r.classification) << ","
             << r.referenceRmse << "," << (r.backed() ? "true" : "false") << ","
             << (std::isinf(r.claimedPsnr()) ? "inf" : std::to_string(r.claimedPsnr())) << "," << csvField(r.scene) << ","
-            << csvField(r.settings) << "," << r.image << "\n";
+            << csvField(r.settings) << "," << r.image << "," << r.fixedMs;
+        nlohmann::json stages;
+        for (int st = 0; st < core::gl::kStageCount; ++st) {
+            csv << "," << r.stageMs[st];
+            stages[std::string(core::gl::toString(static_cast<core::gl::Stage>(st)))] = r.stageMs[st];
+        }
+        csv << "\n";
         jsonRows.push_back({{"volume", r.volume},
                             {"scene", r.scene},
                             {"mode", r.mode},
@@ -251,6 +260,8 @@ void writeResults(const fs::path& dir, const std::vector<Row>& rows, const std::
                             {"frame_ms_median", r.times.medianMs},
                             {"frame_ms_p90", r.times.p90Ms},
                             {"frame_ms_min", r.times.minMs},
+                            {"fixed_ms", r.fixedMs},
+                            {"stage_ms", stages},
                             {"gpu_ms_median", r.times.gpuMedianMs ? nlohmann::json(*r.times.gpuMedianMs) : nlohmann::json(nullptr)},
                             {"rmse", r.error.rmse},
                             {"psnr", nullIfInfinite(r.error.psnr)},
@@ -335,7 +346,7 @@ void writeResults(const fs::path& dir, const std::vector<Row>& rows, const std::
                 report << "| " << r.mode << " | " << toString(r.classification) << " | " << (r.settings.empty() ? "-" : r.settings)
                        << " | " << (r.slices ? std::to_string(*r.slices) : "-") << " | " << fixed(r.step, 3) << " | "
                        << fixed(r.renderScale, 3) << " | " << r.azimuth << " | " << fixed(r.times.medianMs, 1) << " | "
-                       << fixed(r.times.p90Ms, 1) << " | " << psnrText(r.claimedPsnr(), r.backed()) << " | " << fixed(r.error.ssim, 4)
+                       << fixed(r.times.p90Ms, 1) << " | " << fixed(r.fixedMs, 1) << " | " << psnrText(r.claimedPsnr(), r.backed()) << " | " << fixed(r.error.ssim, 4)
                        << " | " << fixed(r.cornrow, 5) << " | " << fixed(r.samplesPerPixel, 1) << " | "
                        << fixed(r.samplesPerSecond / 1e6, 1) << " | " << fixed(100.0 * r.rooflineFraction, 0) << "% |\n";
         report << "\n";

@@ -6,10 +6,12 @@
 #include "core/gl/frame_timer.h"
 #include "core/gl/gl_info.h"
 #include "core/gl/sampling_roofline.h"
+#include "core/gl/stage_clock.h"
 #include "core/image_metrics.h"
 #include "core/scene.h"
 #include "reference/reference_renderer.h"
 
+#include <array>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -31,6 +33,10 @@ struct Row {
     double renderScale = 1;  // the fraction of the image's resolution drawn (auto: resolved per view)
     double azimuth = 0;
     core::gl::FrameTimes times;
+    // Medians over profiled frames (core/gl/stage_clock.h) of each stage; the fixed part of a
+    // frame is all but sampling: set-up, clears, proxy passes, upsampling.
+    std::array<double, core::gl::kStageCount> stageMs{};
+    double fixedMs = 0;
     core::ImageComparison error;
     // The reference's own error (RMSE) in this view. A measured RMSE m is within r of the true
     // one, so it is backed when r <= m / 3 (the true PSNR then within -2.5..+3.5 dB of it);

@@ -46,6 +46,11 @@ const EmptySpace& SceneTextures::emptySpace(const Classifier& classifier, const 
         emptySpace_.visible = visibleBricks(ranges, classifier,
                                             preintegrated ? preintegrationMargin(preintegrationSize_) : kPostClassificationMargin);
         emptySpace_.bounds = visibleBounds(ranges, emptySpace_.visible, box, volume_.spacing(), clip);
+        emptySpace_.brickSize = ranges.brickSize;
+        emptySpace_.boxes = visibleBoxes(ranges, emptySpace_.visible, box, volume_.spacing(), clip);
+        for (int axis = 0; axis < 3; ++axis)
+            emptySpace_.layers[static_cast<std::size_t>(axis)] =
+                visibleLayers(ranges, emptySpace_.visible, box, volume_.spacing(), clip, axis);
         emptySpace_.fillsBounds = fillsBounds(ranges, emptySpace_.visible, box, volume_.spacing(), emptySpace_.bounds);
         ++emptySpace_.generation;
         emptySpaceKey_ = EmptySpaceKey{classifier.transferFunction.points(), classifier.window, classifier.classification, clip};

@@ -335,7 +335,7 @@ TEST_CASE("render scale: a constant volume upsampled from half resolution is the
     core::gl::SceneTextures textures(constant);
     raycaster::RayCaster caster(programs, textures);
     const core::gl::Framebuffer target(v.size, core::gl::ColorFormat::RGBA32F);
-    core::gl::ReducedResolution reduced;
+    core::gl::ReducedResolution reduced(programs);
     const core::Camera camera = cameraFor(scene, v);
     reduced.render(target, 1.0, [&](const auto& into) { caster.draw(scene, camera, {}, into); });
     const auto full = target.read();
