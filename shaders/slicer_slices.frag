@@ -7,6 +7,8 @@
 //   COMPOSITE_MIP                     the windowed value as grey for max blending (no TF)
 //   PREINTEGRATED                     classify the segment to the next plane from its two ends
 //                                     (common_preintegrate.glsl), lit with the gradient at its middle
+//   KNOWN_LENGTH                      the polygon is far from the clip box's faces
+//                                     (SlicePlan::interiorCounts): no slab test
 //   LIGHTING, SHOW_GRADIENTS, GRADIENT_RGB8 | GRADIENT_RGB16F, OPACITY_CORRECTION, ORTHO
 in vec3 vWorld;
 in vec3 vTexture;
@@ -39,10 +41,14 @@ vec3 rayInBox(vec3 ray)
 // is lost or counted twice.
 float distanceRatio(vec3 ray)
 {
+#ifdef KNOWN_LENGTH
+    return uPlaneSpacing / (max(abs(dot(ray, uPlaneNormal)), 1e-6) * uReferenceDistance);
+#else
     vec3 r = rayInBox(ray);
     float lo = -r.z <= r.x ? r.x : max(-0.5 * r.z, r.x);
     float hi = r.z >= r.y ? r.y : min(0.5 * r.z, r.y);
     return max(hi - lo, 0.0) / uReferenceDistance;
+#endif
 }
 
 #ifdef PREINTEGRATED

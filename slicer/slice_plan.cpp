@@ -78,6 +78,7 @@ SlicePlan planSlices(const core::Scene& scene, const core::Camera& camera, const
         }
         cut = core::Box{glm::max(clip.min, reach.min), glm::min(clip.max, reach.max)};
     }
+    plan.region = cut;
     const std::vector<double> offsets = centredOffsets(centre, plan.spacing, count);
     plan.firstOffset = offsets.front();
     if (scene.classifier.classification == core::Classification::Preintegrated && !cut.empty())
@@ -110,9 +111,20 @@ SlicePlan planSlices(const core::Scene& scene, const core::Camera& camera, const
         layerStart = -0.5 * volume.extent()[axis];
         layerThickness = empty->brickSize * spacing[axis];
     }
+    // Interior polygons: every vertex further than `reach` (the longest distance along a ray
+    // between two planes, with a margin) from each face of the clip box.
+    const bool known = scene.compositing == core::Compositing::Dvr && !preintegrated;
+    const double reach = 1.01 * plan.spacing / segmentCosine(clip, camera, plan.normal) + 1e-9;
+    const core::Box inner{clip.min + reach, clip.max - reach};
+    const auto interior = [&](const Polygon& p) {
+        return known && !inner.empty() && std::all_of(p.begin(), p.end(), [&](const glm::dvec3& v) {
+                   return glm::all(glm::greaterThan(v, inner.min)) && glm::all(glm::lessThan(v, inner.max));
+               });
+    };
     for (double offset : offsets) {
         if (cut.empty())
             break;
+        const std::size_t planeStart = plan.polygons.size();
         const std::vector<Slab>* candidates = &slabs;
         if (!layerSlabs.empty()) {
             // The layer holding the plane's position, half open as below: its rectangles take it.
@@ -132,8 +144,13 @@ SlicePlan planSlices(const core::Scene& scene, const core::Camera& camera, const
             if (!polygon.empty())
                 plan.polygons.push_back(std::move(polygon));
         }
-        if (plan.polygons.size() > (plan.planeEnds.empty() ? 0 : plan.planeEnds.back()))
+        if (plan.polygons.size() > planeStart) {
+            // Interior polygons first: the order within a plane does not matter (they are disjoint).
+            const auto split = std::stable_partition(plan.polygons.begin() + static_cast<std::ptrdiff_t>(planeStart),
+                                                     plan.polygons.end(), interior);
+            plan.interiorCounts.push_back(static_cast<std::size_t>(split - plan.polygons.begin()) - planeStart);
             plan.planeEnds.push_back(plan.polygons.size());
+        }
     }
     if (s.method == SlicingMethod::Axis2D) {
         // Planes on voxel-layer centres need one layer; any others blend two.

@@ -41,6 +41,11 @@ struct SlicePlan {
     // Where each drawn plane's polygons end in `polygons` (a plane cut to several visible boxes
     // has several; planes that meet nothing visible are left out).
     std::vector<std::size_t> planeEnds;
+    // Post-classification DVR: within each plane the first `interiorCounts[k]` polygons lie so far
+    // inside the clip box that no ray through them meets a face before the next or previous plane,
+    // so their fragments' length along the ray is the spacing over the cosine: no slab test.
+    std::vector<std::size_t> interiorCounts;
+    core::Box region;  // the box every polygon lies in: the clip box, cut to what can be seen
     // Pre-integration: the clip box's entry faces (cut as the planes are), drawn before the planes;
     // their fragments own the stretch from where a ray enters the box to the first plane.
     std::vector<Polygon> entryFaces;

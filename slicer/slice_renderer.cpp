@@ -22,6 +22,25 @@ std::size_t planesPerSaturationCheck(const core::gl::Framebuffer&)
     return batch;
 }
 
+// The pixels `region` covers on screen, as a scissor box (x, y, width, height); the whole target
+// where a corner is behind the camera.
+glm::ivec4 screenRectangle(const core::Box& region, const core::Camera& camera, glm::ivec2 size)
+{
+    glm::dvec2 lo(1.0), hi(-1.0);
+    for (int i = 0; i < 8; ++i) {
+        const glm::dvec3 corner(i & 1 ? region.max.x : region.min.x, i & 2 ? region.max.y : region.min.y,
+                                i & 4 ? region.max.z : region.min.z);
+        const glm::dvec4 p = camera.viewProjection() * glm::dvec4(corner, 1.0);
+        if (!(p.w > 1e-9))
+            return {0, 0, size.x, size.y};
+        lo = glm::min(lo, glm::dvec2(p) / p.w);
+        hi = glm::max(hi, glm::dvec2(p) / p.w);
+    }
+    const glm::ivec2 a = glm::clamp(glm::ivec2(glm::floor((lo * 0.5 + 0.5) * glm::dvec2(size))) - 1, glm::ivec2(0), size);
+    const glm::ivec2 b = glm::clamp(glm::ivec2(glm::ceil((hi * 0.5 + 0.5) * glm::dvec2(size))) + 1, glm::ivec2(0), size);
+    return {a.x, a.y, std::max(b.x - a.x, 0), std::max(b.y - a.y, 0)};
+}
+
 }  // namespace
 
 void SliceRenderer::prepareEarlyTermination(const core::gl::Framebuffer& target)
@@ -52,8 +71,10 @@ void SliceRenderer::prepareEarlyTermination(const core::gl::Framebuffer& target)
         throw core::InternalError("slicer composite framebuffer incomplete");
 }
 
-void SliceRenderer::markSaturated(const core::gl::Framebuffer& target, float earlyExit)
+void SliceRenderer::markSaturated(const core::gl::Framebuffer& target, float earlyExit, const glm::ivec4& scissor)
 {
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(scissor.x, scissor.y, scissor.z, scissor.w);
     const core::gl::Program& saturated = programs_.get(
         {.vertexStage = "common_fullscreen.vert", .fragmentStage = "slicer_saturated.frag", .chunks = {}, .features = {}});
     glBindFramebuffer(GL_FRAMEBUFFER, saturation_.name());
@@ -68,6 +89,7 @@ void SliceRenderer::markSaturated(const core::gl::Framebuffer& target, float ear
     saturated.set("uEarlyExit", earlyExit);
     glBindVertexArray(emptyArray_.name());
     glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDisable(GL_SCISSOR_TEST);
 }
 
 SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& camera, const SlicingSettings& settings,
@@ -112,6 +134,13 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
          .fragmentStage = "slicer_slices.frag",
          .chunks = core::gl::sharedChunks(),
          .features = features});
+    // Polygons far from the clip box's faces take the variant without the slab test.
+    const bool anyInterior = std::any_of(plan.interiorCounts.begin(), plan.interiorCounts.end(), [](auto n) { return n > 0; });
+    const core::gl::Program& interior = anyInterior ? programs_.get({.vertexStage = "slicer_slices.vert",
+                                                                     .fragmentStage = "slicer_slices.frag",
+                                                                     .chunks = core::gl::sharedChunks(),
+                                                                     .features = core::ShaderFeatures(features).enable("KNOWN_LENGTH")})
+                                                    : program;
 
     // Pre-integrated, the box's entry faces first (the stretch before the first plane), then the planes.
     std::vector<glm::vec3> vertices = triangulate(plan.entryFaces);
@@ -129,29 +158,32 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     else
         glBindTexture(GL_TEXTURE_3D, textures_.scalar3D().name());
 
-    program.use();
-    program.set("uScalar", scalarUnit);
-    core::gl::bindWindow(program, textures_, scene.classifier);
-    classification.bind(program);
-    shading.bind(program);
-    if (preintegrated) {
-        program.set("uFirstPlane", static_cast<float>(plan.firstOffset));
-        program.set("uPlaneCount", static_cast<float>(plan.count()));
-    }
     const core::Box box = scene.worldBox();
-    program.set("uViewProjection", glm::mat4(camera.viewProjection()));
-    program.set("uBoxMin", glm::vec3(box.min));
-    program.set("uBoxSize", glm::vec3(box.size()));
-    program.set("uEye", glm::vec3(camera.eye));
-    program.set("uForward", glm::vec3(camera.forward));
-    program.set("uPlaneNormal", glm::vec3(plan.normal));
-    program.set("uPlaneSpacing", static_cast<float>(plan.spacing));
-    program.set("uReferenceDistance", static_cast<float>(scene.classifier.referenceDistance));
     const core::Box clip = scene.worldClipBox();
-    program.set("uClipMin", glm::vec3(clip.min));
-    program.set("uClipMax", glm::vec3(clip.max));
-    if (stacks)
-        program.set("uLayers", static_cast<float>(volume.dims()[plan.stackAxis]));
+    for (const core::gl::Program* each : {&program, &interior}) {
+        const core::gl::Program& p = *each;
+        p.use();
+        p.set("uScalar", scalarUnit);
+        core::gl::bindWindow(p, textures_, scene.classifier);
+        classification.bind(p);
+        shading.bind(p);
+        if (preintegrated) {
+            p.set("uFirstPlane", static_cast<float>(plan.firstOffset));
+            p.set("uPlaneCount", static_cast<float>(plan.count()));
+        }
+        p.set("uViewProjection", glm::mat4(camera.viewProjection()));
+        p.set("uBoxMin", glm::vec3(box.min));
+        p.set("uBoxSize", glm::vec3(box.size()));
+        p.set("uEye", glm::vec3(camera.eye));
+        p.set("uForward", glm::vec3(camera.forward));
+        p.set("uPlaneNormal", glm::vec3(plan.normal));
+        p.set("uPlaneSpacing", static_cast<float>(plan.spacing));
+        p.set("uReferenceDistance", static_cast<float>(scene.classifier.referenceDistance));
+        p.set("uClipMin", glm::vec3(clip.min));
+        p.set("uClipMax", glm::vec3(clip.max));
+        if (stacks)
+            p.set("uLayers", static_cast<float>(volume.dims()[plan.stackAxis]));
+    }
 
     // Early termination (DVR): every few planes the pixels that have saturated are marked in the
     // stencil, and later planes skip them; what they would have added is at most 1 - earlyExit.
@@ -205,6 +237,13 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
         if (countSamples_)
             glEndQuery(GL_SAMPLES_PASSED);
     };
+    const core::gl::Program* current = &program;
+    program.use();
+    const auto use = [&](const core::gl::Program& p) {
+        if (current != &p)
+            p.use();
+        current = &p;
+    };
     if (entryVertices > 0) {
         program.set("uEntryFaces", 1.0f);
         draw(0, entryVertices);
@@ -216,19 +255,40 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     for (const Polygon& p : plan.polygons)
         starts.push_back(starts.back() + 3 * (static_cast<GLint>(p.size()) - 2));
     const std::size_t batch = terminate ? planesPerSaturationCheck(target) : std::max<std::size_t>(planes, 1);
+    // Only where the planes can reach: the saturation passes cost a fragment a pixel they cover.
+    const glm::ivec4 scissor = screenRectangle(plan.region, camera, target.size());
     for (std::size_t i = 0; i < planes; i += batch) {
         const std::size_t first = i == 0 ? 0 : plan.planeEnds[i - 1];
         const std::size_t end = plan.planeEnds[std::min(i + batch, planes) - 1];
         if (i > 0) {
-            markSaturated(target, static_cast<float>(settings.earlyExit));
+            core::gl::lap(clock_, core::gl::Stage::Sampling);
+            markSaturated(target, static_cast<float>(settings.earlyExit), scissor);
+            core::gl::lap(clock_, core::gl::Stage::Saturation);
             glBindFramebuffer(GL_FRAMEBUFFER, composite_.name());
-            program.use();
+            current = nullptr;
             glBindVertexArray(vertexArray_.name());
             blendSlices();
             glStencilFunc(GL_EQUAL, 0, 0xFF);
             glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
         }
-        draw(starts[first], starts[end] - starts[first]);
+        if (!anyInterior) {
+            use(program);
+            draw(starts[first], starts[end] - starts[first]);
+            continue;
+        }
+        // Plane by plane: its interior polygons, then those near the clip box's faces.
+        for (std::size_t k = i; k < std::min(i + batch, planes); ++k) {
+            const std::size_t planeFirst = k == 0 ? 0 : plan.planeEnds[k - 1];
+            const std::size_t split = planeFirst + plan.interiorCounts[k];
+            if (split > planeFirst) {
+                use(interior);
+                draw(starts[planeFirst], starts[split] - starts[planeFirst]);
+            }
+            if (plan.planeEnds[k] > split) {
+                use(program);
+                draw(starts[split], starts[plan.planeEnds[k]] - starts[split]);
+            }
+        }
     }
     glDisable(GL_STENCIL_TEST);
     samples_ = 0;

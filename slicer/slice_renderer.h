@@ -46,7 +46,7 @@ private:
     // colour (composite_) and alone (saturation_, so the pass that marks saturated pixels can read
     // the colour as a texture).
     void prepareEarlyTermination(const core::gl::Framebuffer& target);
-    void markSaturated(const core::gl::Framebuffer& target, float earlyExit);
+    void markSaturated(const core::gl::Framebuffer& target, float earlyExit, const glm::ivec4& scissor);
 
     bool countSamples_ = false;
     core::gl::StageClock* clock_ = nullptr;

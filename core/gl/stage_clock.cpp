@@ -13,6 +13,7 @@ std::string_view toString(Stage stage)
     case Stage::Clear: return "clear";
     case Stage::Proxy: return "proxy";
     case Stage::Sampling: return "sampling";
+    case Stage::Saturation: return "saturation";
     case Stage::Upsample: return "upsample";
     }
     return "?";

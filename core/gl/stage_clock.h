@@ -2,8 +2,9 @@
 // StageClock: where one frame's time goes, for the bench's fixed-cost column. Each lap waits for
 // the GL (glFinish) and books the wall time since the last lap to a stage, so a profiled frame is
 // a little slower than a timed one and is never the frame whose time is reported. The fixed part
-// of a frame is everything but Sampling: the CPU's set-up, clears, the ray caster's proxy passes,
-// the upsampling of a reduced render.
+// of a frame is what does not sample the volume: the CPU's set-up, clears, the ray caster's proxy
+// passes, the upsampling of a reduced render. Saturation (the slicers' early-termination passes)
+// is the price of fewer samples, so it is not counted as fixed.
 
 #include <array>
 #include <chrono>
@@ -11,8 +12,8 @@
 
 namespace cornrow::core::gl {
 
-enum class Stage { Setup, Clear, Proxy, Sampling, Upsample };
-inline constexpr int kStageCount = 5;
+enum class Stage { Setup, Clear, Proxy, Sampling, Saturation, Upsample };
+inline constexpr int kStageCount = 6;
 std::string_view toString(Stage stage);
 
 class StageClock {
@@ -21,7 +22,7 @@ public:
     void lap(Stage done);  // waits for the GL and books the time since the last lap to `done`
     double ms(Stage stage) const { return ms_[static_cast<int>(stage)]; }
     double totalMs() const;
-    double fixedMs() const { return totalMs() - ms(Stage::Sampling); }
+    double fixedMs() const { return ms(Stage::Setup) + ms(Stage::Clear) + ms(Stage::Proxy) + ms(Stage::Upsample); }
 
 private:
     std::chrono::steady_clock::time_point last_;
