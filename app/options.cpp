@@ -259,8 +259,9 @@ std::vector<Flag> makeTable()
     t.push_back({"--jitter", "", "", "ray: offset each ray's first sample by a per-pixel hash (noise for wood-grain rings)", "off",
                  {R, B, V}, false, false, std::nullopt, ray,
                  [](auto& f, auto& v) -> S { const bool on = onOff(f, v); return [on](Options& o) { o.frame.sampling.jitter = on; }; }});
-    t.push_back({"--early-exit", "", "A", "ray: stop a ray once its opacity reaches A, in (0, 1] (1: never)", "0.998", {R, B, V},
-                 false, false, std::nullopt, ray,
+    t.push_back({"--early-exit", "", "A", "DVR: stop compositing a pixel once its opacity reaches A, in (0, 1] (1: never); "
+                 "rays stop, slicers stop drawing planes there (checked every 16 planes)", "0.998", {R, B, V},
+                 false, false, std::nullopt, gpuCompositing,
                  [](auto& f, auto& v) -> S {
                      const double a = number(f, v);
                      if (!(a > 0.0 && a <= 1.0))

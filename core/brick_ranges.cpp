@@ -122,55 +122,6 @@ bool fillsBounds(const BrickRanges& ranges, const std::vector<bool>& visible, co
     return true;
 }
 
-std::vector<Box> visibleBoxes(const BrickRanges& ranges, const std::vector<bool>& visible, const Box& box, glm::dvec3 spacing,
-                              const Box& clip)
-{
-    const glm::ivec3 n = ranges.bricks;
-    std::vector<bool> taken(visible.size(), false);
-    const auto free = [&](int x, int y, int z) {
-        const std::size_t i = ranges.index({x, y, z});
-        return visible[i] && !taken[i];
-    };
-    std::vector<Box> boxes;
-    for (int z = 0; z < n.z; ++z)
-        for (int y = 0; y < n.y; ++y)
-            for (int x = 0; x < n.x; ++x) {
-                if (!free(x, y, z))
-                    continue;
-                // Grow along x, then the whole row along y, then the whole rectangle along z.
-                int x1 = x + 1;
-                while (x1 < n.x && free(x1, y, z))
-                    ++x1;
-                const auto rowFree = [&](int yy, int zz) {
-                    for (int xx = x; xx < x1; ++xx)
-                        if (!free(xx, yy, zz))
-                            return false;
-                    return true;
-                };
-                int y1 = y + 1;
-                while (y1 < n.y && rowFree(y1, z))
-                    ++y1;
-                int z1 = z + 1;
-                const auto layerFree = [&](int zz) {
-                    for (int yy = y; yy < y1; ++yy)
-                        if (!rowFree(yy, zz))
-                            return false;
-                    return true;
-                };
-                while (z1 < n.z && layerFree(z1))
-                    ++z1;
-                for (int zz = z; zz < z1; ++zz)
-                    for (int yy = y; yy < y1; ++yy)
-                        for (int xx = x; xx < x1; ++xx)
-                            taken[ranges.index({xx, yy, zz})] = true;
-                const Box merged{brickBox(ranges, {x, y, z}, box, spacing).min, brickBox(ranges, {x1 - 1, y1 - 1, z1 - 1}, box, spacing).max};
-                const Box cut{glm::max(merged.min, clip.min), glm::min(merged.max, clip.max)};
-                if (!cut.empty())
-                    boxes.push_back(cut);
-            }
-    return boxes;
-}
-
 std::vector<std::vector<Box>> visibleLayers(const BrickRanges& ranges, const std::vector<bool>& visible, const Box& box,
                                             glm::dvec3 spacing, const Box& clip, int axis)
 {

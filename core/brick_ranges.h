@@ -53,12 +53,6 @@ Box visibleBounds(const BrickRanges& ranges, const std::vector<bool>& visible, c
 bool fillsBounds(const BrickRanges& ranges, const std::vector<bool>& visible, const Box& box, glm::dvec3 spacing,
                  const Box& bounds);
 
-// The visible bricks as few disjoint boxes (runs along x merged over y, then over z, greedily),
-// each cut to `clip`: the slicers cut their planes to each, so a plane covers only where
-// something can be seen.
-std::vector<Box> visibleBoxes(const BrickRanges& ranges, const std::vector<bool>& visible, const Box& box, glm::dvec3 spacing,
-                              const Box& clip);
-
 // Per layer of bricks across `axis`, its visible bricks merged into rectangles (greedily, runs
 // along the next axis grown over the one after), one brick layer thick and cut to `clip`:
 // axis-aligned planes through a layer are cut to these, which hug the visible part closer than
@@ -73,7 +67,6 @@ struct EmptySpace {
     std::vector<bool> visible;
     int brickSize = 8;  // voxels per brick edge
     Box bounds;
-    std::vector<Box> boxes;  // visibleBoxes: disjoint, inside the bounds
     std::array<std::vector<std::vector<Box>>, 3> layers;  // visibleLayers across x, y and z
     bool fillsBounds = true;
     unsigned generation = 0;

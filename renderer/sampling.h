@@ -19,7 +19,7 @@ struct Sampling {
     // slicers one plane per voxel layer along the axis (axis-aligned) or one voxel apart (view).
     std::optional<double> step;
     bool jitter = false;          // ray: offset each ray's first sample by a per-pixel hash
-    double earlyExit = core::kDefaultEarlyExit;  // ray: stop at this opacity (1: never)
+    double earlyExit = core::kDefaultEarlyExit;  // DVR: stop a pixel at this opacity (1: never)
     bool skipEmptySpace = true;   // GPU modes, DVR: sample only the bricks the classifier can show
     core::RenderScale renderScale;  // GPU modes: draw at this fraction of the image and upsample
     reference::ReferenceSource referenceSource = reference::ReferenceSource::Grid;

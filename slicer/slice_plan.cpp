@@ -84,16 +84,19 @@ SlicePlan planSlices(const core::Scene& scene, const core::Camera& camera, const
     if (scene.classifier.classification == core::Classification::Preintegrated && !cut.empty())
         plan.entryFaces = entryFaces(clip, camera.projection == core::Projection::Ortho,
                                      camera.projection == core::Projection::Ortho ? camera.forward : camera.eye, cut);
-    // Per visible box where the boxes leave holes in their bounds (post-classification only).
-    const bool perBox = empty && !preintegrated && !empty->fillsBounds;
+    // Axis-aligned planes (post-classification) are cut to their brick layer's rectangles where
+    // those leave holes in the bounds: the rectangles' corners lie on the brick grid, so their
+    // shared edges rasterise without cracks (the golden images and the MRI's PSNR are unchanged
+    // to the last bit). View-aligned planes keep the bounds: cut to 3D boxes, their polygons met
+    // at T-junctions at any angle and cracked (seen: 0.4 at box seams).
+    const bool perBox = empty && !preintegrated && !empty->fillsBounds && plan.stackAxis >= 0;
     struct Slab {
         const core::Box* box;
         double lo, hi;  // the box's extent along the normal
     };
     const std::vector<core::Box> whole{cut};
-    const std::vector<core::Box>& boxes = perBox ? empty->boxes : whole;
     std::vector<Slab> slabs;
-    for (const core::Box& b : boxes) {
+    for (const core::Box& b : whole) {
         const double centreAlong = glm::dot(b.centre(), plan.normal);
         const double half = 0.5 * glm::dot(glm::abs(plan.normal), b.size());
         slabs.push_back({&b, centreAlong - half, centreAlong + half});
@@ -138,7 +141,7 @@ SlicePlan planSlices(const core::Scene& scene, const core::Camera& camera, const
             // Half open: a plane on the face between two boxes is drawn once. On a face with
             // nothing visible beyond it the plane's points lie in an empty brick too (bricks are
             // closed: their ranges include their faces), so it may be left out.
-            if (offset < slab.lo || (perBox ? offset >= slab.hi : offset > slab.hi))
+            if (offset < slab.lo || offset > slab.hi)
                 continue;
             Polygon polygon = intersectPlaneWithBox(*slab.box, plan.normal, offset);
             if (!polygon.empty())

@@ -7,7 +7,6 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
-#include <cstdlib>
 #include <string>
 
 namespace cornrow::slicer {
@@ -16,11 +15,9 @@ namespace {
 
 // Planes between two saturation passes: a pass costs about what one full-screen plane does, so
 // one every 16 planes adds a few percent where nothing saturates.
-std::size_t planesPerSaturationCheck(const core::gl::Framebuffer&)
-{
-    static const std::size_t batch = std::getenv("CORNROW_BATCH") ? std::stoul(std::getenv("CORNROW_BATCH")) : 16;
-    return batch;
-}
+// (Measured on the lit MRI, step 1/2: every 4, 8, 16, 32 or 64 planes all within the noise; 16
+// leaves about 8 samples a pixel where 64 leaves 12.)
+constexpr std::size_t kPlanesPerSaturationCheck = 16;
 
 // The pixels `region` covers on screen, as a scissor box (x, y, width, height); the whole target
 // where a corner is behind the camera.
@@ -90,6 +87,9 @@ void SliceRenderer::markSaturated(const core::gl::Framebuffer& target, float ear
     glBindVertexArray(emptyArray_.name());
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glDisable(GL_SCISSOR_TEST);
+    // Wait for it: without the wait llvmpipe (Mesa 22.3) was seen to drop the batch drawn next
+    // into the shared stencil on a renderbuffer's first frame; a texture barrier did not help.
+    glFinish();
 }
 
 SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& camera, const SlicingSettings& settings,
@@ -188,7 +188,7 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     // Early termination (DVR): every few planes the pixels that have saturated are marked in the
     // stencil, and later planes skip them; what they would have added is at most 1 - earlyExit.
     const std::size_t planes = plan.planeEnds.size();
-    const bool terminate = !mip && settings.earlyExit < 1.0 && planes > planesPerSaturationCheck(target);
+    const bool terminate = !mip && settings.earlyExit < 1.0 && planes > kPlanesPerSaturationCheck;
     core::gl::lap(clock_, core::gl::Stage::Setup);
     glClearColor(0, 0, 0, 0);
     if (terminate) {
@@ -254,7 +254,7 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     std::vector<GLint> starts{entryVertices};
     for (const Polygon& p : plan.polygons)
         starts.push_back(starts.back() + 3 * (static_cast<GLint>(p.size()) - 2));
-    const std::size_t batch = terminate ? planesPerSaturationCheck(target) : std::max<std::size_t>(planes, 1);
+    const std::size_t batch = terminate ? kPlanesPerSaturationCheck : std::max<std::size_t>(planes, 1);
     // Only where the planes can reach: the saturation passes cost a fragment a pixel they cover.
     const glm::ivec4 scissor = screenRectangle(plan.region, camera, target.size());
     for (std::size_t i = 0; i < planes; i += batch) {

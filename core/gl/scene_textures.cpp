@@ -47,7 +47,6 @@ const EmptySpace& SceneTextures::emptySpace(const Classifier& classifier, const 
                                             preintegrated ? preintegrationMargin(preintegrationSize_) : kPostClassificationMargin);
         emptySpace_.bounds = visibleBounds(ranges, emptySpace_.visible, box, volume_.spacing(), clip);
         emptySpace_.brickSize = ranges.brickSize;
-        emptySpace_.boxes = visibleBoxes(ranges, emptySpace_.visible, box, volume_.spacing(), clip);
         for (int axis = 0; axis < 3; ++axis)
             emptySpace_.layers[static_cast<std::size_t>(axis)] =
                 visibleLayers(ranges, emptySpace_.visible, box, volume_.spacing(), clip, axis);

@@ -4,6 +4,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <array>
+#include <cstdint>
+
 using namespace cornrow;
 
 namespace {
@@ -55,4 +59,48 @@ TEST_CASE("a brick is visible exactly when the transfer function gives some valu
     // A zero-width window is a step at its centre: everything above it has t = 1.
     const auto stepWindow = core::visibleBricks(ranges, classifierWith(low, {0.5 * (lowValue + highValue), 0.0}));
     CHECK(stepWindow == std::vector<bool>{true, true, false});
+}
+
+TEST_CASE("layer rectangles cover exactly the visible bricks, once each", "[unit][empty-space]")
+{
+    // A random pattern of visible bricks, uneven dims (the last bricks are thinner), a clip box
+    // that cuts some: every point of a visible brick inside the clip is in exactly one rectangle
+    // of its layer, across each axis; no point of a hidden brick is in any.
+    core::BrickRanges ranges;
+    ranges.dims = {37, 29, 21};
+    ranges.bricks = {5, 4, 3};
+    std::vector<bool> visible(60);
+    std::uint32_t state = 12345;
+    for (std::size_t i = 0; i < visible.size(); ++i) {
+        state = state * 1664525u + 1013904223u;
+        visible[i] = (state >> 16) % 3 != 0;
+    }
+    const glm::dvec3 spacing(1.0, 0.5, 2.0);
+    const core::Box box = core::Box::centred(glm::dvec3(ranges.dims) * spacing);
+    const core::Box clip{box.min + glm::dvec3(3.0, 0.0, 5.0), box.max - glm::dvec3(0.0, 2.0, 0.0)};
+    std::array<std::vector<std::vector<core::Box>>, 3> layers;
+    for (int axis = 0; axis < 3; ++axis)
+        layers[static_cast<std::size_t>(axis)] = core::visibleLayers(ranges, visible, box, spacing, clip, axis);
+    std::size_t rectangles = 0;
+    for (const auto& layer : layers[2])
+        rectangles += layer.size();
+    CHECK(rectangles < static_cast<std::size_t>(std::count(visible.begin(), visible.end(), true)));  // merged
+    const auto inside = [](const core::Box& b, const glm::dvec3& p) {
+        return glm::all(glm::greaterThan(p, b.min)) && glm::all(glm::lessThan(p, b.max));
+    };
+    int checked = 0;
+    for (double fz = 0.013; fz < 1.0; fz += 0.031)
+        for (double fy = 0.017; fy < 1.0; fy += 0.029)
+            for (double fx = 0.011; fx < 1.0; fx += 0.023) {
+                const glm::dvec3 p = box.min + glm::dvec3(fx, fy, fz) * box.size();
+                const glm::ivec3 voxel(glm::floor((p - box.min) / spacing));
+                const glm::ivec3 brick = voxel / ranges.brickSize;
+                const bool expected = visible[ranges.index(brick)] && inside(clip, p);
+                for (int axis = 0; axis < 3; ++axis) {
+                    const auto& layer = layers[static_cast<std::size_t>(axis)][static_cast<std::size_t>(brick[axis])];
+                    CHECK(std::count_if(layer.begin(), layer.end(), [&](const core::Box& b) { return inside(b, p); }) == (expected ? 1 : 0));
+                }
+                ++checked;
+            }
+    CHECK(checked > 10000);
 }

@@ -352,6 +352,7 @@ TEST_CASE("empty-space skipping cuts the planes to the visible bricks and leaves
             renderer.setCountSamples(true);
             slicer::SlicingSettings settings{method, std::nullopt, 0.7};
             settings.skipEmptySpace = false;
+            settings.earlyExit = 1.0;  // early termination's batches follow the planes drawn
             const auto planAll = renderer.draw(scene, camera, settings, target);
             const auto all = target.read();
             const auto fragmentsAll = renderer.lastSampleCount();
@@ -363,10 +364,49 @@ TEST_CASE("empty-space skipping cuts the planes to the visible bricks and leaves
             // The same planes where the clip box puts them, fewer and shorter where nothing shows.
             CHECK(planSkip.spacing == planAll.spacing);
             CHECK(planSkip.normal == planAll.normal);
-            CHECK(planSkip.polygons.size() < planAll.polygons.size());
-            CHECK(renderer.lastSampleCount() < fragmentsAll / 2);
+            CHECK(planSkip.planeEnds.size() < planAll.planeEnds.size());
+            CHECK(renderer.lastSampleCount() < fragmentsAll / (classification == core::Classification::Post ? 4 : 2));
             CHECK(core::rmse(all, skipped, core::Channels::Rgba) < 1e-5);
             CHECK(test::mean(skipped, 3) > 0.02);
+        }
+}
+
+TEST_CASE("early termination stops compositing saturated pixels, within the early-exit bound", "[gl][slicer][early-exit]")
+{
+    // A dense sphere: rays through its middle saturate a few planes in; the planes behind add
+    // what the bound allows, at most 1 - earlyExit per channel.
+    const auto context = core::gl::HeadlessContext::create();
+    const auto sphere = datasets::loadVolume("synthetic:sphere:n=64,value=1,radius=0.4,edge=0.05");
+    auto scene = test::sceneOf(sphere, "");
+    scene.classifier.transferFunction =
+        core::TransferFunction({{0.0, {1, 0.5, 0.2, 0.0}}, {0.5, {1, 0.5, 0.2, 0.3}}, {1.0, {0.2, 0.5, 1, 0.6}}}, "dense");
+    for (const auto method : {SlicingMethod::Axis2D, SlicingMethod::Axis3D, SlicingMethod::ViewAligned})
+        for (const auto projection : {core::Projection::Ortho, core::Projection::Perspective}) {
+            core::gl::ProgramCache programs;
+            core::gl::SceneTextures textures(sphere);
+            slicer::SliceRenderer renderer(programs, textures);
+            const core::gl::Framebuffer target({64, 64}, core::gl::ColorFormat::RGBA32F);
+            const auto camera = core::makeCamera({projection, 20.0, 10.0, 1.0, core::View::Superior}, sphere.extent(), {64, 64});
+            renderer.setCountSamples(true);
+            slicer::SlicingSettings settings{method, std::nullopt, 0.5};
+            settings.earlyExit = 1.0;
+            renderer.draw(scene, camera, settings, target);
+            const auto all = target.read();
+            const auto every = renderer.lastSampleCount();
+            for (double exit : {0.998, 0.95}) {
+                settings.earlyExit = exit;
+                renderer.draw(scene, camera, settings, target);  // twice: the first frame of its stencil too
+                renderer.draw(scene, camera, settings, target);
+                const auto early = target.read();
+                INFO("early exit " << exit << ": fragments " << every << " -> " << renderer.lastSampleCount());
+                CHECK(renderer.lastSampleCount() < every * 3 / 4);
+                double worst = 0.0;
+                for (std::size_t i = 0; i < all.pixels().size(); ++i)
+                    for (int c = 0; c < 4; ++c)
+                        worst = std::max(worst, static_cast<double>(std::abs(all.pixels()[i][c] - early.pixels()[i][c])));
+                CHECK(worst <= 1.0 - exit + 1e-5);
+                CHECK(worst > 0.0);  // it did stop somewhere
+            }
         }
 }
 
