@@ -33,7 +33,7 @@ from pathlib import Path
 
 try:
     import numpy as np
-except ImportError:  # python3-vtk9 depends on python3-numpy: then VTK is missing too
+except ImportError:  # Debian 12's python3-vtk9 does not pull python3-numpy in, and the script needs both
     np = None
 
 REPO = Path(__file__).resolve().parent.parent
@@ -378,7 +378,7 @@ def main():
         (out / "vtk").mkdir(exist_ok=True)
         vtk_rows = vtk_side(*found, args, out, ref)
     else:
-        print("python3-vtk9 is not installed: VTK side by side skipped (apt-get install python3-vtk9)")
+        print("python3-vtk9 is not installed: VTK side by side skipped (apt-get install python3-vtk9 python3-numpy)")
     # --skip-cornrow still compares with an earlier bench in DIR, when there is one.
     cornrow_rows = bench_rows(out) if args.skip_cornrow else cornrow_side(args, out)
 
