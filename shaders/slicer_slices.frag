@@ -9,6 +9,8 @@
 //                                     (common_preintegrate.glsl), lit with the gradient at its middle
 //   KNOWN_LENGTH                      the polygon is far from the clip box's faces
 //                                     (SlicePlan::interiorCounts): no slab test
+//   PRECLASSIFIED (with KNOWN_LENGTH, ortho): every fragment stands for one distance, so the
+//                                     premultiplied table for it (common_classify.glsl) classifies
 //   LIGHTING, SHOW_GRADIENTS, GRADIENT_RGB8 | GRADIENT_RGB16F, OPACITY_CORRECTION, ORTHO
 in vec3 vWorld;
 in vec3 vTexture;
@@ -124,6 +126,21 @@ void main()
 #if defined(LIGHTING) || defined(SHOW_GRADIENTS)
     if (c.a > 0.0) {
         vec3 gradient = sampleGradient(vTexture + along * (0.5 * segment));
+#ifdef SHOW_GRADIENTS
+        c.rgb = gradientColour(gradient) * c.a;
+#endif
+#ifdef LIGHTING
+        c = shadePremultiplied(c, gradient, -ray);
+#endif
+    }
+#endif
+    fragColor = c;
+#elif defined(PRECLASSIFIED)
+    // Interior, ortho: the ray caster's table for this one distance, premultiplied.
+    vec4 c = classifyPremultiplied(sampleScalar(vTexture));
+#if defined(LIGHTING) || defined(SHOW_GRADIENTS)
+    if (c.a > 0.0) {
+        vec3 gradient = sampleGradient(vTexture);
 #ifdef SHOW_GRADIENTS
         c.rgb = gradientColour(gradient) * c.a;
 #endif

@@ -104,12 +104,21 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     const SlicePlan plan = planSlices(scene, camera, settings, empty);
     const bool stacks = settings.method == SlicingMethod::Axis2D;
     const bool mip = scene.compositing == core::Compositing::Mip;
-    // The shared chunks. No preclassified table: a fragment's distance along its ray varies. The
-    // pre-integration table is exact for the planes' spacing (a ray along their normal); every
-    // other length reads the same table (core::preintegrationTable). Keyed on the spacing, not on
-    // a view-dependent distance, so orbiting the camera never rebuilds it.
+    // The shared chunks. No preclassified table near the clip box's faces: a fragment's distance
+    // along its ray varies there. The pre-integration table is exact for the planes' spacing (a
+    // ray along their normal); every other length reads the same table
+    // (core::preintegrationTable). Keyed on the spacing, not on a view-dependent distance, so
+    // orbiting the camera never rebuilds it.
     const core::gl::ClassificationBinder classification(scene, textures_, {.preclassifiedRatio = std::nullopt,
                                                                            .segmentLength = plan.step()});
+    // Interior polygons in ortho: every fragment stands for the spacing over the one cosine, so
+    // the ray caster's preclassified table serves (one fetch, no pow).
+    const bool ortho = camera.projection == core::Projection::Ortho;
+    const double interiorRatio = plan.spacing / (std::max(std::abs(glm::dot(camera.forward, plan.normal)), 1e-6) *
+                                                 scene.classifier.referenceDistance);
+    const core::gl::ClassificationBinder interiorClassification(
+        scene, textures_, {.preclassifiedRatio = ortho ? std::optional<double>(interiorRatio) : std::nullopt,
+                           .segmentLength = plan.step()});
     const core::gl::ShadingBinder shading(scene, textures_, stacks ? std::optional<int>(plan.stackAxis) : std::nullopt);
 
     core::ShaderFeatures features;
@@ -123,12 +132,15 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     }
     if (mip)
         features.enable("COMPOSITE_MIP");
-    classification.enable(features);
     shading.enable(features);
     if (scene.showsGradients())
         features.enable("SHOW_GRADIENTS");
-    if (camera.projection == core::Projection::Ortho)
+    if (ortho)
         features.enable("ORTHO");
+    core::ShaderFeatures interiorFeatures = features;
+    interiorFeatures.enable("KNOWN_LENGTH");
+    interiorClassification.enable(interiorFeatures);
+    classification.enable(features);
     const core::gl::Program& program = programs_.get(
         {.vertexStage = "slicer_slices.vert",
          .fragmentStage = "slicer_slices.frag",
@@ -139,7 +151,7 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     const core::gl::Program& interior = anyInterior ? programs_.get({.vertexStage = "slicer_slices.vert",
                                                                      .fragmentStage = "slicer_slices.frag",
                                                                      .chunks = core::gl::sharedChunks(),
-                                                                     .features = core::ShaderFeatures(features).enable("KNOWN_LENGTH")})
+                                                                     .features = interiorFeatures})
                                                     : program;
 
     // Pre-integrated, the box's entry faces first (the stretch before the first plane), then the planes.
@@ -165,7 +177,7 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
         p.use();
         p.set("uScalar", scalarUnit);
         core::gl::bindWindow(p, textures_, scene.classifier);
-        classification.bind(p);
+        (each == &program ? classification : interiorClassification).bind(p);
         shading.bind(p);
         if (preintegrated) {
             p.set("uFirstPlane", static_cast<float>(plan.firstOffset));
