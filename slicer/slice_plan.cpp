@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace cornrow::slicer {
 
@@ -89,31 +88,10 @@ SlicePlan planSlices(const core::Scene& scene, const core::Camera& camera, const
     // shared edges rasterise without cracks (the golden images and the MRI's PSNR are unchanged
     // to the last bit). View-aligned planes keep the bounds: cut to 3D boxes, their polygons met
     // at T-junctions at any angle and cracked (seen: 0.4 at box seams).
-    const bool perBox = empty && !preintegrated && !empty->fillsBounds && plan.stackAxis >= 0;
-    struct Slab {
-        const core::Box* box;
-        double lo, hi;  // the box's extent along the normal
-    };
+    const bool perLayer = empty && !preintegrated && !empty->fillsBounds && plan.stackAxis >= 0;
     const std::vector<core::Box> whole{cut};
-    std::vector<Slab> slabs;
-    for (const core::Box& b : whole) {
-        const double centreAlong = glm::dot(b.centre(), plan.normal);
-        const double half = 0.5 * glm::dot(glm::abs(plan.normal), b.size());
-        slabs.push_back({&b, centreAlong - half, centreAlong + half});
-    }
-    // Axis-aligned planes through a layer of bricks take that layer's rectangles instead.
-    std::vector<std::vector<Slab>> layerSlabs;
-    double layerStart = 0.0, layerThickness = 1.0;
-    if (perBox && plan.stackAxis >= 0) {
-        const int axis = plan.stackAxis;
-        for (const auto& layer : empty->layers[static_cast<std::size_t>(axis)]) {
-            layerSlabs.emplace_back();
-            for (const core::Box& b : layer)
-                layerSlabs.back().push_back({&b, -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()});
-        }
-        layerStart = -0.5 * volume.extent()[axis];
-        layerThickness = empty->brickSize * spacing[axis];
-    }
+    const double layerStart = -0.5 * volume.extent()[std::max(plan.stackAxis, 0)];
+    const double layerThickness = perLayer ? empty->brickSize * spacing[plan.stackAxis] : 1.0;
     // Interior polygons: every vertex further than `reach` (the longest distance along a ray
     // between two planes, with a margin) from each face of the clip box.
     const bool known = scene.compositing == core::Compositing::Dvr && !preintegrated;
@@ -128,22 +106,19 @@ SlicePlan planSlices(const core::Scene& scene, const core::Camera& camera, const
         if (cut.empty())
             break;
         const std::size_t planeStart = plan.polygons.size();
-        const std::vector<Slab>* candidates = &slabs;
-        if (!layerSlabs.empty()) {
-            // The layer holding the plane's position, half open as below: its rectangles take it.
+        const std::vector<core::Box>* boxes = &whole;
+        if (perLayer) {
+            // The brick layer holding the plane (half open: a plane on a layer face goes to the
+            // layer above, whose closed bricks' ranges cover it).
             const double position = offset * plan.normal[plan.stackAxis];
             const auto layer = static_cast<long>(std::floor((position - layerStart) / layerThickness));
-            if (layer < 0 || layer >= static_cast<long>(layerSlabs.size()))
+            const auto& layers = empty->layers[static_cast<std::size_t>(plan.stackAxis)];
+            if (layer < 0 || layer >= static_cast<long>(layers.size()))
                 continue;
-            candidates = &layerSlabs[static_cast<std::size_t>(layer)];
+            boxes = &layers[static_cast<std::size_t>(layer)];
         }
-        for (const Slab& slab : *candidates) {
-            // Half open: a plane on the face between two boxes is drawn once. On a face with
-            // nothing visible beyond it the plane's points lie in an empty brick too (bricks are
-            // closed: their ranges include their faces), so it may be left out.
-            if (offset < slab.lo || offset > slab.hi)
-                continue;
-            Polygon polygon = intersectPlaneWithBox(*slab.box, plan.normal, offset);
+        for (const core::Box& b : *boxes) {
+            Polygon polygon = intersectPlaneWithBox(b, plan.normal, offset);
             if (!polygon.empty())
                 plan.polygons.push_back(std::move(polygon));
         }

@@ -38,8 +38,8 @@ struct SlicePlan {
     bool intermediate = false; // axis2d planes that fall between voxel layers
     int planned = 0;           // the planes the settings ask for
     std::vector<Polygon> polygons;  // front to back: those that meet the visible part of the box
-    // Where each drawn plane's polygons end in `polygons` (a plane cut to several visible boxes
-    // has several; planes that meet nothing visible are left out).
+    // Where each drawn plane's polygons end in `polygons` (a plane cut to several visible
+    // rectangles has several; planes that meet nothing visible are left out).
     std::vector<std::size_t> planeEnds;
     // Post-classification DVR: within each plane the first `interiorCounts[k]` polygons lie so far
     // inside the clip box that no ray through them meets a face before the next or previous plane,
@@ -61,10 +61,10 @@ struct SlicePlan {
 };
 
 // Throws InputError when the settings ask for more planes than kMaxSlices. With `empty` (what the
-// classifier leaves visible: core::EmptySpace) the polygons are cut to the visible bricks: to each
-// of its disjoint boxes, or for pre-integration (whose segments cross brick faces) to their
-// bounds. The planes stay where the clip box puts them, so the image is the same, with fewer
-// fragments.
+// classifier leaves visible: core::EmptySpace) the polygons are cut to the visible bricks:
+// axis-aligned planes to their brick layer's rectangles, view-aligned planes and pre-integrated
+// ones (whose segments cross brick faces) to their bounds. The planes stay where the clip box
+// puts them, so the image is the same, with fewer fragments.
 SlicePlan planSlices(const core::Scene& scene, const core::Camera& camera, const SlicingSettings& settings,
                      const core::EmptySpace* empty = nullptr);
 

@@ -68,12 +68,11 @@ void SliceRenderer::prepareEarlyTermination(const core::gl::Framebuffer& target)
         throw core::InternalError("slicer composite framebuffer incomplete");
 }
 
-void SliceRenderer::markSaturated(const core::gl::Framebuffer& target, float earlyExit, const glm::ivec4& scissor)
+void SliceRenderer::markSaturated(const core::gl::Program& saturated, const core::gl::Framebuffer& target, float earlyExit,
+                                  const glm::ivec4& scissor)
 {
     glEnable(GL_SCISSOR_TEST);
     glScissor(scissor.x, scissor.y, scissor.z, scissor.w);
-    const core::gl::Program& saturated = programs_.get(
-        {.vertexStage = "common_fullscreen.vert", .fragmentStage = "slicer_saturated.frag", .chunks = {}, .features = {}});
     glBindFramebuffer(GL_FRAMEBUFFER, saturation_.name());
     glDisable(GL_BLEND);
     glStencilFunc(GL_ALWAYS, 1, 0xFF);
@@ -173,6 +172,8 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     const core::Box box = scene.worldBox();
     const core::Box clip = scene.worldClipBox();
     for (const core::gl::Program* each : {&program, &interior}) {
+        if (each != &program && !anyInterior)
+            break;  // the same program, set already
         const core::gl::Program& p = *each;
         p.use();
         p.set("uScalar", scalarUnit);
@@ -237,9 +238,13 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
                  GL_STREAM_DRAW);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
-    // Counting, one occlusion query per run of draws between saturation passes.
+    // Counting, one occlusion query per draw (none spans a saturation pass).
     std::vector<GLuint> queries;
-    const auto draw = [&](GLint first, GLsizei count) {
+    const core::gl::Program* current = nullptr;
+    const auto draw = [&](const core::gl::Program& p, GLint first, GLsizei count) {
+        if (current != &p)
+            p.use();
+        current = &p;
         if (countSamples_) {
             queries.push_back(0);
             glGenQueries(1, &queries.back());
@@ -249,19 +254,15 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
         if (countSamples_)
             glEndQuery(GL_SAMPLES_PASSED);
     };
-    const core::gl::Program* current = &program;
-    program.use();
-    const auto use = [&](const core::gl::Program& p) {
-        if (current != &p)
-            p.use();
-        current = &p;
-    };
     if (entryVertices > 0) {
+        program.use();
         program.set("uEntryFaces", 1.0f);
-        draw(0, entryVertices);
+        draw(program, 0, entryVertices);
     }
-    if (preintegrated)
+    if (preintegrated) {
+        program.use();
         program.set("uEntryFaces", 0.0f);
+    }
     // Each polygon's first vertex: a fan of n vertices is n - 2 triangles.
     std::vector<GLint> starts{entryVertices};
     for (const Polygon& p : plan.polygons)
@@ -269,12 +270,15 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     const std::size_t batch = terminate ? kPlanesPerSaturationCheck : std::max<std::size_t>(planes, 1);
     // Only where the planes can reach: the saturation passes cost a fragment a pixel they cover.
     const glm::ivec4 scissor = screenRectangle(plan.region, camera, target.size());
+    const core::gl::Program* saturated = terminate ? &programs_.get({.vertexStage = "common_fullscreen.vert",
+                                                                      .fragmentStage = "slicer_saturated.frag",
+                                                                      .chunks = {},
+                                                                      .features = {}})
+                                                   : nullptr;
     for (std::size_t i = 0; i < planes; i += batch) {
-        const std::size_t first = i == 0 ? 0 : plan.planeEnds[i - 1];
-        const std::size_t end = plan.planeEnds[std::min(i + batch, planes) - 1];
         if (i > 0) {
             core::gl::lap(clock_, core::gl::Stage::Sampling);
-            markSaturated(target, static_cast<float>(settings.earlyExit), scissor);
+            markSaturated(*saturated, target, static_cast<float>(settings.earlyExit), scissor);
             core::gl::lap(clock_, core::gl::Stage::Saturation);
             glBindFramebuffer(GL_FRAMEBUFFER, composite_.name());
             current = nullptr;
@@ -283,24 +287,31 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
             glStencilFunc(GL_EQUAL, 0, 0xFF);
             glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
         }
-        if (!anyInterior) {
-            use(program);
-            draw(starts[first], starts[end] - starts[first]);
-            continue;
-        }
-        // Plane by plane: its interior polygons, then those near the clip box's faces.
+        // Plane by plane, its interior polygons (without the slab test) then the others; runs of
+        // one program that follow each other in the vertex buffer are one draw.
+        const core::gl::Program* runProgram = nullptr;
+        std::size_t runFirst = 0, runEnd = 0;
+        const auto add = [&](const core::gl::Program& p, std::size_t first, std::size_t end) {
+            if (end == first)
+                return;
+            if (runProgram == &p && runEnd == first) {
+                runEnd = end;
+                return;
+            }
+            if (runProgram)
+                draw(*runProgram, starts[runFirst], starts[runEnd] - starts[runFirst]);
+            runProgram = &p;
+            runFirst = first;
+            runEnd = end;
+        };
         for (std::size_t k = i; k < std::min(i + batch, planes); ++k) {
             const std::size_t planeFirst = k == 0 ? 0 : plan.planeEnds[k - 1];
             const std::size_t split = planeFirst + plan.interiorCounts[k];
-            if (split > planeFirst) {
-                use(interior);
-                draw(starts[planeFirst], starts[split] - starts[planeFirst]);
-            }
-            if (plan.planeEnds[k] > split) {
-                use(program);
-                draw(starts[split], starts[plan.planeEnds[k]] - starts[split]);
-            }
+            add(interior, planeFirst, split);
+            add(program, split, plan.planeEnds[k]);
         }
+        if (runProgram)
+            draw(*runProgram, starts[runFirst], starts[runEnd] - starts[runFirst]);
     }
     glDisable(GL_STENCIL_TEST);
     samples_ = 0;

@@ -46,7 +46,8 @@ private:
     // colour (composite_) and alone (saturation_, so the pass that marks saturated pixels can read
     // the colour as a texture).
     void prepareEarlyTermination(const core::gl::Framebuffer& target);
-    void markSaturated(const core::gl::Framebuffer& target, float earlyExit, const glm::ivec4& scissor);
+    void markSaturated(const core::gl::Program& saturated, const core::gl::Framebuffer& target, float earlyExit,
+                       const glm::ivec4& scissor);
 
     bool countSamples_ = false;
     core::gl::StageClock* clock_ = nullptr;

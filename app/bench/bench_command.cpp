@@ -131,7 +131,6 @@ std::string varying(const std::vector<Lever>& levers, const std::vector<const Va
     return text;
 }
 
-// Everything the reference's picture depends on, from the resolved scene and camera.
 // The stages of `frames` profiled frames (after the timed ones, so their waits time nothing
 // reported), each stage's median into the row.
 void profileStages(bench::Row& row, int frames, const std::function<void()>& drawFrame, renderer::Renderer& renderer)
@@ -153,6 +152,7 @@ void profileStages(bench::Row& row, int frames, const std::function<void()>& dra
     row.fixedMs = core::gl::percentile(fixed, 0.5);
 }
 
+// Everything the reference's picture depends on, from the resolved scene and camera.
 std::string pictureKey(const core::Scene& scene, const core::Camera& camera, const FrameOptions& o, double referenceStep)
 {
     std::ostringstream key;

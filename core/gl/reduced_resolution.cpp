@@ -38,7 +38,8 @@ void ReducedResolution::render(const Framebuffer& target, double scale, const st
     // A full-screen triangle whose bilinear fetch samples the reduced image at the target's pixel
     // centres mapped into it (the alignment of a linear blit); edges clamp.
     const ScopedRenderState restore;
-    const Program& upsample = programs_.get({.vertexStage = "upsample.vert", .fragmentStage = "upsample.frag", .chunks = {}, .features = {}});
+    const Program& upsample = programs_.get(
+        {.vertexStage = "common_fullscreen.vert", .fragmentStage = "common_upsample.frag", .chunks = {}, .features = {}});
     target.bind();
     glDisable(GL_BLEND);
     glDisable(GL_DEPTH_TEST);
@@ -48,7 +49,7 @@ void ReducedResolution::render(const Framebuffer& target, double scale, const st
     upsample.use();
     upsample.set("uReduced", 0);
     glBindVertexArray(emptyArray_.name());
-    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
     lap(clock, Stage::Upsample);
 }
 

@@ -54,6 +54,16 @@ core::Image render(const core::Scene& scene, const Setup& s, slicer::SlicePlan* 
     return target.read();
 }
 
+// A slicer of its own for one volume, and a 64x64 float target: for tests that draw several
+// frames with one renderer.
+struct Slicer {
+    explicit Slicer(const core::Volume& volume) : textures(volume), renderer(programs, textures) {}
+    core::gl::ProgramCache programs;
+    core::gl::SceneTextures textures;
+    slicer::SliceRenderer renderer;
+    const core::gl::Framebuffer target{{64, 64}, core::gl::ColorFormat::RGBA32F};
+};
+
 }  // namespace
 
 TEST_CASE("axis3d and view agree at azimuth 0, where they cut the same planes", "[gl][slicer]")
@@ -344,10 +354,9 @@ TEST_CASE("empty-space skipping cuts the planes to the visible bricks and leaves
         for (const auto projection : {core::Projection::Ortho, core::Projection::Perspective}) {
             // Pre-integrated planes reach one segment beyond the visible bricks (slice_plan.cpp).
             scene.classifier.classification = classification;
-            core::gl::ProgramCache programs;
-            core::gl::SceneTextures textures(sphere);
-            slicer::SliceRenderer renderer(programs, textures);
-            const core::gl::Framebuffer target({64, 64}, core::gl::ColorFormat::RGBA32F);
+            Slicer slicer(sphere);
+            auto& renderer = slicer.renderer;
+            const auto& target = slicer.target;
             const auto camera = core::makeCamera({projection, 33.0, 21.0, 1.0, core::View::Superior}, sphere.extent(), {64, 64});
             renderer.setCountSamples(true);
             slicer::SlicingSettings settings{method, std::nullopt, 0.7};
@@ -382,10 +391,9 @@ TEST_CASE("early termination stops compositing saturated pixels, within the earl
         core::TransferFunction({{0.0, {1, 0.5, 0.2, 0.0}}, {0.5, {1, 0.5, 0.2, 0.3}}, {1.0, {0.2, 0.5, 1, 0.6}}}, "dense");
     for (const auto method : {SlicingMethod::Axis2D, SlicingMethod::Axis3D, SlicingMethod::ViewAligned})
         for (const auto projection : {core::Projection::Ortho, core::Projection::Perspective}) {
-            core::gl::ProgramCache programs;
-            core::gl::SceneTextures textures(sphere);
-            slicer::SliceRenderer renderer(programs, textures);
-            const core::gl::Framebuffer target({64, 64}, core::gl::ColorFormat::RGBA32F);
+            Slicer slicer(sphere);
+            auto& renderer = slicer.renderer;
+            const auto& target = slicer.target;
             const auto camera = core::makeCamera({projection, 20.0, 10.0, 1.0, core::View::Superior}, sphere.extent(), {64, 64});
             renderer.setCountSamples(true);
             slicer::SlicingSettings settings{method, std::nullopt, 0.5};
