@@ -169,4 +169,34 @@ std::vector<std::vector<Box>> visibleLayers(const BrickRanges& ranges, const std
     return layers;
 }
 
+VisibleGrid visibleGrid(const BrickRanges& ranges, const std::vector<bool>& visible, const Box& box, glm::dvec3 spacing,
+                        const Box& clip)
+{
+    VisibleGrid grid;
+    std::array<int, 3> first{};  // the first brick the clip box meets along each axis
+    for (int a = 0; a < 3; ++a) {
+        auto& planes = grid.planes[static_cast<std::size_t>(a)];
+        for (int b = 0; b < ranges.bricks[a]; ++b) {
+            glm::ivec3 brick(0);
+            brick[a] = b;
+            const Box cell = brickBox(ranges, brick, box, spacing);
+            if (!(cell.max[a] > clip.min[a] && cell.min[a] < clip.max[a]))
+                continue;
+            if (planes.empty()) {
+                first[static_cast<std::size_t>(a)] = b;
+                planes.push_back(std::max(cell.min[a], clip.min[a]));
+            }
+            planes.push_back(std::min(cell.max[a], clip.max[a]));
+        }
+    }
+    const glm::ivec3 n(static_cast<int>(grid.planes[0].size()) - 1, static_cast<int>(grid.planes[1].size()) - 1,
+                       static_cast<int>(grid.planes[2].size()) - 1);
+    for (int z = 0; z < n.z; ++z)
+        for (int y = 0; y < n.y; ++y)
+            for (int x = 0; x < n.x; ++x)
+                if (visible[ranges.index(glm::ivec3(x, y, z) + glm::ivec3(first[0], first[1], first[2]))])
+                    grid.cells.emplace_back(x, y, z);
+    return grid;
+}
+
 }  // namespace cornrow::core

@@ -60,6 +60,17 @@ bool fillsBounds(const BrickRanges& ranges, const std::vector<bool>& visible, co
 std::vector<std::vector<Box>> visibleLayers(const BrickRanges& ranges, const std::vector<bool>& visible, const Box& box,
                                             glm::dvec3 spacing, const Box& clip, int axis);
 
+// The bricks as the cells of a grid cut to the clip box: along each axis the brick faces inside
+// the clip box, with the clip box's faces at the ends, and the cells that are visible. Neighbouring
+// cells share their faces' coordinates to the bit, so polygons cut from them meet without cracks.
+struct VisibleGrid {
+    std::array<std::vector<double>, 3> planes;  // ascending; planes[a].size() - 1 cells along a
+    std::vector<glm::ivec3> cells;              // the visible ones, x fastest
+};
+
+VisibleGrid visibleGrid(const BrickRanges& ranges, const std::vector<bool>& visible, const Box& box, glm::dvec3 spacing,
+                        const Box& clip);
+
 // What one classifier and clip box leave of a volume: per brick whether it is visible, the
 // visible bricks' bounds in the clip box, and whether they fill them. `generation` changes
 // whenever the rest does, so users can cache what they build from it.
@@ -68,6 +79,7 @@ struct EmptySpace {
     int brickSize = 8;  // voxels per brick edge
     Box bounds;
     std::array<std::vector<std::vector<Box>>, 3> layers;  // visibleLayers across x, y and z
+    VisibleGrid grid;
     bool fillsBounds = true;
     unsigned generation = 0;
 };

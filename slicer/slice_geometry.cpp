@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 
 namespace cornrow::slicer {
 
@@ -41,7 +42,7 @@ std::vector<Polygon> entryFaces(const core::Box& box, bool ortho, const glm::dve
             const double v0 = std::max(box.min[v], cut.min[v]), v1 = std::min(box.max[v], cut.max[v]);
             if (!(u1 > u0 && v1 > v0))
                 continue;
-            Polygon face(4, glm::dvec3(0.0));
+            Polygon face{glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0)};
             const double us[] = {u0, u1, u1, u0}, vs[] = {v0, v0, v1, v1};
             for (int k = 0; k < 4; ++k) {
                 face[static_cast<std::size_t>(k)][axis] = at;
@@ -64,7 +65,8 @@ Polygon intersectPlaneWithBox(const core::Box& box, const glm::dvec3& normal, do
     for (int i = 0; i < 8; ++i)
         corners[static_cast<std::size_t>(i)] = {i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y,
                                                 i & 4 ? box.max.z : box.min.z};
-    Polygon points;
+    std::array<glm::dvec3, 12> points;
+    std::size_t found = 0;
     // The 12 edges join corners that differ in one bit.
     for (int i = 0; i < 8; ++i)
         for (int bit : {1, 2, 4}) {
@@ -77,13 +79,15 @@ Polygon intersectPlaneWithBox(const core::Box& box, const glm::dvec3& normal, do
                 continue;
             if (da == db)
                 continue;  // the edge lies in the plane: its ends come from the other edges
-            points.push_back(a + (b - a) * (da / (da - db)));
+            points[found++] = a + (b - a) * (da / (da - db));
         }
     // A plane through a corner meets several edges there: keep one point per place.
     const double tolerance = 1e-9 * std::max(glm::length(box.size()), 1e-30);
     Polygon unique;
-    for (const auto& p : points)
-        if (std::none_of(unique.begin(), unique.end(), [&](const glm::dvec3& q) { return glm::length(p - q) <= tolerance; }))
+    for (std::size_t k = 0; k < found; ++k)
+        if (const glm::dvec3& p = points[k];
+            unique.size() < Polygon::kCapacity &&
+            std::none_of(unique.begin(), unique.end(), [&](const glm::dvec3& q) { return glm::length(p - q) <= tolerance; }))
             unique.push_back(p);
     if (unique.size() < 3)
         return {};
@@ -95,11 +99,56 @@ Polygon intersectPlaneWithBox(const core::Box& box, const glm::dvec3& normal, do
     const glm::dvec3 helper = std::abs(normal.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
     const glm::dvec3 u = glm::normalize(glm::cross(normal, helper));
     const glm::dvec3 v = glm::cross(normal, u);
-    std::sort(unique.begin(), unique.end(), [&](const glm::dvec3& a, const glm::dvec3& b) {
-        return std::atan2(glm::dot(a - centre, v), glm::dot(a - centre, u)) <
-               std::atan2(glm::dot(b - centre, v), glm::dot(b - centre, u));
-    });
+    // At most six: an insertion sort on the angles, each computed once.
+    std::array<double, Polygon::kCapacity> angle{};
+    for (std::size_t k = 0; k < unique.size(); ++k)
+        angle[k] = std::atan2(glm::dot(unique[k] - centre, v), glm::dot(unique[k] - centre, u));
+    for (std::size_t k = 1; k < unique.size(); ++k)
+        for (std::size_t m = k; m > 0 && angle[m] < angle[m - 1]; --m) {
+            std::swap(angle[m], angle[m - 1]);
+            std::swap(unique[m], unique[m - 1]);
+        }
     return unique;
+}
+
+std::vector<Polygon> visibleFaces(const core::VisibleGrid& grid, bool ortho, const glm::dvec3& eyeOrForward, bool towards)
+{
+    const glm::ivec3 n(static_cast<int>(grid.planes[0].size()) - 1, static_cast<int>(grid.planes[1].size()) - 1,
+                       static_cast<int>(grid.planes[2].size()) - 1);
+    std::vector<Polygon> faces;
+    if (grid.cells.empty())
+        return faces;
+    std::vector<bool> visible(static_cast<std::size_t>(n.x) * n.y * n.z, false);
+    const auto index = [&](glm::ivec3 c) { return (static_cast<std::size_t>(c.z) * n.y + c.y) * n.x + c.x; };
+    for (const glm::ivec3& c : grid.cells)
+        visible[index(c)] = true;
+    for (const glm::ivec3& c : grid.cells)
+        for (int axis = 0; axis < 3; ++axis)
+            for (int side = 0; side < 2; ++side) {
+                glm::ivec3 across = c;
+                across[axis] += side ? 1 : -1;
+                if (across[axis] >= 0 && across[axis] < n[axis] && visible[index(across)])
+                    continue;
+                const auto coordinate = [&](int a, int s) {
+                    return grid.planes[static_cast<std::size_t>(a)][static_cast<std::size_t>(c[a] + s)];
+                };
+                const double at = coordinate(axis, side);
+                const bool facing = ortho ? (side ? eyeOrForward[axis] < 0.0 : eyeOrForward[axis] > 0.0)
+                                          : (side ? eyeOrForward[axis] > at : eyeOrForward[axis] < at);
+                if (facing != towards)
+                    continue;
+                const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+                Polygon face;
+                for (const auto& [su, sv] : {std::pair{0, 0}, std::pair{1, 0}, std::pair{1, 1}, std::pair{0, 1}}) {
+                    glm::dvec3 p(0.0);
+                    p[axis] = at;
+                    p[u] = coordinate(u, su);
+                    p[v] = coordinate(v, sv);
+                    face.push_back(p);
+                }
+                faces.push_back(face);
+            }
+    return faces;
 }
 
 std::vector<glm::vec3> triangulate(const std::vector<Polygon>& polygons)

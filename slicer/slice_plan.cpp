@@ -86,8 +86,10 @@ SlicePlan planSlices(const core::Scene& scene, const core::Camera& camera, const
     // Axis-aligned planes (post-classification) are cut to their brick layer's rectangles where
     // those leave holes in the bounds: the rectangles' corners lie on the brick grid, so their
     // shared edges rasterise without cracks (the golden images and the MRI's PSNR are unchanged
-    // to the last bit). View-aligned planes keep the bounds: cut to 3D boxes, their polygons met
-    // at T-junctions at any angle and cracked (seen: 0.4 at box seams).
+    // to the last bit). View-aligned planes keep the bounds, and the renderer skips the empty
+    // space inside them by depth (SliceRenderer): cut to merged 3D boxes their polygons met at
+    // T-junctions and cracked (seen: 0.4 at box seams); cut to every visible brick apart they
+    // were exact, but their hundred thousand small polygons cost more than the fragments saved.
     const bool perLayer = empty && !preintegrated && !empty->fillsBounds && plan.stackAxis >= 0;
     const std::vector<core::Box> whole{cut};
     const double layerStart = -0.5 * volume.extent()[std::max(plan.stackAxis, 0)];

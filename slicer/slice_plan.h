@@ -62,8 +62,8 @@ struct SlicePlan {
 
 // Throws InputError when the settings ask for more planes than kMaxSlices. With `empty` (what the
 // classifier leaves visible: core::EmptySpace) the polygons are cut to the visible bricks:
-// axis-aligned planes to their brick layer's rectangles, view-aligned planes and pre-integrated
-// ones (whose segments cross brick faces) to their bounds. The planes stay where the clip box
+// axis-aligned planes to their brick layer's rectangles, view-aligned planes to each visible
+// brick (sliceGrid), pre-integrated ones (whose segments cross brick faces) to their bounds. The planes stay where the clip box
 // puts them, so the image is the same, with fewer fragments.
 SlicePlan planSlices(const core::Scene& scene, const core::Camera& camera, const SlicingSettings& settings,
                      const core::EmptySpace* empty = nullptr);

@@ -7,6 +7,8 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <limits>
+#include <optional>
 #include <string>
 
 namespace cornrow::slicer {
@@ -18,6 +20,12 @@ namespace {
 // (Measured on the lit MRI, step 1/2: every 4, 8, 16, 32 or 64 planes all within the noise; 16
 // leaves about 8 samples a pixel where 64 leaves 12.)
 constexpr std::size_t kPlanesPerSaturationCheck = 16;
+
+// The slicer's own texture units, after the shared chunks': the scalar (a stack or the 3D texture),
+// then for the saturation passes the target so far and the farthest visible offsets.
+constexpr int kScalarUnit = core::gl::kFirstRendererUnit;
+constexpr int kCompositeUnit = kScalarUnit + 1;
+constexpr int kFarthestUnit = kScalarUnit + 2;
 
 // The pixels `region` covers on screen, as a scissor box (x, y, width, height); the whole target
 // where a corner is behind the camera.
@@ -38,9 +46,23 @@ glm::ivec4 screenRectangle(const core::Box& region, const core::Camera& camera, 
     return {a.x, a.y, std::max(b.x - a.x, 0), std::max(b.y - a.y, 0)};
 }
 
+// Whether all of `region` lies beyond the camera's near plane: then every ray that meets a visible
+// brick enters it through a face the depth pass draws.
+bool beyondNearPlane(const core::Box& region, const core::Camera& camera)
+{
+    for (int i = 0; i < 8; ++i) {
+        const glm::dvec3 corner(i & 1 ? region.max.x : region.min.x, i & 2 ? region.max.y : region.min.y,
+                                i & 4 ? region.max.z : region.min.z);
+        const glm::dvec4 p = camera.viewProjection() * glm::dvec4(corner, 1.0);
+        if (!(p.w > 1e-9 && p.z > -p.w * (1.0 - 1e-6)))
+            return false;
+    }
+    return true;
+}
+
 }  // namespace
 
-void SliceRenderer::prepareEarlyTermination(const core::gl::Framebuffer& target)
+void SliceRenderer::prepareDepthStencil(const core::gl::Framebuffer& target)
 {
     const core::gl::ScopedFramebufferBinding restore;
     if (stencilSize_ != target.size()) {
@@ -55,6 +77,18 @@ void SliceRenderer::prepareEarlyTermination(const core::gl::Framebuffer& target)
         glReadBuffer(GL_NONE);
         if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
             throw core::InternalError("slicer saturation framebuffer incomplete");
+        farthestTexture_ = core::gl::makeTexture();
+        glActiveTexture(GL_TEXTURE0 + kFarthestUnit);  // a unit of its own: the chunks' stay bound
+        glBindTexture(GL_TEXTURE_2D, farthestTexture_.name());
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, target.size().x, target.size().y, 0, GL_RED, GL_FLOAT, nullptr);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glBindTexture(GL_TEXTURE_2D, 0);
+        farthest_ = core::gl::makeFramebuffer();
+        glBindFramebuffer(GL_FRAMEBUFFER, farthest_.name());
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, farthestTexture_.name(), 0);
+        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+            throw core::InternalError("slicer farthest-offset framebuffer incomplete");
         stencilSize_ = target.size();
         composite_ = {};
     }
@@ -69,20 +103,27 @@ void SliceRenderer::prepareEarlyTermination(const core::gl::Framebuffer& target)
 }
 
 void SliceRenderer::markSaturated(const core::gl::Program& saturated, const core::gl::Framebuffer& target, float earlyExit,
-                                  const glm::ivec4& scissor)
+                                  const glm::ivec4& scissor, std::optional<float> nextPlane)
 {
     glEnable(GL_SCISSOR_TEST);
     glScissor(scissor.x, scissor.y, scissor.z, scissor.w);
     glBindFramebuffer(GL_FRAMEBUFFER, saturation_.name());
     glDisable(GL_BLEND);
-    glStencilFunc(GL_ALWAYS, 1, 0xFF);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-    constexpr int compositeUnit = core::gl::kFirstRendererUnit + 1;
-    glActiveTexture(GL_TEXTURE0 + compositeUnit);
+    glDisable(GL_DEPTH_TEST);
+    // Only pixels not yet done run the test: the passes grow cheaper as pixels saturate.
+    glStencilFunc(GL_EQUAL, 0, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+    glActiveTexture(GL_TEXTURE0 + kCompositeUnit);
     glBindTexture(GL_TEXTURE_2D, target.colorTexture());
     saturated.use();
-    saturated.set("uComposite", compositeUnit);
+    saturated.set("uComposite", kCompositeUnit);
     saturated.set("uEarlyExit", earlyExit);
+    if (nextPlane) {
+        glActiveTexture(GL_TEXTURE0 + kFarthestUnit);
+        glBindTexture(GL_TEXTURE_2D, farthestTexture_.name());
+        saturated.set("uFarthest", kFarthestUnit);
+        saturated.set("uNextPlane", *nextPlane);
+    }
     glBindVertexArray(emptyArray_.name());
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glDisable(GL_SCISSOR_TEST);
@@ -160,10 +201,8 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     vertices.insert(vertices.end(), planeVertices.begin(), planeVertices.end());
     const core::gl::ScopedRenderState restore;
 
-    // The slicer's own texture, the scalar (a stack or the 3D texture), after the chunks' units.
     const core::Volume& volume = *scene.volume;
-    constexpr int scalarUnit = core::gl::kFirstRendererUnit;
-    glActiveTexture(GL_TEXTURE0 + scalarUnit);
+    glActiveTexture(GL_TEXTURE0 + kScalarUnit);
     if (stacks)
         glBindTexture(GL_TEXTURE_2D_ARRAY, textures_.scalarStack(plan.stackAxis));
     else
@@ -176,7 +215,7 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
             break;  // the same program, set already
         const core::gl::Program& p = *each;
         p.use();
-        p.set("uScalar", scalarUnit);
+        p.set("uScalar", kScalarUnit);
         core::gl::bindWindow(p, textures_, scene.classifier);
         (each == &program ? classification : interiorClassification).bind(p);
         shading.bind(p);
@@ -198,18 +237,42 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
             p.set("uLayers", static_cast<float>(volume.dims()[plan.stackAxis]));
     }
 
-    // Early termination (DVR): every few planes the pixels that have saturated are marked in the
-    // stencil, and later planes skip them; what they would have added is at most 1 - earlyExit.
+    // Empty space in front of and behind the visible bricks (view-aligned planes are cut to their
+    // bounds only: cut per brick, the many small polygons cost more than their fragments saved).
+    // The visible bricks' faces that face the camera write their depth first, and plane fragments
+    // in front of the nearest fail the depth test; those that face away write their farthest
+    // offset along the normal, and the saturation passes mark the pixels the planes have passed.
+    // Every sample skipped is transparent. Not pre-integrated (a segment reaches on into the next
+    // brick), nor with the near plane cutting the visible bounds (a ray could start in a brick).
+    const bool depthSkip = plan.stackAxis < 0 && empty && !preintegrated && !empty->fillsBounds &&
+                           !plan.polygons.empty() && beyondNearPlane(plan.region, camera);
+    const glm::dvec3 eyeOrForward = ortho ? camera.forward : camera.eye;
+    const std::vector<Polygon> nearFaces = depthSkip ? visibleFaces(empty->grid, ortho, eyeOrForward, true) : std::vector<Polygon>{};
+    const std::vector<Polygon> farFaces = depthSkip ? visibleFaces(empty->grid, ortho, eyeOrForward, false) : std::vector<Polygon>{};
+    const auto nearFirst = static_cast<GLint>(vertices.size());
+    for (const auto* faces : {&nearFaces, &farFaces}) {
+        const std::vector<glm::vec3> faceVertices = triangulate(*faces);
+        vertices.insert(vertices.end(), faceVertices.begin(), faceVertices.end());
+    }
+    const auto nearCount = static_cast<GLsizei>(3 * 2 * nearFaces.size());
+    const auto farCount = static_cast<GLsizei>(3 * 2 * farFaces.size());
+    // Early termination (DVR): every few planes a pass marks in the stencil the pixels that have
+    // saturated (what later planes would add is at most 1 - earlyExit), or whose ray has left the
+    // visible bricks; later planes skip them.
     const std::size_t planes = plan.planeEnds.size();
-    const bool terminate = !mip && settings.earlyExit < 1.0 && planes > kPlanesPerSaturationCheck;
+    const bool checks = !mip && (settings.earlyExit < 1.0 || depthSkip) && planes > kPlanesPerSaturationCheck;
+    const float earlyExit = settings.earlyExit < 1.0 ? static_cast<float>(settings.earlyExit) : 2.0f;  // 2: never
     core::gl::lap(clock_, core::gl::Stage::Setup);
     glClearColor(0, 0, 0, 0);
-    if (terminate) {
-        prepareEarlyTermination(target);
+    if (checks || depthSkip) {
+        prepareDepthStencil(target);
         glBindFramebuffer(GL_FRAMEBUFFER, composite_.name());
         glViewport(0, 0, target.size().x, target.size().y);
         glClearStencil(0);
-        glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+        glClearDepth(1.0);
+        glDepthMask(GL_TRUE);
+        glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glDepthMask(GL_FALSE);
         glEnable(GL_STENCIL_TEST);
         glStencilFunc(GL_EQUAL, 0, 0xFF);
         glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
@@ -220,7 +283,62 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     core::gl::lap(clock_, core::gl::Stage::Clear);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
-    const auto blendSlices = [&] {
+    glBindVertexArray(vertexArray_.name());
+    glBindBuffer(GL_ARRAY_BUFFER, vertices_.name());
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(glm::vec3)), vertices.data(),
+                 GL_STREAM_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+    if (depthSkip) {
+        // The nearest visible face per pixel, pulled a little towards the camera so that rounding
+        // keeps, rather than drops, the fragments on it.
+        const core::gl::Program& depth = programs_.get({.vertexStage = "slicer_slices.vert",
+                                                        .fragmentStage = "slicer_depth.frag",
+                                                        .chunks = {},
+                                                        .features = {}});
+        depth.use();
+        depth.set("uViewProjection", glm::mat4(camera.viewProjection()));
+        depth.set("uBoxMin", glm::vec3(box.min));
+        depth.set("uBoxSize", glm::vec3(box.size()));
+        glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(-1.0f, -4.0f);
+        glDisable(GL_BLEND);
+        glDrawArrays(GL_TRIANGLES, nearFirst, nearCount);
+        glDisable(GL_POLYGON_OFFSET_FILL);
+        glDepthMask(GL_FALSE);
+        glDisable(GL_DEPTH_TEST);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        if (checks) {
+            // The farthest visible offset per pixel, into its own float target (max blending).
+            glBindFramebuffer(GL_FRAMEBUFFER, farthest_.name());
+            glDisable(GL_STENCIL_TEST);
+            const float lowest[4] = {-std::numeric_limits<float>::max(), 0.0f, 0.0f, 0.0f};
+            glClearBufferfv(GL_COLOR, 0, lowest);
+            const core::gl::Program& far = programs_.get({.vertexStage = "slicer_slices.vert",
+                                                          .fragmentStage = "slicer_farthest.frag",
+                                                          .chunks = {},
+                                                          .features = {}});
+            far.use();
+            far.set("uViewProjection", glm::mat4(camera.viewProjection()));
+            far.set("uBoxMin", glm::vec3(box.min));
+            far.set("uBoxSize", glm::vec3(box.size()));
+            far.set("uPlaneNormal", glm::vec3(plan.normal));
+            glEnable(GL_BLEND);
+            glBlendEquation(GL_MAX);
+            glBlendFunc(GL_ONE, GL_ONE);
+            glDrawArrays(GL_TRIANGLES, nearFirst + nearCount, farCount);
+            glBindFramebuffer(GL_FRAMEBUFFER, composite_.name());
+            glViewport(0, 0, target.size().x, target.size().y);
+            glEnable(GL_STENCIL_TEST);
+        }
+        core::gl::lap(clock_, core::gl::Stage::Proxy);
+    }
+    // The state every plane is drawn in (restored after each saturation pass).
+    const auto compositeState = [&] {
         glEnable(GL_BLEND);
         if (mip) {
             glBlendEquation(GL_MAX);
@@ -230,14 +348,16 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
             glBlendEquation(GL_FUNC_ADD);
             glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);
         }
+        if (depthSkip) {
+            glEnable(GL_DEPTH_TEST);
+            glDepthFunc(GL_GEQUAL);
+        }
+        if (checks) {
+            glStencilFunc(GL_EQUAL, 0, 0xFF);
+            glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+        }
     };
-    blendSlices();
-    glBindVertexArray(vertexArray_.name());
-    glBindBuffer(GL_ARRAY_BUFFER, vertices_.name());
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(glm::vec3)), vertices.data(),
-                 GL_STREAM_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+    compositeState();
     // Counting, one occlusion query per draw (none spans a saturation pass).
     std::vector<GLuint> queries;
     const core::gl::Program* current = nullptr;
@@ -267,25 +387,30 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     std::vector<GLint> starts{entryVertices};
     for (const Polygon& p : plan.polygons)
         starts.push_back(starts.back() + 3 * (static_cast<GLint>(p.size()) - 2));
-    const std::size_t batch = terminate ? kPlanesPerSaturationCheck : std::max<std::size_t>(planes, 1);
+    const std::size_t batch = checks ? kPlanesPerSaturationCheck : std::max<std::size_t>(planes, 1);
     // Only where the planes can reach: the saturation passes cost a fragment a pixel they cover.
     const glm::ivec4 scissor = screenRectangle(plan.region, camera, target.size());
-    const core::gl::Program* saturated = terminate ? &programs_.get({.vertexStage = "common_fullscreen.vert",
-                                                                      .fragmentStage = "slicer_saturated.frag",
-                                                                      .chunks = {},
-                                                                      .features = {}})
-                                                   : nullptr;
+    const core::gl::Program* saturated =
+        checks ? &programs_.get({.vertexStage = "common_fullscreen.vert",
+                                 .fragmentStage = "slicer_saturated.frag",
+                                 .chunks = {},
+                                 .features = depthSkip ? core::ShaderFeatures{}.enable("FARTHEST") : core::ShaderFeatures{}})
+               : nullptr;
     for (std::size_t i = 0; i < planes; i += batch) {
         if (i > 0) {
             core::gl::lap(clock_, core::gl::Stage::Sampling);
-            markSaturated(*saturated, target, static_cast<float>(settings.earlyExit), scissor);
+            // The next plane's offset, less a margin for rounding: a pixel is done once the
+            // farthest visible face lies before it.
+            const std::optional<float> nextPlane =
+                depthSkip ? std::optional<float>(static_cast<float>(glm::dot(plan.polygons[plan.planeEnds[i - 1]][0], plan.normal) -
+                                                                    0.01 * plan.spacing))
+                          : std::nullopt;
+            markSaturated(*saturated, target, earlyExit, scissor, nextPlane);
             core::gl::lap(clock_, core::gl::Stage::Saturation);
             glBindFramebuffer(GL_FRAMEBUFFER, composite_.name());
             current = nullptr;
             glBindVertexArray(vertexArray_.name());
-            blendSlices();
-            glStencilFunc(GL_EQUAL, 0, 0xFF);
-            glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+            compositeState();
         }
         // Plane by plane, its interior polygons (without the slab test) then the others; runs of
         // one program that follow each other in the vertex buffer are one draw.
@@ -314,6 +439,8 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
             draw(*runProgram, starts[runFirst], starts[runEnd] - starts[runFirst]);
     }
     glDisable(GL_STENCIL_TEST);
+    glDisable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
     samples_ = 0;
     for (GLuint query : queries) {
         GLuint64 count = 0;

@@ -7,7 +7,9 @@
 // opacity correction for the real distance between planes along each ray, MIP (max blending of
 // the windowed value), Blinn-Phong lighting and gradient display from precomputed gradient
 // textures (RGB8 or RGB16F), any clip box, empty-space skipping for DVR (the planes are cut to the
-// bounds of the bricks the classifier can show), pre-integrated classification (DVR: a fragment
+// bounds of the bricks the classifier can show, axis-aligned ones to their brick layer's visible
+// rectangles; view-aligned fragments in front of the visible bricks fail a depth test),
+// early termination (DVR), pre-integrated classification (DVR: a fragment
 // classifies the segment to the next plane; the clip box's entry faces own the stretch to the
 // first plane). Leaves out: isosurfaces (the ray caster's),
 // on-the-fly gradients.
@@ -19,6 +21,8 @@
 #include "core/gl/stage_clock.h"
 #include "core/scene.h"
 #include "slicer/slice_plan.h"
+
+#include <optional>
 
 namespace cornrow::slicer {
 
@@ -42,18 +46,23 @@ public:
     std::uint64_t lastSampleCount() const { return samples_; }
 
 private:
-    // Early termination: a depth-stencil buffer of the target's size, attached beside the target's
-    // colour (composite_) and alone (saturation_, so the pass that marks saturated pixels can read
-    // the colour as a texture).
-    void prepareEarlyTermination(const core::gl::Framebuffer& target);
+    // Early termination and empty-space skipping by depth: a depth-stencil buffer of the target's
+    // size, attached beside the target's colour (composite_) and alone (saturation_, so the pass
+    // that marks saturated pixels can read the colour as a texture), and a one-channel float
+    // target of that size for the farthest visible offsets (farthest_).
+    void prepareDepthStencil(const core::gl::Framebuffer& target);
+    // `nextPlane` (view-aligned planes skipping empty space): also mark the pixels whose farthest
+    // visible offset (farthest_) lies before it.
     void markSaturated(const core::gl::Program& saturated, const core::gl::Framebuffer& target, float earlyExit,
-                       const glm::ivec4& scissor);
+                       const glm::ivec4& scissor, std::optional<float> nextPlane);
 
     bool countSamples_ = false;
     core::gl::StageClock* clock_ = nullptr;
     glm::ivec2 stencilSize_{0};
     core::gl::RenderbufferName stencil_;
     core::gl::FramebufferName composite_, saturation_;
+    core::gl::TextureName farthestTexture_;  // R32F: the farthest visible offset along the normal
+    core::gl::FramebufferName farthest_;
     core::gl::VertexArrayName emptyArray_ = core::gl::makeVertexArray();
     std::uint64_t samples_ = 0;
     core::gl::ProgramCache& programs_;

@@ -50,6 +50,7 @@ const EmptySpace& SceneTextures::emptySpace(const Classifier& classifier, const 
         for (int axis = 0; axis < 3; ++axis)
             emptySpace_.layers[static_cast<std::size_t>(axis)] =
                 visibleLayers(ranges, emptySpace_.visible, box, volume_.spacing(), clip, axis);
+        emptySpace_.grid = visibleGrid(ranges, emptySpace_.visible, box, volume_.spacing(), clip);
         emptySpace_.fillsBounds = fillsBounds(ranges, emptySpace_.visible, box, volume_.spacing(), emptySpace_.bounds);
         ++emptySpace_.generation;
         emptySpaceKey_ = EmptySpaceKey{classifier.transferFunction.points(), classifier.window, classifier.classification, clip};

@@ -104,3 +104,38 @@ TEST_CASE("layer rectangles cover exactly the visible bricks, once each", "[unit
             }
     CHECK(checked > 10000);
 }
+
+TEST_CASE("the visible grid: brick faces cut to the clip box, and the visible cells in it", "[unit][empty-space]")
+{
+    core::BrickRanges ranges;
+    ranges.dims = {37, 29, 21};
+    ranges.bricks = {5, 4, 3};
+    std::vector<bool> visible(60);
+    for (std::size_t i = 0; i < visible.size(); ++i)
+        visible[i] = (i * 7) % 5 < 2;
+    const glm::dvec3 spacing(1.0, 0.5, 2.0);
+    const core::Box box = core::Box::centred(glm::dvec3(ranges.dims) * spacing);
+    const core::Box clip{box.min + glm::dvec3(9.0, 0.0, 5.0), box.max - glm::dvec3(0.0, 2.0, 0.0)};
+    const core::VisibleGrid grid = core::visibleGrid(ranges, visible, box, spacing, clip);
+    for (int a = 0; a < 3; ++a) {
+        const auto& planes = grid.planes[static_cast<std::size_t>(a)];
+        REQUIRE(planes.size() >= 2);
+        CHECK(planes.front() == clip.min[a]);
+        CHECK(planes.back() == clip.max[a]);
+        CHECK(std::is_sorted(planes.begin(), planes.end()));
+    }
+    CHECK(grid.planes[0].size() == 5);  // x from 9 - 18.5 = -9.5: bricks 1..4 remain
+    for (double fz = 0.013; fz < 1.0; fz += 0.031)
+        for (double fy = 0.017; fy < 1.0; fy += 0.029)
+            for (double fx = 0.011; fx < 1.0; fx += 0.023) {
+                const glm::dvec3 p = clip.min + glm::dvec3(fx, fy, fz) * clip.size();
+                const glm::ivec3 brick = glm::ivec3(glm::floor((p - box.min) / spacing)) / ranges.brickSize;
+                glm::ivec3 cell;
+                for (int a = 0; a < 3; ++a) {
+                    const auto& planes = grid.planes[static_cast<std::size_t>(a)];
+                    cell[a] = static_cast<int>(std::upper_bound(planes.begin(), planes.end(), p[a]) - planes.begin()) - 1;
+                }
+                const bool listed = std::find(grid.cells.begin(), grid.cells.end(), cell) != grid.cells.end();
+                CHECK(listed == visible[ranges.index(brick)]);
+            }
+}

@@ -3,7 +3,10 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numbers>
+#include <optional>
 
 using namespace cornrow;
 using slicer::chooseStackAxis;
@@ -97,4 +100,88 @@ TEST_CASE("offsets are centred and ascending; fans triangulate in order", "[slic
     REQUIRE(triangles.size() == 12);
     CHECK(triangles[0].z == -1.0f);
     CHECK(triangles[11].z == 1.0f);
+}
+
+TEST_CASE("the visible cells' outer faces: the nearest facing the camera is where a ray enters them, the farthest facing away where it leaves", "[slicer][empty-space]")
+{
+    // A random pattern of visible cells on an uneven grid; rays in ortho and from an eye. Each
+    // ray's entry into (and last exit from) the union of visible cells, from the cells' slab
+    // tests, must be the nearest camera-facing (farthest away-facing) face it crosses.
+    core::VisibleGrid grid;
+    grid.planes = {std::vector<double>{-2.0, -1.1, 0.0, 0.7, 2.0}, std::vector<double>{-1.0, 0.0, 0.5, 1.0},
+                   std::vector<double>{-3.0, -1.0, 1.0, 3.0}};
+    std::uint32_t state = 777;
+    for (int z = 0; z < 3; ++z)
+        for (int y = 0; y < 3; ++y)
+            for (int x = 0; x < 4; ++x) {
+                state = state * 1664525u + 1013904223u;
+                if ((state >> 16) % 5 < 2)
+                    grid.cells.emplace_back(x, y, z);
+            }
+    REQUIRE(grid.cells.size() > 6);
+    const auto cellBox = [&](glm::ivec3 c) {
+        core::Box b;
+        for (int a = 0; a < 3; ++a) {
+            b.min[a] = grid.planes[static_cast<std::size_t>(a)][static_cast<std::size_t>(c[a])];
+            b.max[a] = grid.planes[static_cast<std::size_t>(a)][static_cast<std::size_t>(c[a] + 1)];
+        }
+        return b;
+    };
+    // Where the ray crosses a convex planar quad, or nothing.
+    const auto crossing = [](const slicer::Polygon& q, const glm::dvec3& o, const glm::dvec3& d) -> std::optional<double> {
+        const glm::dvec3 n = glm::cross(q[1] - q[0], q[2] - q[0]);
+        const double along = glm::dot(n, d);
+        if (std::abs(along) < 1e-12)
+            return std::nullopt;
+        const double t = glm::dot(n, q[0] - o) / along;
+        const glm::dvec3 p = o + t * d;
+        for (std::size_t i = 0; i < 4; ++i)
+            if (glm::dot(glm::cross(q[(i + 1) % 4] - q[i], p - q[i]), n) < -1e-9)
+                return std::nullopt;
+        return t;
+    };
+    int hits = 0;
+    for (const bool ortho : {true, false}) {
+        const glm::dvec3 eye(7.0, -5.0, 9.0);
+        const glm::dvec3 forward = glm::normalize(glm::dvec3(-0.613, 0.4377, -1.0));  // generic: no ray along an edge
+        const auto towards = slicer::visibleFaces(grid, ortho, ortho ? forward : eye, true);
+        const auto away = slicer::visibleFaces(grid, ortho, ortho ? forward : eye, false);
+        CHECK(towards.size() < 6 * grid.cells.size());
+        for (double u = -2.5; u <= 2.5; u += 0.173)
+            for (double v = -3.5; v <= 3.5; v += 0.191) {
+                const glm::dvec3 target(u, 0.37 * v - 0.1, v);
+                const glm::dvec3 d = ortho ? forward : glm::normalize(target - eye);
+                const glm::dvec3 o = ortho ? target - 20.0 * forward : eye;
+                double enter = std::numeric_limits<double>::max(), leave = -1.0;
+                bool grazes = false;  // along an edge or through a corner only: either answer holds
+                for (const glm::ivec3& c : grid.cells) {
+                    double t0 = 0.0, t1 = 0.0;
+                    if (!core::clipRay(o, d, cellBox(c), t0, t1))
+                        continue;
+                    if (t1 > t0 + 1e-9) {
+                        enter = std::min(enter, t0);
+                        leave = std::max(leave, t1);
+                    } else {
+                        grazes = true;
+                    }
+                }
+                if (grazes)
+                    continue;
+                double nearest = std::numeric_limits<double>::max(), farthest = -1.0;
+                for (const auto& f : towards)
+                    if (const auto t = crossing(f, o, d))
+                        nearest = std::min(nearest, *t);
+                for (const auto& f : away)
+                    if (const auto t = crossing(f, o, d))
+                        farthest = std::max(farthest, *t);
+                if (leave < 0.0) {
+                    CHECK(nearest == std::numeric_limits<double>::max());
+                    continue;
+                }
+                ++hits;
+                CHECK(nearest == Approx(enter).margin(1e-6));
+                CHECK(farthest == Approx(leave).margin(1e-6));
+            }
+    }
+    CHECK(hits > 100);
 }

@@ -377,6 +377,17 @@ TEST_CASE("empty-space skipping cuts the planes to the visible bricks and leaves
             CHECK(renderer.lastSampleCount() < fragmentsAll / (classification == core::Classification::Post ? 4 : 2));
             CHECK(core::rmse(all, skipped, core::Channels::Rgba) < 1e-5);
             CHECK(test::mean(skipped, 3) > 0.02);
+            // The eye inside the visible bricks' bounds (perspective; ortho keeps its distance):
+            // view-aligned planes skip no empty space by depth there, as a ray may start inside a
+            // visible brick; still exact.
+            const auto inside = core::makeCamera({projection, 33.0, 21.0, 30.0, core::View::Superior}, sphere.extent(), {64, 64});
+            settings.skipEmptySpace = false;
+            renderer.draw(scene, inside, settings, target);
+            const auto insideAll = target.read();
+            settings.skipEmptySpace = true;
+            renderer.draw(scene, inside, settings, target);
+            CHECK(core::rmse(insideAll, target.read(), core::Channels::Rgba) < 1e-5);
+            CHECK(test::mean(insideAll, 3) > 0.02);
         }
 }
 
