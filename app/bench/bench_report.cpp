@@ -338,9 +338,9 @@ void writeResults(const fs::path& dir, const std::vector<Row>& rows, const std::
                    << fixed(e.comparedStep, 4) << " |\n";
         report << "\n### Pareto front\n\n" << paretoTable(rows, scene.name)
                << "\n### Fastest configuration of each mode\n\n" << perModeTable(rows, scene.name)
-               << "\n### All rows\n\n| mode | classification | settings | slices | step | scale | azimuth | median ms | p90 ms | PSNR dB | "
-                  "SSIM | cornrow | samples/px | M samples/s | of roofline |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | "
-                  "--- | --- | --- | --- | --- |\n";
+               << "\n### All rows\n\n| mode | classification | settings | slices | step | scale | azimuth | median ms | p90 ms | fixed ms | "
+                  "PSNR dB | SSIM | cornrow | samples/px | M samples/s | of roofline |\n| --- | --- | --- | --- | --- | --- | --- | --- | "
+                  "--- | --- | --- | --- | --- | --- | --- | --- |\n";
         for (const Row& r : rows)
             if (r.scene == scene.name)
                 report << "| " << r.mode << " | " << toString(r.classification) << " | " << (r.settings.empty() ? "-" : r.settings)

@@ -8,6 +8,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -66,6 +67,28 @@ TEST_CASE("a tiny bench writes rows, report and plot, and its errors fall with r
     CHECK(report.find("Pareto front") != std::string::npos);
     CHECK(report.find("roofline") != std::string::npos);
     CHECK(report.find("llvmpipe") != std::string::npos);
+    {
+        // Every table row has as many cells as its header.
+        std::istringstream lines(report);
+        std::string line;
+        std::size_t header = 0;
+        int tableRows = 0;
+        while (std::getline(lines, line)) {
+            if (line.rfind("|", 0) != 0) {
+                header = 0;
+                continue;
+            }
+            const auto cells = static_cast<std::size_t>(std::count(line.begin(), line.end(), '|'));
+            if (header == 0) {
+                header = cells;
+                continue;
+            }
+            INFO(line);
+            CHECK(cells == header);
+            ++tableRows;
+        }
+        CHECK(tableRows > 2 * 4 * 4 * 2);
+    }
     CHECK(std::filesystem::file_size(dir / "bench" / "error_vs_time.png") > 1000);
     CHECK(slurp(dir / "stderr").find("bench: [") != std::string::npos);  // progress
     CHECK(slurp(dir / "stdout").find("Pareto front for synthetic:marschner-lobb:n=16") != std::string::npos);
