@@ -40,6 +40,37 @@ public:
         return interpolate<glm::dvec3>(p, [this](std::size_t i) { return glm::dvec3(gradients_->gradients[i]); });
     }
 
+    // Per brick of kBrick^3 cells (x fastest): whether the classifier gives every value that
+    // trilinear reconstruction takes anywhere in it (its voxels and a one-voxel apron) opacity 0.
+    // Exact: the values' range in double, the transfer function's own maximum over it.
+    static constexpr int kBrick = 8;
+    glm::ivec3 bricks() const { return (dims_ + kBrick - 1) / kBrick; }
+    std::vector<bool> transparentBricks(const core::Classifier& classifier) const
+    {
+        const glm::ivec3 n = bricks();
+        std::vector<bool> transparent(static_cast<std::size_t>(n.x) * n.y * n.z);
+        core::parallelFor(0, n.z, [&](int bz) {
+            for (int by = 0; by < n.y; ++by)
+                for (int bx = 0; bx < n.x; ++bx) {
+                    const glm::ivec3 b(bx, by, bz);
+                    const glm::ivec3 lo = glm::max(b * kBrick - 1, glm::ivec3(0));
+                    const glm::ivec3 hi = glm::min((b + 1) * kBrick, dims_ - 1);
+                    double low = std::numeric_limits<double>::infinity(), high = -low;
+                    for (int z = lo.z; z <= hi.z; ++z)
+                        for (int y = lo.y; y <= hi.y; ++y)
+                            for (int x = lo.x; x <= hi.x; ++x) {
+                                const double v = values_[(static_cast<std::size_t>(z) * dims_.y + y) * dims_.x + x];
+                                low = std::min(low, v);
+                                high = std::max(high, v);
+                            }
+                    const double t0 = classifier.window.apply(low), t1 = classifier.window.apply(high);
+                    transparent[(static_cast<std::size_t>(bz) * n.y + by) * n.x + bx] =
+                        classifier.transferFunction.maxOpacity(std::min(t0, t1), std::max(t0, t1)) == 0.0;
+                }
+        });
+        return transparent;
+    }
+
 private:
     template <typename T, typename F> T interpolate(const glm::dvec3& p, F&& at) const
     {
@@ -167,6 +198,16 @@ core::Image renderReference(const core::Scene& scene, const core::Camera& camera
     const double threshold = lit ? scene.lighting.gradientThreshold * scene.gradients->maxMagnitude : 0.0;
     const glm::dmat4 inverse = glm::inverse(camera.viewProjection());
     const core::SegmentIntegrator integrator(classifier.transferFunction);
+    // Empty space: sub-intervals inside a brick the classifier makes transparent add nothing, so a
+    // ray jumps from inside one to the last sub-interval boundary before it leaves (the boundaries
+    // stay where they were: the image is the same to the bit, only sooner).
+    const bool exact = !mip && !iso && classifier.opacityCorrection;
+    // (The stop at settings.opaqueAt: in double the sum reaches 1 exactly only some thirty optical
+    // depths in, far inside an opaque object; 1 - 1e-9 made the lit MRI's reference 2.5 times
+    // faster for an RMSE of 2e-9.)
+    const std::vector<bool> transparent =
+        exact && !analytic && settings.skipEmptySpace ? grid.transparentBricks(classifier) : std::vector<bool>{};
+    const glm::ivec3 bricks = grid.bricks(), dims = volume.dims();
 
     core::Image image(size.x, size.y);
     core::parallelFor(0, size.y, [&](int row) {
@@ -183,7 +224,7 @@ core::Image renderReference(const core::Scene& scene, const core::Camera& camera
             const int steps = static_cast<int>(std::ceil(length / ds - 1e-4));
             glm::dvec4 sum(0.0);
             const auto at = [&](double a) { return ray.origin + ray.direction * (t0 + a); };
-            if (!mip && !iso && classifier.opacityCorrection) {
+            if (exact) {
                 // Sub-intervals of at most ds from the entry to the exit, also cut where the ray
                 // crosses a plane of voxel centres (on the grid: there trilinear reconstruction has
                 // its kinks, smooth cubics between them); the scalar is taken as linear over each
@@ -198,7 +239,32 @@ core::Image renderReference(const core::Scene& scene, const core::Camera& camera
                 };
                 double a0 = 0.0, front = value(at(0.0));
                 std::optional<core::Shade> frontShading;  // at a0, once a lit sub-interval needed it
-                for (int k = 0; a0 < length && sum.a < 1.0;) {
+                // In cell coordinates (cell i spans [i, i + 1)): where the ray starts, per unit of a.
+                const glm::dvec3 start = toBox(at(0.0)) * glm::dvec3(dims), velocity = ray.direction / boxSize * glm::dvec3(dims);
+                const auto skipTransparent = [&](int& k) {
+                    const glm::dvec3 c = start + a0 * velocity;
+                    const glm::ivec3 b = glm::clamp(glm::ivec3(glm::floor(c / double(GridField::kBrick))), glm::ivec3(0), bricks - 1);
+                    if (!transparent[(static_cast<std::size_t>(b.z) * bricks.y + b.y) * bricks.x + b.x])
+                        return;
+                    double leave = length;  // where the ray leaves the brick
+                    for (int axis = 0; axis < 3; ++axis) {
+                        if (velocity[axis] == 0.0)
+                            continue;
+                        const double face = velocity[axis] > 0.0 ? std::min((b[axis] + 1) * GridField::kBrick, dims[axis])
+                                                                 : b[axis] * GridField::kBrick;
+                        leave = std::min(leave, (face - start[axis]) / velocity[axis]);
+                    }
+                    const int last = static_cast<int>(std::floor(leave / ds));
+                    if (last > k && last * ds > a0 && last * ds < length) {
+                        k = last;
+                        a0 = k * ds;
+                        front = value(at(a0));
+                        frontShading.reset();
+                    }
+                };
+                for (int k = 0; a0 < length && sum.a < settings.opaqueAt;) {
+                    if (!transparent.empty())
+                        skipTransparent(k);
                     const double grid = std::min((k + 1) * ds, length);
                     const double a1 = std::min(grid, crossings.next(a0, 1e-9 * ds));
                     if (a1 >= grid)

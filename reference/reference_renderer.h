@@ -26,6 +26,12 @@ enum class ReferenceSource { Grid, Analytic };
 struct ReferenceSettings {
     double step = 1.0 / 16;  // voxels of the smallest spacing
     ReferenceSource source = ReferenceSource::Grid;
+    // DVR (opacity corrected, grid source): rays jump over bricks the classifier makes transparent,
+    // keeping every sub-interval boundary where it was (the image is the same to the bit), and
+    // stop once this opacity is reached (what is left out is at most 1 - opaqueAt of the
+    // brightest colour behind: 1e-9 by default, five orders below the reference's own error).
+    bool skipEmptySpace = true;
+    double opaqueAt = 1.0 - 1e-9;
 };
 
 // Throws InputError when the analytic source is asked of a volume without one, or when a lit

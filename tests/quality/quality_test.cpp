@@ -6,10 +6,12 @@
 #include "datasets/volume_spec.h"
 #include "gradients/gradient_filter.h"
 #include "support/scenes.h"
+#include "support/image_stats.h"
 #include "support/render_modes.h"
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -211,4 +213,32 @@ TEST_CASE("the reference converges as its own step refines", "[quality]")
     const auto exact = test::renderWith(Mode::Reference, rampScene, v, analyticAt(1.0 / 16));
     // Trilinear reproduces a linear function except in the half voxel at each edge (clamped).
     CHECK(core::rmse(grid, exact) < 0.01);
+}
+
+TEST_CASE("the reference's jumps over transparent bricks leave its image to the bit, its stop short of opacity 1 within 1e-9",
+          "[quality]")
+{
+    // A dense ball in a mostly empty box: rays jump over the transparent bricks around it and stop
+    // inside it, where they saturate.
+    const auto ball = datasets::loadVolume("synthetic:sphere:n=48,value=1,radius=0.3,edge=0.05");
+    auto scene = test::sceneOf(ball, core::TransferFunction({{0.0, {1, 0.6, 0.3, 0.0}}, {0.2, {1, 0.6, 0.3, 0.0}},
+                                                             {1.0, {0.3, 0.6, 1, 0.8}}}, "dense"));
+    for (const auto projection : {core::Projection::Ortho, core::Projection::Perspective}) {
+        const auto camera = core::makeCamera({projection, 30.0, 20.0, 1.0, core::View::Superior}, ball.extent(), {40, 40});
+        reference::ReferenceSettings all;
+        all.skipEmptySpace = false;
+        all.opaqueAt = 1.0;
+        reference::ReferenceSettings jumps = all;
+        jumps.skipEmptySpace = true;
+        const core::Image everything = reference::renderReference(scene, camera, {40, 40}, all);
+        CHECK(core::rmse(reference::renderReference(scene, camera, {40, 40}, jumps), everything, core::Channels::Rgba) == 0.0);
+        const core::Image stopped = reference::renderReference(scene, camera, {40, 40}, reference::ReferenceSettings{});
+        double worst = 0.0;
+        for (std::size_t i = 0; i < stopped.pixels().size(); ++i)
+            for (int c = 0; c < 4; ++c)
+                worst = std::max(worst, static_cast<double>(std::abs(stopped.pixels()[i][c] - everything.pixels()[i][c])));
+        CHECK(worst <= 1e-9 + 1e-7);  // the stop's bound, and the float image's rounding
+        CHECK(test::mean(everything, 3) > 0.05);
+        CHECK(everything.at(20, 20).a > 0.999);  // saturated in the middle: the stop was reached
+    }
 }
