@@ -71,6 +71,11 @@ class Scene:
     bench: list        # cornrow bench's sampling levers
     out: str           # cornrow bench's folder under DIR ("" for DIR itself)
     voxels: object = field(repr=False, default=None)  # () -> uint8 array, z slowest
+    # The reference's step (voxels). Rays along z (ortho, superior, elevation 0) cross no cell
+    # diagonally: the scalar is linear between the voxel-centre planes the reference cuts at, so
+    # its DVR is exact at any step (its own error against twice the step, in the report, is 0),
+    # and 1/2 takes a sixth of 1/16's time. MIP takes the largest of its samples: 1/16.
+    reference_step: str = "1/2"
 
     def flags(self):
         # --view superior: VTK's camera below looks down -z with +y up, cornrow's view from above.
@@ -118,7 +123,7 @@ def scenes():
     return [p1,
             Scene("mri_dvr", "Colin27 MRI (ch2bet), unlit DVR", tf=mri_tf, compositing="dvr", out="mri_dvr", **mri),
             Scene("mri_mip", "Colin27 MRI (ch2bet), MIP", tf={"points": [[0, 1, 1, 1, 0], [1, 1, 1, 1, 1]]},
-                  compositing="mip", out="mri_mip", **mri)]
+                  compositing="mip", out="mri_mip", reference_step="1/16", **mri)]
 
 
 def parse_args():
@@ -181,14 +186,15 @@ def tf_path(out, scene):
 
 
 def reference(args, out, scene):
-    """cornrow's CPU reference of the scene: double precision, step 1/16 voxel, the same image as
-    the bench's own reference (whose cache name is the bench's business). Minutes on two cores,
-    so kept."""
-    path = out / "cache" / f"{scene.key}_reference.tif"
+    """cornrow's CPU reference of the scene: double precision, at the scene's reference step, the
+    same image as the bench's own reference (whose cache name is the bench's business). Minutes
+    on two cores, so kept."""
+    path = out / "cache" / f"{scene.key}_reference_{scene.reference_step.replace('/', '-')}.tif"
     if not path.exists():
         print(f"rendering cornrow's reference of {scene.key} (once: kept as {path})", file=sys.stderr)
         temp = path.with_suffix(".partial.tif")
         subprocess.run([args.cornrow, "render", *scene.flags(), "--azimuth", "0", "--mode", "reference",
+                        "--step", scene.reference_step,
                         "--tf", str(tf_path(out, scene)), "--out-float", str(temp), "--out", str(path.with_suffix(".png"))],
                        check=True)
         os.replace(temp, path)
@@ -373,7 +379,7 @@ def bench_dir(out, scene):
 def cornrow_side(args, out, scene):
     where = bench_dir(out, scene)
     flags = [*scene.flags(), "--azimuths", "0", "--tf", str(tf_path(out, scene)), "--frames", str(args.frames),
-             "--out", str(where)]
+             "--reference-step", scene.reference_step, "--out", str(where)]
     levers = args.bench_flags if scene.key == "p1" and args.bench_flags else scene.bench
     modes = ["--modes", "axis2d,axis3d,view,ray"]
     done = subprocess.run([args.cornrow, "bench", *flags, *modes, *levers])
@@ -414,7 +420,7 @@ def summary(scene, vtk_rows, cornrow_rows, ceiling):
     lines = [f"## VTK side by side ({scene.title})", "",
              f"{scene.volume}, {SIZE}x{SIZE}, ortho, superior view, azimuth 0, elevation 0, window "
              f"{centre - width / 2:g}..{centre + width / 2:g}, {scene.compositing.upper()}, no lighting. PSNR against "
-             "cornrow's CPU reference (step 1/16 voxel). VTK at its fastest: no multisampling, the GPU mapper's voxels "
+             f"cornrow's CPU reference (step {scene.reference_step} voxel). VTK at its fastest: no multisampling, the GPU mapper's voxels "
              "as cell data with no clipping planes.", ""]
     if vtk_rows is None:
         lines += ["python3-vtk9 is not installed: VTK side by side skipped.", ""]
