@@ -268,8 +268,9 @@ std::vector<Flag> makeTable()
                          bad(f, "an opacity in (0, 1]", v);
                      return [a](Options& o) { o.frame.sampling.earlyExit = a; };
                  }});
-    t.push_back({"--empty-space", "", "skip|sample", "DVR: no sample is taken in bricks the classifier makes transparent (rays start "
-                 "at the first visible brick, slices are cut to the visible bricks), or every sample is taken", "skip", {R, B, V}, false, false, std::nullopt, gpuCompositing,
+    t.push_back({"--empty-space", "", "skip|sample", "no sample is taken in bricks that cannot show (DVR: the classifier makes them "
+                 "transparent; MIP: the window maps them to 0): rays start at the first visible brick, slices are cut to "
+                 "the visible bricks; or every sample is taken", "skip", {R, B, V}, false, false, std::nullopt, gpuCompositing,
                  [](auto& f, auto& v) -> S {
                      const bool skip = choice<bool>(f, v, {{"skip", true}, {"sample", false}});
                      return [skip](Options& o) { o.frame.sampling.skipEmptySpace = skip; };

@@ -86,6 +86,14 @@ std::vector<bool> visibleBricks(const BrickRanges& ranges, const Classifier& cla
     return visible;
 }
 
+std::vector<bool> brightBricks(const BrickRanges& ranges, const IntensityWindow& window)
+{
+    std::vector<bool> bright(ranges.range.size());
+    for (std::size_t i = 0; i < bright.size(); ++i)
+        bright[i] = !(window.apply(ranges.mapping.toData(ranges.range[i].y)) <= 0.0);  // NaN: bright
+    return bright;
+}
+
 Box brickBox(const BrickRanges& ranges, glm::ivec3 b, const Box& box, glm::dvec3 spacing)
 {
     return {box.min + glm::dvec3(b * ranges.brickSize) * spacing,

@@ -39,6 +39,10 @@ std::vector<bool> visibleBricks(const BrickRanges& ranges, const Classifier& cla
 std::vector<bool> visibleBricks(const BrickRanges& ranges, const Classifier& classifier);
 inline constexpr double kPostClassificationMargin = 1.0 / 512;
 
+// Per brick: does the window map its largest value above 0? Only those can hold a MIP's maximum;
+// every sample elsewhere is windowed to 0.
+std::vector<bool> brightBricks(const BrickRanges& ranges, const IntensityWindow& window);
+
 // The world box of brick `b` (`box` the volume's world box, `spacing` its voxel size); the last
 // brick along an axis ends at the volume's last voxel.
 Box brickBox(const BrickRanges& ranges, glm::ivec3 b, const Box& box, glm::dvec3 spacing);

@@ -34,16 +34,17 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     shading.enable(features);
     if (s.jitter)
         features.enable("JITTER");
-    // Where rays sample: the clip box; skipping empty space (DVR), the visible bricks' bounds, or
+    // Where rays sample: the clip box; skipping empty space (DVR: the bricks the classifier can
+    // show; MIP: those the window leaves above 0), the visible bricks' bounds, or
     // their outer faces where those hug the visible part more tightly than the bounds do and the
     // camera is in front of the whole clip box (else a face cut by the near plane could hide a
     // stretch of a ray).
     const core::Box clip = scene.worldClipBox();
     core::Box rayBox = clip;
     bool useProxy = false;
-    const bool skip = s.skipEmptySpace && !mip && !iso;
+    const bool skip = s.skipEmptySpace && !iso;
     if (skip) {
-        const core::EmptySpace& empty = textures_.emptySpace(scene.classifier, clip);
+        const core::EmptySpace& empty = textures_.emptySpace(scene.classifier, clip, mip);
         rayBox = empty.bounds;
         bool inFront = true;
         for (int i = 0; i < 8; ++i) {

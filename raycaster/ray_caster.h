@@ -26,8 +26,9 @@ struct RayCastSettings {
     double step = 1.0;        // voxels of the smallest spacing
     bool jitter = false;
     double earlyExit = core::kDefaultEarlyExit;  // 1 disables early termination
-    // DVR: rays sample only the bricks the classifier can make visible, from the first to the
-    // last along each ray (core/brick_ranges.h, raycaster/brick_proxy.h).
+    // DVR and MIP: rays sample only from the first to the last brick that can show along each
+    // ray (DVR: the classifier can make it visible; MIP: the window leaves it above 0;
+    // core/brick_ranges.h, raycaster/brick_proxy.h).
     bool skipEmptySpace = true;
 };
 

@@ -8,7 +8,7 @@
 //   PRECLASSIFIED (DVR): full steps classified from the premultiplied table (common_classify.glsl)
 //   PREINTEGRATED (DVR): each segment between two samples classified from its front and back
 //                    value (common_preintegrate.glsl), lit with the gradient at its middle
-//   ENTRY_FROM_PROXY (DVR): the ray's span comes from rasterised entry and exit points (the
+//   ENTRY_FROM_PROXY (DVR, MIP): the ray's span comes from rasterised entry and exit points (the
 //                    visible bricks' faces, raycaster/brick_proxy.h) instead of the box uRayBox
 //   COUNT_SAMPLES: the samples each ray takes, into a second target
 //   LIGHTING, GRADIENT_RGB8 | GRADIENT_RGB16F | GRADIENT_ONTHEFLY, OPACITY_CORRECTION, JITTER, ORTHO
@@ -176,17 +176,22 @@ void main()
     fragColor = accumulated;
     fragSamples = float(taken);
 #elif defined(COMPOSITE_MIP)
-    vec3 start = origin + direction * span.x;
-    float rayLength = span.y - span.x;
-    int steps = max(int(ceil(rayLength / uStep - 1e-4)), 1);
+    // As for DVR: step k covers [clip.x + k uStep, clip.x + (k + 1) uStep] of the clip box's span
+    // (the last one shorter) and is sampled at its offset point; skipping empty space samples the
+    // steps from the one holding span.x to the one holding span.y, so every sample stays put.
+    float boxLength = clip.y - clip.x;
+    int steps = max(int(ceil(boxLength / uStep - 1e-4)), 1);
+    int k = clamp(int(floor((span.x - clip.x) / uStep)), 0, steps - 1);
+    int end = clamp(int(ceil((span.y - clip.x) / uStep - 1e-4)), k + 1, steps);
+    vec3 start = origin + direction * clip.x;
     float maximum = 0.0;
-    for (int k = 0; k < steps; ++k) {
-        float t0 = float(k) * uStep;
-        float t1 = min(t0 + uStep, rayLength);
+    for (int j = k; j < end; ++j) {
+        float t0 = float(j) * uStep;
+        float t1 = min(t0 + uStep, boxLength);
         maximum = max(maximum, applyWindow(sampleScalar(toTexture(start + direction * (t0 + offset * (t1 - t0))))));
     }
     fragColor = vec4(maximum);
-    fragSamples = float(steps);
+    fragSamples = float(end - k);
 #else
     // The first crossing of uIso, refined by bisection between the two samples around it.
     vec3 start = origin + direction * span.x;

@@ -23,7 +23,8 @@ struct SlicingSettings {
     SlicingMethod method = SlicingMethod::ViewAligned;
     std::optional<int> slices;
     std::optional<double> step;  // voxels
-    // DVR: cut the planes to the bounds of what the classifier can make visible (the renderer).
+    // Cut the planes to what can show (the renderer): DVR, what the classifier can make visible;
+    // MIP, what the window leaves above 0.
     bool skipEmptySpace = true;
     // DVR: a pixel whose opacity has reached this takes no more planes (1: every plane is drawn).
     double earlyExit = core::kDefaultEarlyExit;

@@ -137,13 +137,14 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
 {
     checkDrawable(scene);
     const bool preintegrated = scene.classifier.classification == core::Classification::Preintegrated;
-    // DVR skips empty space: planes are cut to the bounds of the bricks the classifier can show.
-    const core::EmptySpace* empty = scene.compositing == core::Compositing::Dvr && settings.skipEmptySpace
-                                        ? &textures_.emptySpace(scene.classifier, scene.worldClipBox())
+    // Empty space is skipped: planes are cut to the bricks the classifier can show (DVR) or the
+    // window leaves above 0 (MIP).
+    const bool mip = scene.compositing == core::Compositing::Mip;
+    const core::EmptySpace* empty = settings.skipEmptySpace
+                                        ? &textures_.emptySpace(scene.classifier, scene.worldClipBox(), mip)
                                         : nullptr;
     const SlicePlan plan = planSlices(scene, camera, settings, empty);
     const bool stacks = settings.method == SlicingMethod::Axis2D;
-    const bool mip = scene.compositing == core::Compositing::Mip;
     // The shared chunks. No preclassified table near the clip box's faces: a fragment's distance
     // along its ray varies there. The pre-integration table is exact for the planes' spacing (a
     // ray along their normal); every other length reads the same table

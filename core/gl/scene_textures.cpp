@@ -32,19 +32,20 @@ const BrickRanges& SceneTextures::brickRanges()
     return *brickRanges_;
 }
 
-const EmptySpace& SceneTextures::emptySpace(const Classifier& classifier, const Box& clip)
+const EmptySpace& SceneTextures::emptySpace(const Classifier& classifier, const Box& clip, bool mip)
 {
     const auto& k = emptySpaceKey_;
     const bool same = k && samePoints(k->points, classifier.transferFunction.points()) &&
                       k->window.centre == classifier.window.centre && k->window.width == classifier.window.width &&
                       k->classification == classifier.classification &&
-                      k->clip.min == clip.min && k->clip.max == clip.max;
+                      k->clip.min == clip.min && k->clip.max == clip.max && k->mip == mip;
     if (!same) {
         const BrickRanges& ranges = brickRanges();
         const Box box = Box::centred(volume_.extent());
         const bool preintegrated = classifier.classification == Classification::Preintegrated;
-        emptySpace_.visible = visibleBricks(ranges, classifier,
-                                            preintegrated ? preintegrationMargin(preintegrationSize_) : kPostClassificationMargin);
+        emptySpace_.visible = mip ? brightBricks(ranges, classifier.window)
+                                  : visibleBricks(ranges, classifier,
+                                                  preintegrated ? preintegrationMargin(preintegrationSize_) : kPostClassificationMargin);
         emptySpace_.bounds = visibleBounds(ranges, emptySpace_.visible, box, volume_.spacing(), clip);
         emptySpace_.brickSize = ranges.brickSize;
         for (int axis = 0; axis < 3; ++axis)
@@ -53,7 +54,7 @@ const EmptySpace& SceneTextures::emptySpace(const Classifier& classifier, const 
         emptySpace_.grid = visibleGrid(ranges, emptySpace_.visible, box, volume_.spacing(), clip);
         emptySpace_.fillsBounds = fillsBounds(ranges, emptySpace_.visible, box, volume_.spacing(), emptySpace_.bounds);
         ++emptySpace_.generation;
-        emptySpaceKey_ = EmptySpaceKey{classifier.transferFunction.points(), classifier.window, classifier.classification, clip};
+        emptySpaceKey_ = EmptySpaceKey{classifier.transferFunction.points(), classifier.window, classifier.classification, clip, mip};
     }
     return emptySpace_;
 }

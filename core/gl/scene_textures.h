@@ -65,7 +65,8 @@ public:
     // voxels, computed on first use; and what a classifier and clip box (world units) leave
     // visible, kept for the last pair asked (a frame's classification is not redone per frame).
     const BrickRanges& brickRanges();
-    const EmptySpace& emptySpace(const Classifier& classifier, const Box& clip);
+    // MIP: what the window leaves above 0 (core::brightBricks), whatever the transfer function.
+    const EmptySpace& emptySpace(const Classifier& classifier, const Box& clip, bool mip = false);
 
 private:
     const NormalisedVoxels& normalised();
@@ -79,6 +80,7 @@ private:
         IntensityWindow window;
         Classification classification;
         Box clip;
+        bool mip;
     };
     std::optional<EmptySpaceKey> emptySpaceKey_;
     EmptySpace emptySpace_;

@@ -427,3 +427,37 @@ TEST_CASE("pre-integration refuses MIP, isosurfaces and uncorrected opacity", "[
     scene.classifier.opacityCorrection = false;
     CHECK_THROWS_AS(cast(scene, v, {}), core::InputError);
 }
+
+TEST_CASE("MIP skips the bricks the window maps to 0 and leaves the image as sampling everything does", "[gl][raycaster][empty-space]")
+{
+    // A bright ball in a dark box, the window's floor above the dark: only the ball's bricks can
+    // hold a ray's maximum.
+    const auto context = core::gl::HeadlessContext::create();
+    const auto sphere = datasets::loadVolume("synthetic:sphere:n=64,value=1,radius=0.25,edge=0.1");
+    auto scene = test::sceneOf(sphere, "");
+    scene.compositing = core::Compositing::Mip;
+    scene.classifier.window = core::IntensityWindow::fromRange(0.1, 1.0);
+    for (const auto projection : {core::Projection::Ortho, core::Projection::Perspective}) {
+        View v;
+        v.projection = projection;
+        v.azimuth = 33.0;
+        v.elevation = 21.0;
+        v.size = {64, 64};
+        core::gl::ProgramCache programs;
+        core::gl::SceneTextures textures(sphere);
+        raycaster::RayCaster caster(programs, textures);
+        caster.setCountSamples(true);
+        const core::gl::Framebuffer target(v.size, core::gl::ColorFormat::RGBA32F);
+        raycaster::RayCastSettings s{.step = 0.5};
+        s.skipEmptySpace = false;
+        caster.draw(scene, cameraFor(scene, v), s, target);
+        const auto all = target.read();
+        const double allSamples = caster.totalSamples();
+        s.skipEmptySpace = true;
+        caster.draw(scene, cameraFor(scene, v), s, target);
+        INFO("samples " << allSamples << " -> " << caster.totalSamples());
+        CHECK(core::rmse(all, target.read(), core::Channels::Rgba) < 1e-6);
+        CHECK(caster.totalSamples() < 0.6 * allSamples);
+        CHECK(test::mean(all, 0) > 0.05);
+    }
+}

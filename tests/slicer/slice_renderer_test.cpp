@@ -468,3 +468,30 @@ TEST_CASE("pre-integrated slicing is exact on a constant volume and where the sc
                 CHECK(pre < post / 10.0);
         }
 }
+
+TEST_CASE("MIP planes are cut to the bricks the window leaves above 0, and the image stays", "[gl][slicer][empty-space]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto sphere = datasets::loadVolume("synthetic:sphere:n=64,value=1,radius=0.25,edge=0.1");
+    auto scene = test::sceneOf(sphere, "");
+    scene.compositing = core::Compositing::Mip;
+    scene.classifier.window = core::IntensityWindow::fromRange(0.1, 1.0);
+    for (const auto method : {SlicingMethod::Axis2D, SlicingMethod::Axis3D, SlicingMethod::ViewAligned})
+        for (const auto projection : {core::Projection::Ortho, core::Projection::Perspective}) {
+            Slicer slicer(sphere);
+            auto& renderer = slicer.renderer;
+            const auto camera = core::makeCamera({projection, 33.0, 21.0, 1.0, core::View::Superior}, sphere.extent(), {64, 64});
+            renderer.setCountSamples(true);
+            slicer::SlicingSettings settings{method, std::nullopt, 0.7};
+            settings.skipEmptySpace = false;
+            renderer.draw(scene, camera, settings, slicer.target);
+            const auto all = slicer.target.read();
+            const auto fragmentsAll = renderer.lastSampleCount();
+            settings.skipEmptySpace = true;
+            renderer.draw(scene, camera, settings, slicer.target);
+            INFO("method " << static_cast<int>(method) << " fragments " << fragmentsAll << " -> " << renderer.lastSampleCount());
+            CHECK(core::rmse(all, slicer.target.read(), core::Channels::Rgba) < 1e-6);
+            CHECK(renderer.lastSampleCount() < fragmentsAll / 2);
+            CHECK(test::mean(all, 0) > 0.05);
+        }
+}
