@@ -132,6 +132,57 @@ void SliceRenderer::markSaturated(const core::gl::Program& saturated, const core
     glFinish();
 }
 
+void SliceRenderer::drawVisibleFaces(const core::Camera& camera, const SlicePlan& plan, const core::Box& box,
+                                     FaceRange nearest, std::optional<FaceRange> farthest,
+                                     const core::gl::Framebuffer& target)
+{
+    // The nearest visible face per pixel, pulled a little towards the camera so that rounding
+    // keeps, rather than drops, the fragments on it.
+    const core::gl::Program& depth = programs_.get({.vertexStage = "slicer_slices.vert",
+                                                    .fragmentStage = "slicer_depth.frag",
+                                                    .chunks = {},
+                                                    .features = {}});
+    depth.use();
+    depth.set("uViewProjection", glm::mat4(camera.viewProjection()));
+    depth.set("uBoxMin", glm::vec3(box.min));
+    depth.set("uBoxSize", glm::vec3(box.size()));
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(-1.0f, -4.0f);
+    glDisable(GL_BLEND);
+    glDrawArrays(GL_TRIANGLES, nearest.first, nearest.count);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glDepthMask(GL_FALSE);
+    glDisable(GL_DEPTH_TEST);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    if (!farthest)
+        return;
+    // The farthest visible offset per pixel, into its own float target (max blending).
+    glBindFramebuffer(GL_FRAMEBUFFER, farthest_.name());
+    glDisable(GL_STENCIL_TEST);
+    const float lowest[4] = {-std::numeric_limits<float>::max(), 0.0f, 0.0f, 0.0f};
+    glClearBufferfv(GL_COLOR, 0, lowest);
+    const core::gl::Program& far = programs_.get({.vertexStage = "slicer_slices.vert",
+                                                  .fragmentStage = "slicer_farthest.frag",
+                                                  .chunks = {},
+                                                  .features = {}});
+    far.use();
+    far.set("uViewProjection", glm::mat4(camera.viewProjection()));
+    far.set("uBoxMin", glm::vec3(box.min));
+    far.set("uBoxSize", glm::vec3(box.size()));
+    far.set("uPlaneNormal", glm::vec3(plan.normal));
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_MAX);
+    glBlendFunc(GL_ONE, GL_ONE);
+    glDrawArrays(GL_TRIANGLES, farthest->first, farthest->count);
+    glBindFramebuffer(GL_FRAMEBUFFER, composite_.name());
+    glViewport(0, 0, target.size().x, target.size().y);
+    glEnable(GL_STENCIL_TEST);
+}
+
 SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& camera, const SlicingSettings& settings,
                               const core::gl::Framebuffer& target)
 {
@@ -291,51 +342,9 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
     if (depthSkip) {
-        // The nearest visible face per pixel, pulled a little towards the camera so that rounding
-        // keeps, rather than drops, the fragments on it.
-        const core::gl::Program& depth = programs_.get({.vertexStage = "slicer_slices.vert",
-                                                        .fragmentStage = "slicer_depth.frag",
-                                                        .chunks = {},
-                                                        .features = {}});
-        depth.use();
-        depth.set("uViewProjection", glm::mat4(camera.viewProjection()));
-        depth.set("uBoxMin", glm::vec3(box.min));
-        depth.set("uBoxSize", glm::vec3(box.size()));
-        glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-        glEnable(GL_DEPTH_TEST);
-        glDepthFunc(GL_LESS);
-        glDepthMask(GL_TRUE);
-        glEnable(GL_POLYGON_OFFSET_FILL);
-        glPolygonOffset(-1.0f, -4.0f);
-        glDisable(GL_BLEND);
-        glDrawArrays(GL_TRIANGLES, nearFirst, nearCount);
-        glDisable(GL_POLYGON_OFFSET_FILL);
-        glDepthMask(GL_FALSE);
-        glDisable(GL_DEPTH_TEST);
-        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-        if (checks) {
-            // The farthest visible offset per pixel, into its own float target (max blending).
-            glBindFramebuffer(GL_FRAMEBUFFER, farthest_.name());
-            glDisable(GL_STENCIL_TEST);
-            const float lowest[4] = {-std::numeric_limits<float>::max(), 0.0f, 0.0f, 0.0f};
-            glClearBufferfv(GL_COLOR, 0, lowest);
-            const core::gl::Program& far = programs_.get({.vertexStage = "slicer_slices.vert",
-                                                          .fragmentStage = "slicer_farthest.frag",
-                                                          .chunks = {},
-                                                          .features = {}});
-            far.use();
-            far.set("uViewProjection", glm::mat4(camera.viewProjection()));
-            far.set("uBoxMin", glm::vec3(box.min));
-            far.set("uBoxSize", glm::vec3(box.size()));
-            far.set("uPlaneNormal", glm::vec3(plan.normal));
-            glEnable(GL_BLEND);
-            glBlendEquation(GL_MAX);
-            glBlendFunc(GL_ONE, GL_ONE);
-            glDrawArrays(GL_TRIANGLES, nearFirst + nearCount, farCount);
-            glBindFramebuffer(GL_FRAMEBUFFER, composite_.name());
-            glViewport(0, 0, target.size().x, target.size().y);
-            glEnable(GL_STENCIL_TEST);
-        }
+        const std::optional<FaceRange> farthest =
+            checks ? std::optional<FaceRange>({nearFirst + nearCount, farCount}) : std::nullopt;
+        drawVisibleFaces(camera, plan, box, {nearFirst, nearCount}, farthest, target);
         core::gl::lap(clock_, core::gl::Stage::Proxy);
     }
     // The state every plane is drawn in (restored after each saturation pass).

@@ -51,6 +51,15 @@ private:
     // that marks saturated pixels can read the colour as a texture), and a one-channel float
     // target of that size for the farthest visible offsets (farthest_).
     void prepareDepthStencil(const core::gl::Framebuffer& target);
+    // View-aligned empty space, into composite_ (left bound): the depth of the visible bricks'
+    // nearest camera-facing faces (`nearest`, vertices of the bound buffer), and with `farthest`
+    // the largest offset along the planes' normal of their away-facing ones into farthest_.
+    struct FaceRange {
+        GLint first;
+        GLsizei count;
+    };
+    void drawVisibleFaces(const core::Camera& camera, const SlicePlan& plan, const core::Box& box, FaceRange nearest,
+                          std::optional<FaceRange> farthest, const core::gl::Framebuffer& target);
     // `nextPlane` (view-aligned planes skipping empty space): also mark the pixels whose farthest
     // visible offset (farthest_) lies before it.
     void markSaturated(const core::gl::Program& saturated, const core::gl::Framebuffer& target, float earlyExit,
