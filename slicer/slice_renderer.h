@@ -6,10 +6,11 @@
 // Supports: DVR (the under operator: dst += (1 - dst.a) src, premultiplied) with per-fragment
 // opacity correction for the real distance between planes along each ray, MIP (max blending of
 // the windowed value), Blinn-Phong lighting and gradient display from precomputed gradient
-// textures (RGB8 or RGB16F), any clip box, empty-space skipping for DVR (the planes are cut to the
-// bounds of the bricks the classifier can show, axis-aligned ones to their brick layer's visible
-// rectangles; view-aligned fragments in front of the visible bricks fail a depth test),
-// early termination (DVR), pre-integrated classification (DVR: a fragment
+// textures (RGB8 or RGB16F), any clip box, empty-space skipping (the planes are cut to the bounds
+// of the bricks that can show: DVR, those the classifier can make visible; MIP, those the window
+// leaves above 0; axis-aligned ones to their brick layer's visible rectangles; view-aligned
+// fragments in front of the visible bricks fail a depth test, and behind them, in DVR, the
+// saturation passes mark them done), early termination (DVR), pre-integrated classification (DVR: a fragment
 // classifies the segment to the next plane; the clip box's entry faces own the stretch to the
 // first plane). Leaves out: isosurfaces (the ray caster's),
 // on-the-fly gradients.
