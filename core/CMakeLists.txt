@@ -1,6 +1,7 @@
 # cornrow_core: the GL-free model (volumes, images, classification maths, shader composition).
 add_library(cornrow_core STATIC
   atomic_file.cpp
+  brick_order.cpp
   brick_ranges.cpp
   camera.cpp
   gradient_volume.cpp
