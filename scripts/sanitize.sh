@@ -24,7 +24,7 @@ for a in "$@"; do
   if [ "$a" = --all ]; then all=1; else args+=("$a"); fi
 done
 if ((all)); then
-  bash scripts/setup.sh mricron-data xvfb xauth xdotool
+  bash scripts/setup.sh mricron-data xvfb xauth x11-utils xdotool
   ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)" "${args[@]}"
 else
   CORNROW_BUILD_TARGET=cornrow_sanitized_suite bash scripts/setup.sh mricron-data

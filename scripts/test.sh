@@ -6,7 +6,7 @@
 # (e.g. -LE app-slow); CORNROW_SANITIZED=OFF skips the second.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh mricron-data xvfb xauth xdotool clang libclang-rt-dev
+bash scripts/setup.sh mricron-data xvfb xauth x11-utils xdotool clang libclang-rt-dev
 build=${CORNROW_BUILD_DIR:-build}
 ctest --test-dir "$build" --output-on-failure -j "$(nproc)" "$@"
 if [ "${CORNROW_SANITIZED:-ON}" != OFF ]; then

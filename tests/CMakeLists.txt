@@ -132,7 +132,8 @@ if(TARGET cornrow-view)
   set_tests_properties("app/viewer: the Viewer class under Xvfb (drop, editor, files, render command)" PROPERTIES
                        LABELS "app;viewer" SKIP_RETURN_CODE 77 TIMEOUT 300)
   add_test(NAME "app/viewer: modes, screenshots and Esc under Xvfb"
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/viewer_test.sh $<TARGET_FILE:cornrow-view>)
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/xvfb_run.sh bash ${CMAKE_CURRENT_SOURCE_DIR}/app/viewer_test.sh
+                   $<TARGET_FILE:cornrow-view>)
   set_tests_properties("app/viewer: modes, screenshots and Esc under Xvfb" PROPERTIES LABELS "app;viewer"
                        SKIP_RETURN_CODE 77 TIMEOUT 120)
   add_test(NAME "app/readme: every viewer command of the README opens, draws and closes"

@@ -112,8 +112,12 @@ Viewer::Viewer(const ViewerOptions& options) : screenshotDir_(options.screenshot
                                ": the viewer shows axis2d, axis3d, view and ray (cornrow render draws the others)");
     // The volume before the window: a bad file is said without a window flashing up.
     auto volume = datasets::loadVolume(frame.volume);
-    if (!glfwInit())
-        throw core::InputError("cornrow-view: no display (GLFW could not initialise; is DISPLAY set?)");
+    if (!glfwInit()) {
+        const char* why = nullptr;
+        glfwGetError(&why);
+        throw core::InputError(std::string("no display (GLFW could not initialise: ") + (why ? why : "no reason given") +
+                               "; is DISPLAY set?)");
+    }
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -121,7 +125,7 @@ Viewer::Viewer(const ViewerOptions& options) : screenshotDir_(options.screenshot
     window_ = glfwCreateWindow(frame.size.x, frame.size.y, "cornrow-view", nullptr, nullptr);
     if (!window_) {
         glfwTerminate();
-        throw core::InputError("cornrow-view: cannot open an OpenGL 3.3 core window");
+        throw core::InputError("cannot open an OpenGL 3.3 core window");
     }
     glfwMakeContextCurrent(window_);
     glfwSwapInterval(1);

@@ -2,22 +2,14 @@
 # The viewer under a real X server (Xvfb): start cornrow-view, hide the sidebar with Tab (the
 # picture then fills the window: the title shows its size), press the mode keys, take a
 # screenshot after each, check that every mode drew the volume and that the modes differ, that S
-# writes a new file each time, and that Esc quits with exit code 0. Exit 77 (skipped) without
-# Xvfb or xdotool.
+# writes a new file each time, and that Esc quits with exit code 0. Run under its own X server
+# (tests/app/xvfb_run.sh); exit 77 (skipped) without xdotool.
 set -u
 viewer=$1
-command -v Xvfb >/dev/null && command -v xdotool >/dev/null || { echo "viewer test: needs xvfb and xdotool"; exit 77; }
+command -v xdotool >/dev/null || { echo "viewer test: needs xdotool"; exit 77; }
 work=$(mktemp -d)
-xvfb="" app=""
-trap 'kill $xvfb $app 2>/dev/null; rm -rf "$work"' EXIT
-# A free display, chosen by the server itself (-displayfd: it writes the number once it listens),
-# so that two tests starting at once never share one (nor one's exit take the other's server).
-Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp 3>"$work/display" >"$work/xvfb.log" 2>&1 &
-xvfb=$!
-for _ in $(seq 200); do [ -s "$work/display" ] && break; kill -0 $xvfb 2>/dev/null || break; sleep 0.1; done
-[ -s "$work/display" ] || { echo "viewer test: Xvfb did not start"; cat "$work/xvfb.log"; exit 1; }
-export DISPLAY=:$(head -1 "$work/display")
-for _ in $(seq 50); do xdotool getmouselocation >/dev/null 2>&1 && break; sleep 0.1; done
+app=""
+trap 'kill $app 2>/dev/null; rm -rf "$work"' EXIT
 "$viewer" --size 320x240 --screenshot-dir "$work" >"$work/viewer.log" 2>&1 &
 app=$!
 window=""
