@@ -275,6 +275,18 @@ std::vector<Flag> makeTable()
                      const bool skip = choice<bool>(f, v, {{"skip", true}, {"sample", false}});
                      return [skip](Options& o) { o.frame.sampling.skipEmptySpace = skip; };
                  }});
+    t.push_back({"--brick-size", "--brick-sizes", "N", "bricks of N voxels an edge (2..4096), each its own texture with a "
+                 "voxel apron, drawn front to back with the same samples; without it only a volume beyond the texture "
+                 "limit or the GPU budget is bricked, at 128 (ray only so far)", "whole volume", {R, B, V}, false, false,
+                 std::nullopt, gpuCompositing,
+                 [](auto& f, auto& v) -> S { const int n = integer(f, v, 2, 4096); return [n](Options& o) { o.frame.sampling.brickSize = n; }; }});
+    t.push_back({"--gpu-budget", "", "MiB", "the texture memory bricks may take; a frame whose visible bricks exceed it "
+                 "streams them, least recently used out first", "the driver's memory less a quarter, else 2048",
+                 {R, B, V}, false, false, std::nullopt, gpuCompositing,
+                 [](auto& f, auto& v) -> S {
+                     const double m = numberIn(f, v, 1.0 / 16, 1 << 24, "MiB in 1/16..16777216");
+                     return [m](Options& o) { o.frame.sampling.gpuBudgetMiB = m; };
+                 }});
     t.push_back({"--render-scale", "--render-scales", "S|auto", "draw at S of the resolution, in (0, 1], and upsample (auto: a "
                  "pixel a voxel)", "1", {R, B, V}, false, false, std::nullopt, gpuCompositing,
                  [](auto& f, auto& v) -> S { const auto s = parseRenderScale(f, v); return [s](Options& o) { o.frame.sampling.renderScale = s; }; }});
@@ -400,7 +412,7 @@ std::vector<Flag> makeTable()
                      return [v](Options& o) { o.screenshotDir = v; };
                  }});
     for (Flag& f : t) {
-        f.single = f.name == "--frames" || f.name == "--reference-step" || f.name == "--images" ||
+        f.single = f.name == "--frames" || f.name == "--reference-step" || f.name == "--images" || f.name == "--gpu-budget" ||
                    (f.name == "--out" && f.syntax == "DIR");
         f.benchDefault = f.name == "--mode" ? "axis2d,axis3d,view,ray" : f.name == "--step" ? "2,1,0.5"
                          : f.name == "--azimuth" ? "0,22.5,45" : "";

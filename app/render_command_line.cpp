@@ -117,6 +117,10 @@ std::vector<std::string> renderCommandLine(const FrameOptions& f)
         add("--early-exit", exactNumber(sampling.earlyExit));
     if (sampling.skipEmptySpace != defaults.sampling.skipEmptySpace)
         add("--empty-space", sampling.skipEmptySpace ? "skip" : "sample");
+    if (sampling.brickSize)
+        add("--brick-size", std::to_string(*sampling.brickSize));
+    if (sampling.gpuBudgetMiB)
+        add("--gpu-budget", exactNumber(*sampling.gpuBudgetMiB));
     if (sampling.renderScale.automatic || sampling.renderScale.fixed != 1.0)
         add("--render-scale", sampling.renderScale.automatic ? "auto" : exactNumber(sampling.renderScale.fixed));
     if (sampling.referenceSource != defaults.sampling.referenceSource)

@@ -1,6 +1,7 @@
 # cornrow_core: the GL-free model (volumes, images, classification maths, shader composition).
 add_library(cornrow_core STATIC
   atomic_file.cpp
+  brick_layout.cpp
   brick_order.cpp
   brick_ranges.cpp
   camera.cpp
@@ -27,6 +28,7 @@ target_link_libraries(cornrow_core
 # cornrow_gl: thin RAII wrappers over GL 3.3 core, loaded through GLEW. It does not choose a GL
 # provider: link exactly one of the context back ends below into an executable.
 add_library(cornrow_gl STATIC
+  gl/brick_cache.cpp
   gl/chunk_binders.cpp
   gl/frame_timer.cpp
   gl/framebuffer.cpp

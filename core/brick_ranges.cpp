@@ -207,4 +207,21 @@ VisibleGrid visibleGrid(const BrickRanges& ranges, const std::vector<bool>& visi
     return grid;
 }
 
+std::vector<bool> visibleBricks(const BrickLayout& layout, const BrickRanges& ranges, const std::vector<bool>& visible)
+{
+    std::vector<bool> result(layout.count(), false);
+    for (std::size_t i = 0; i < layout.count(); ++i) {
+        const glm::ivec3 b = layout.brick(i);
+        const glm::ivec3 first = layout.ownedOrigin(b) / ranges.brickSize;
+        const glm::ivec3 last = (layout.ownedOrigin(b) + layout.ownedDims(b) - 1) / ranges.brickSize;
+        bool any = false;
+        for (int z = first.z; z <= last.z && !any; ++z)
+            for (int y = first.y; y <= last.y && !any; ++y)
+                for (int x = first.x; x <= last.x && !any; ++x)
+                    any = visible[ranges.index({x, y, z})];
+        result[i] = any;
+    }
+    return result;
+}
+
 }  // namespace cornrow::core

@@ -6,6 +6,7 @@
 // step, so the ray caster need not sample it.
 
 #include "core/box.h"
+#include "core/brick_layout.h"
 #include "core/classifier.h"
 #include "core/texture_data.h"
 
@@ -74,6 +75,11 @@ struct VisibleGrid {
 
 VisibleGrid visibleGrid(const BrickRanges& ranges, const std::vector<bool>& visible, const Box& box, glm::dvec3 spacing,
                         const Box& clip);
+
+// Per brick of `layout` (bricked rendering): whether any of the ranges' bricks that meet its owned
+// part is visible. The others' samples are all transparent (or, for MIP, dark), so they are
+// neither uploaded nor drawn.
+std::vector<bool> visibleBricks(const BrickLayout& layout, const BrickRanges& ranges, const std::vector<bool>& visible);
 
 // What one classifier and clip box leave of a volume: per brick whether it is visible, the
 // visible bricks' bounds in the clip box, and whether they fill them. `generation` changes

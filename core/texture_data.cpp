@@ -10,49 +10,36 @@ namespace cornrow::core {
 
 namespace {
 
-template <typename Out, typename In, typename F>
-std::vector<std::byte> convert(std::span<const In> in, F&& f)
-{
-    std::vector<std::byte> bytes(in.size() * sizeof(Out));
-    auto* out = reinterpret_cast<Out*>(bytes.data());
-    for (std::size_t i = 0; i < in.size(); ++i)
-        out[i] = f(in[i]);
-    return bytes;
-}
+// The texel of one stored value (the rules in the header).
+struct ToTexel {
+    double floatLow, floatScale;
+    std::uint8_t operator()(std::uint8_t v) const { return v; }
+    std::uint16_t operator()(std::uint16_t v) const { return v; }
+    // Shift into unsigned range: every stored value stays exactly representable.
+    std::uint16_t operator()(std::int16_t v) const { return static_cast<std::uint16_t>(static_cast<int>(v) + 32768); }
+    float operator()(float v) const
+    {
+        if (std::isnan(v))
+            return 0.0f;
+        if (std::isinf(v))
+            return v > 0 ? 1.0f : 0.0f;
+        return static_cast<float>((static_cast<double>(v) - floatLow) * floatScale);
+    }
+};
 
 }  // namespace
 
-NormalisedVoxels normaliseForTexture(const Volume& volume)
+TexelConversion texelConversionFor(const Volume& volume)
 {
-    NormalisedVoxels result;
-    result.format = textureFormatFor(volume.type());
+    TexelConversion c;
+    c.format = textureFormatFor(volume.type());
     const Rescale r = volume.rescale();
     const auto data = [&r](double stored) { return r.slope * stored + r.intercept; };
     switch (volume.type()) {
-    case VoxelType::UInt8: {
-        const auto bytes = volume.bytes();
-        result.texels.assign(bytes.begin(), bytes.end());
-        result.mapping.dataAtZero = data(0.0);
-        result.mapping.dataAtOne = data(255.0);
-        return result;
-    }
-    case VoxelType::UInt16: {
-        const auto bytes = volume.bytes();
-        result.texels.assign(bytes.begin(), bytes.end());
-        result.mapping.dataAtZero = data(0.0);
-        result.mapping.dataAtOne = data(65535.0);
-        return result;
-    }
-    case VoxelType::Int16:
-        // Shift into unsigned range: every stored value stays exactly representable.
-        result.texels = convert<std::uint16_t>(volume.voxels<std::int16_t>(), [](std::int16_t v) {
-            return static_cast<std::uint16_t>(static_cast<int>(v) + 32768);
-        });
-        result.mapping.dataAtZero = data(-32768.0);
-        result.mapping.dataAtOne = data(32767.0);
-        return result;
-    case VoxelType::Float32:
-        break;
+    case VoxelType::UInt8: c.mapping = {data(0.0), data(255.0)}; return c;
+    case VoxelType::UInt16: c.mapping = {data(0.0), data(65535.0)}; return c;
+    case VoxelType::Int16: c.mapping = {data(-32768.0), data(32767.0)}; return c;
+    case VoxelType::Float32: break;
     }
     const VolumeStatistics stats = computeStatistics(volume, 1);
     // The mapping is over stored values; rescale is folded into the mapping.
@@ -61,17 +48,34 @@ NormalisedVoxels normaliseForTexture(const Volume& volume)
     const double lo = std::min(storedLo, storedHi);
     const double span = std::max(storedLo, storedHi) - lo;
     // A constant volume still needs an invertible mapping: give it a unit span.
-    const double scale = span > 0.0 ? 1.0 / span : 1.0;
-    result.texels = convert<float>(volume.voxels<float>(), [lo, scale](float v) {
-        if (std::isnan(v))
-            return 0.0f;
-        if (std::isinf(v))
-            return v > 0 ? 1.0f : 0.0f;
-        return static_cast<float>((static_cast<double>(v) - lo) * scale);
+    c.floatLow = lo;
+    c.floatScale = span > 0.0 ? 1.0 / span : 1.0;
+    c.mapping = {data(lo), data(lo + 1.0 / c.floatScale)};
+    return c;
+}
+
+std::vector<std::byte> normaliseRegion(const Volume& volume, const TexelConversion& conversion, glm::ivec3 origin,
+                                       glm::ivec3 dims)
+{
+    const ToTexel toTexel{conversion.floatLow, conversion.floatScale};
+    return visitVoxels(volume, [&](auto voxels) {
+        using Texel = decltype(toTexel(voxels[0]));
+        std::vector<std::byte> bytes(static_cast<std::size_t>(dims.x) * dims.y * dims.z * sizeof(Texel));
+        auto* out = reinterpret_cast<Texel*>(bytes.data());
+        for (int z = 0; z < dims.z; ++z)
+            for (int y = 0; y < dims.y; ++y) {
+                const auto* in = voxels.data() + volume.index(origin.x, origin.y + y, origin.z + z);
+                for (int x = 0; x < dims.x; ++x)
+                    *out++ = toTexel(in[x]);
+            }
+        return bytes;
     });
-    result.mapping.dataAtZero = data(lo);
-    result.mapping.dataAtOne = data(lo + 1.0 / scale);
-    return result;
+}
+
+NormalisedVoxels normaliseForTexture(const Volume& volume)
+{
+    const TexelConversion c = texelConversionFor(volume);
+    return {c.format, normaliseRegion(volume, c, {0, 0, 0}, volume.dims()), c.mapping};
 }
 
 GpuMemoryEstimate estimateGpuMemory(const Volume& volume)

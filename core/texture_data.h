@@ -56,6 +56,23 @@ struct NormalisedVoxels {
 
 NormalisedVoxels normaliseForTexture(const Volume& volume);
 
+// How a volume's stored values become texels: the format, the mapping, and for float32 the
+// stored value at t = 0 and t per stored unit (its finite range onto [0,1]; one pass over it).
+struct TexelConversion {
+    TextureFormat format = TextureFormat::R8;
+    TextureMapping mapping;
+    double floatLow = 0.0;
+    double floatScale = 1.0;
+};
+
+TexelConversion texelConversionFor(const Volume& volume);
+
+// The texels of the voxels [origin, origin + dims) of the volume, x fastest: for every voxel the
+// value normaliseForTexture gives it (a brick's texture is cut from the volume without the whole
+// normalised copy).
+std::vector<std::byte> normaliseRegion(const Volume& volume, const TexelConversion& conversion, glm::ivec3 origin,
+                                       glm::ivec3 dims);
+
 // Bytes each GPU resource of this volume would take, as uploaded (drivers may pad RGB to RGBA).
 struct GpuMemoryEstimate {
     std::size_t scalar3D = 0;        // the 3D texture (axis3d, view, ray)

@@ -1,5 +1,6 @@
 #include "raycaster/ray_caster.h"
 
+#include "core/brick_order.h"
 #include "core/error.h"
 #include "core/gl/chunk_binders.h"
 #include "core/gl/scoped_render_state.h"
@@ -15,7 +16,30 @@ namespace cornrow::raycaster {
 
 namespace {
 
+// The 36 vertices of a box's faces, counter-clockwise seen from outside.
+void appendBox(std::vector<glm::vec3>& out, const core::Box& box)
+{
+    const auto corner = [&](int c) {
+        return glm::vec3(c & 1 ? box.max.x : box.min.x, c & 2 ? box.max.y : box.min.y, c & 4 ? box.max.z : box.min.z);
+    };
+    static constexpr int kFaces[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+    for (const auto& f : kFaces)
+        for (int i : {f[0], f[1], f[2], f[0], f[2], f[3]})
+            out.push_back(corner(i));
+}
+
 }  // namespace
+
+int brickApron(const core::Scene& scene, const RayCastSettings& settings)
+{
+    const bool readsBefore = scene.compositing == core::Compositing::Iso ||
+                             (scene.compositing == core::Compositing::Dvr &&
+                              scene.classifier.classification == core::Classification::Preintegrated);
+    const glm::dvec3 spacing = scene.volume->spacing();
+    const double stepVoxels = settings.step * scene.classifier.referenceDistance / std::min({spacing.x, spacing.y, spacing.z});
+    return 1 + (scene.needsGradients() && scene.gradientsOnTheFly ? 1 : 0) +
+           (readsBefore ? static_cast<int>(std::ceil(stepVoxels)) : 0);
+}
 
 void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const RayCastSettings& s,
                      const core::gl::Framebuffer& target)
@@ -27,7 +51,8 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     // The shared chunks: classification (every step stands for the same distance, so a
     // preclassified table serves; pre-integrated, the table is exact for a full step), shading.
     const core::gl::ClassificationBinder classification(scene, textures_, {.preclassifiedRatio = s.step, .segmentLength = s.step});
-    const core::gl::ShadingBinder shading(scene, textures_);
+    const bool bricked = s.brickSize > 0;
+    const core::gl::ShadingBinder shading(scene, textures_, std::nullopt, bricked);
     core::ShaderFeatures features;
     features.enable(iso ? "COMPOSITE_ISO" : mip ? "COMPOSITE_MIP" : "COMPOSITE_DVR");
     classification.enable(features);
@@ -51,7 +76,7 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
             const glm::dvec3 corner(i & 1 ? clip.max.x : clip.min.x, i & 2 ? clip.max.y : clip.min.y, i & 4 ? clip.max.z : clip.min.z);
             inFront = inFront && -(camera.view * glm::dvec4(corner, 1.0)).z > camera.nearPlane * 1.001;
         }
-        useProxy = inFront && !rayBox.empty() && !empty.fillsBounds;
+        useProxy = !bricked && inFront && !rayBox.empty() && !empty.fillsBounds;
         if (useProxy && empty.generation != proxyGeneration_) {
             proxy_ = visibleBrickFaces(textures_.brickRanges(), empty.visible, scene.worldBox(), scene.volume->spacing(), clip);
             proxyGeneration_ = empty.generation;
@@ -61,8 +86,10 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
         features.enable("ENTRY_FROM_PROXY");
     if (countSamples_)
         features.enable("COUNT_SAMPLES");
+    if (bricked)
+        features.enable("BRICKED");
     const core::gl::Program& caster = programs_.get(
-        {.vertexStage = "common_fullscreen.vert",
+        {.vertexStage = bricked ? "raycast_proxy.vert" : "common_fullscreen.vert",
          .fragmentStage = "raycast.frag",
          .chunks = core::gl::sharedChunks(),
          .features = features});
@@ -148,8 +175,10 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
         glActiveTexture(GL_TEXTURE0 + exitUnit);
         glBindTexture(GL_TEXTURE_2D, exit_->colorTexture());
     }
-    glActiveTexture(GL_TEXTURE0 + scalarUnit);
-    glBindTexture(GL_TEXTURE_3D, textures_.scalar3D().name());
+    if (!bricked) {
+        glActiveTexture(GL_TEXTURE0 + scalarUnit);
+        glBindTexture(GL_TEXTURE_3D, textures_.scalar3D().name());
+    }
     caster.use();
     caster.set("uEntry", entryUnit);
     caster.set("uExit", exitUnit);
@@ -159,6 +188,7 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     shading.bind(caster);
     const core::Box worldBox = scene.worldBox();
     caster.set("uInverseViewProjection", glm::mat4(glm::inverse(camera.viewProjection())));
+    caster.set("uTargetSize", glm::vec2(size));
     caster.set("uBoxMin", glm::vec3(worldBox.min));
     caster.set("uBoxSize", glm::vec3(worldBox.size()));
     caster.set("uClipMin", glm::vec3(clip.min));
@@ -174,9 +204,83 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     caster.set("uVoxel", glm::vec3(1.0f) / glm::vec3(volume.dims()));
     caster.set("uSpacing", glm::vec3(volume.spacing()));
     caster.set("uDataScale", static_cast<float>(mapping.scale()));
-    glBindVertexArray(emptyArray_.name());
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    if (bricked) {
+        drawBricks(scene, camera, s, caster);
+    } else {
+        glBindVertexArray(emptyArray_.name());
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
     core::gl::lap(clock_, core::gl::Stage::Sampling);
+}
+
+void RayCaster::drawBricks(const core::Scene& scene, const core::Camera& camera, const RayCastSettings& s,
+                           const core::gl::Program& caster)
+{
+    const core::Volume& volume = *scene.volume;
+    const core::BrickLayout layout = core::BrickLayout::make(volume.dims(), s.brickSize, brickApron(scene, s));
+    const auto planes = layout.planes(scene.worldBox(), volume.spacing());
+    const core::Box clip = scene.worldClipBox();
+    const bool mip = scene.compositing == core::Compositing::Mip;
+    const bool iso = scene.compositing == core::Compositing::Iso;
+    // The bricks the classifier (MIP: the window) leaves visible; the isosurface samples all.
+    const std::vector<bool>* visible =
+        s.skipEmptySpace && !iso ? &textures_.visibleBricks(layout, textures_.emptySpace(scene.classifier, clip, mip)) : nullptr;
+    const bool ortho = camera.projection == core::Projection::Ortho;
+    std::vector<glm::ivec3> drawn;
+    std::vector<glm::vec3> triangles;
+    for (const glm::ivec3& b : core::visibilityOrder(planes, ortho, ortho ? camera.forward : camera.eye)) {
+        if (visible && !(*visible)[layout.index(b)])
+            continue;
+        const core::Box owned = core::BrickLayout::ownedBox(planes, b);
+        const core::Box part{glm::max(owned.min, clip.min), glm::min(owned.max, clip.max)};
+        if (part.empty())
+            continue;
+        // Drawn a quarter voxel larger: a pixel on the box's silhouette whose ray the slab test
+        // puts in the brick then still gets its fragment (the others find no span and add nothing).
+        const glm::dvec3 margin = 0.25 * volume.spacing();
+        appendBox(triangles, {part.min - margin, part.max + margin});
+        drawn.push_back(b);
+    }
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    if (drawn.empty())
+        return;
+    glBindVertexArray(brickArray_.name());
+    glBindBuffer(GL_ARRAY_BUFFER, brickVertices_.name());
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(triangles.size() * sizeof(glm::vec3)), triangles.data(), GL_STREAM_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+    // Under the frame, front to back (premultiplied: what is in front stays); MIP the maximum.
+    glEnable(GL_BLEND);
+    glBlendEquation(mip ? GL_MAX : GL_FUNC_ADD);
+    glBlendFunc(mip ? GL_ONE : GL_ONE_MINUS_DST_ALPHA, GL_ONE);
+    // Back faces only: one fragment a pixel whose ray meets the box, the eye inside it too; depth
+    // clamped, so no face is lost to the near or far plane.
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_FRONT);
+    glFrontFace(camera.mirrored() ? GL_CW : GL_CCW);
+    glEnable(GL_DEPTH_CLAMP);
+    caster.set("uViewProjection", glm::mat4(camera.viewProjection()));
+    constexpr int scalarUnit = core::gl::kFirstRendererUnit + 2;
+    const bool gradientTextures = scene.needsGradients() && !scene.gradientsOnTheFly;
+    caster.set("uVolumeDims", glm::vec3(volume.dims()));
+    for (std::size_t i = 0; i < drawn.size(); ++i) {
+        const glm::ivec3 b = drawn[i];
+        glActiveTexture(GL_TEXTURE0 + scalarUnit);
+        glBindTexture(GL_TEXTURE_3D, textures_.scalarBrick(layout, b));
+        if (gradientTextures) {
+            glActiveTexture(GL_TEXTURE0 + core::gl::kGradientUnit);
+            glBindTexture(GL_TEXTURE_3D, textures_.gradientBrick(*scene.gradients, scene.gradientPacking, layout, b));
+        }
+        const core::Box owned = core::BrickLayout::ownedBox(planes, b);
+        caster.set("uBrickMin", glm::vec3(owned.min));
+        caster.set("uBrickMax", glm::vec3(owned.max));
+        caster.set("uBrickOrigin", glm::vec3(layout.textureOrigin(b)));
+        caster.set("uBrickDims", glm::vec3(layout.textureDims(b)));
+        glDrawArrays(GL_TRIANGLES, static_cast<GLint>(36 * i), 36);
+    }
+    glDisable(GL_DEPTH_CLAMP);
+    glBlendEquation(GL_FUNC_ADD);
 }
 
 double RayCaster::totalSamples() const

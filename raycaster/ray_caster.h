@@ -30,7 +30,15 @@ struct RayCastSettings {
     // ray (DVR: the classifier can make it visible; MIP: the window leaves it above 0;
     // core/brick_ranges.h, raycaster/brick_proxy.h).
     bool skipEmptySpace = true;
+    // Bricked (core/brick_layout.h): voxels a brick owns along each edge, or 0 for the volume in
+    // one texture. Each visible brick is one pass, front to back, with the same samples.
+    int brickSize = 0;
 };
+
+// The apron bricks need for these settings: a voxel for trilinear interpolation, one more for
+// central differences in the shader, and a step more where a ray reads the sample before the
+// brick's first (pre-integration's front, the isosurface's bracket).
+int brickApron(const core::Scene& scene, const RayCastSettings& settings);
 
 
 class RayCaster {
@@ -57,6 +65,10 @@ public:
     double totalSamples() const;
 
 private:
+    // The bricked frame: each visible brick's owned box, drawn as its back faces in visibility
+    // order with its textures bound, blended under the frame (MIP: the maximum).
+    void drawBricks(const core::Scene& scene, const core::Camera& camera, const RayCastSettings& settings,
+                    const core::gl::Program& caster);
     // Entry and exit points (only when the brick proxy is drawn) and the per-pixel sample count
     // (only when counting), kept between frames of one size.
     std::unique_ptr<core::gl::Framebuffer> entry_, exit_, samples_;
@@ -72,6 +84,8 @@ private:
     core::gl::VertexArrayName proxyArray_ = core::gl::makeVertexArray();
     core::gl::BufferName proxyVertices_ = core::gl::makeBuffer();
     core::gl::VertexArrayName emptyArray_ = core::gl::makeVertexArray();
+    core::gl::VertexArrayName brickArray_ = core::gl::makeVertexArray();
+    core::gl::BufferName brickVertices_ = core::gl::makeBuffer();
 };
 
 }  // namespace cornrow::raycaster

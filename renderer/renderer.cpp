@@ -1,6 +1,9 @@
 #include "renderer/renderer.h"
 
 #include "core/error.h"
+#include "core/gl/gl_info.h"
+
+#include <cmath>
 #include "reference/reference_renderer.h"
 
 namespace cornrow::renderer {
@@ -18,6 +21,61 @@ slicer::SlicingMethod slicingMethod(Mode mode)
 Renderer::Gpu::Gpu(const core::Volume& volume)
     : textures(volume), slicer(programs, textures), caster(programs, textures), sliceView(programs), reduced(programs)
 {
+    glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3DTextureSize);
+    reportedMemory = core::gl::reportedTextureMemory();
+}
+
+namespace {
+
+std::string mib(std::size_t bytes)
+{
+    const double m = static_cast<double>(bytes) / (1 << 20);
+    char text[32];
+    std::snprintf(text, sizeof text, m < 10 ? "%.2f" : "%.0f", m);
+    return text;
+}
+
+}  // namespace
+
+int Renderer::brickSizeFor(Mode mode, const core::Scene& scene, const Sampling& s)
+{
+    Gpu& g = gpu();
+    // The driver's memory less a quarter for targets and tables, or the stated default.
+    const std::size_t budget = s.gpuBudgetMiB ? static_cast<std::size_t>(*s.gpuBudgetMiB * (1 << 20))
+                               : g.reportedMemory ? *g.reportedMemory / 4 * 3
+                                                  : static_cast<std::size_t>(Sampling::kDefaultGpuBudgetMiB * (1 << 20));
+    g.textures.setGpuBudget(budget);
+    const core::Volume& volume = *scene.volume;
+    const std::optional<core::GradientPacking> gradients =
+        scene.needsGradients() && !scene.gradientsOnTheFly ? std::optional(scene.gradientPacking) : std::nullopt;
+    int size = s.brickSize.value_or(0);
+    std::string why = "--brick-size " + std::to_string(size);
+    if (!s.brickSize && mode != Mode::Slice) {
+        const glm::ivec3 d = volume.dims();
+        const core::GpuMemoryEstimate whole = core::estimateGpuMemory(volume);
+        const std::size_t bytes = (mode == Mode::Axis2D ? whole.stacks2D : whole.scalar3D) +
+                                  (!gradients ? 0 : *gradients == core::GradientPacking::Rgb8 ? whole.gradientRgb8 : whole.gradientRgb16f);
+        const std::string dims = std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z);
+        if (std::max({d.x, d.y, d.z}) > g.max3DTextureSize)
+            why = "dims " + dims + " exceed GL_MAX_3D_TEXTURE_SIZE " + std::to_string(g.max3DTextureSize);
+        else if (bytes > budget)
+            why = "its textures (" + mib(bytes) + " MiB) exceed --gpu-budget " + mib(budget) + " MiB";
+        else
+            return 0;
+        size = Sampling::kDefaultBrickSize;
+    }
+    if (size == 0)
+        return 0;
+    if (mode != Mode::Ray)
+        throw core::SceneError({core::Setting::Mode}, volume.name() + ": bricked rendering (" + why + ") is in --mode ray only so far; " +
+                                                          std::string(toString(mode)) + " draws one texture");
+    const raycaster::RayCastSettings settings{.step = s.stepFor(mode)};
+    const core::BrickLayout layout = core::BrickLayout::make(volume.dims(), size, raycaster::brickApron(scene, settings));
+    const std::size_t brick = g.textures.brickBytes(layout, gradients);
+    if (brick > budget)
+        throw core::InputError("--gpu-budget " + mib(budget) + " MiB: smaller than one brick's textures (" + mib(brick) +
+                               " MiB at --brick-size " + std::to_string(size) + ")");
+    return size;
 }
 
 Renderer::Renderer(const core::Volume& volume) : volume_(volume) {}
@@ -54,8 +112,11 @@ FrameFacts Renderer::draw(Mode mode, const core::Scene& scene, const core::Camer
     const double scale = s.renderScale.resolve(camera, scene.worldClipBox(), scene.classifier.referenceDistance, target.size());
     facts.renderScale = scale;
     facts.renderSize = core::gl::reducedSize(target.size(), scale);
+    const int brickSize = brickSizeFor(mode, scene, s);
+    if (brickSize > 0)
+        facts.brickSize = brickSize;
     if (mode == Mode::Ray) {
-        const raycaster::RayCastSettings settings{s.stepFor(mode), s.jitter, s.earlyExit, s.skipEmptySpace};
+        const raycaster::RayCastSettings settings{s.stepFor(mode), s.jitter, s.earlyExit, s.skipEmptySpace, brickSize};
         g.reduced.render(target, scale, [&](const auto& into) { g.caster.draw(scene, camera, settings, into); }, clock_);
         facts.step = facts.sampleDistance = settings.step;
     } else {

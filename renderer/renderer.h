@@ -29,6 +29,7 @@ struct FrameFacts {
     std::optional<double> sampleDistance;   // voxels between samples along the central ray
     std::optional<double> renderScale;      // the GPU modes: the fraction of the image drawn
     std::optional<glm::ivec2> renderSize;
+    std::optional<int> brickSize;           // bricked frames: voxels a brick owns an edge
 };
 
 // The slicing method of a slicer mode.
@@ -61,9 +62,17 @@ public:
     core::gl::SceneTextures& textures() { return gpu().textures; }
     core::gl::ProgramCache& programs() { return gpu().programs; }
 
+    // The bricking a frame of `mode` gets (0: the volume in one texture): the sampling's
+    // --brick-size, else kDefaultBrickSize for a volume beyond GL_MAX_3D_TEXTURE_SIZE or one
+    // whose textures exceed the budget. Sets the textures' budget. Throws InputError for a budget
+    // smaller than one brick, SceneError for a mode that cannot draw bricks.
+    int brickSizeFor(Mode mode, const core::Scene& scene, const Sampling& sampling);
+
 private:
     struct Gpu {
         explicit Gpu(const core::Volume& volume);
+        int max3DTextureSize = 0;
+        std::optional<std::size_t> reportedMemory;  // the driver's, when it says
         core::gl::ProgramCache programs;
         core::gl::SceneTextures textures;
         slicer::SliceRenderer slicer;

@@ -22,6 +22,11 @@ struct Sampling {
     double earlyExit = core::kDefaultEarlyExit;  // DVR: stop a pixel at this opacity (1: never)
     bool skipEmptySpace = true;   // GPU modes, DVR: sample only the bricks the classifier can show
     core::RenderScale renderScale;  // GPU modes: draw at this fraction of the image and upsample
+    // GPU modes: bricks of N voxels an edge whatever the volume's size (else only a volume beyond
+    // the texture limit or the budget is bricked, at kDefaultBrickSize); the texture memory the
+    // bricks may take, MiB (else the driver's, or kDefaultGpuBudgetMiB where it says nothing).
+    std::optional<int> brickSize;
+    std::optional<double> gpuBudgetMiB;
     reference::ReferenceSource referenceSource = reference::ReferenceSource::Grid;
     // Mode::Slice: the world plane, where along its axis (in [0, 1], towards R, A or S), and
     // which side the subject's right is drawn on.
@@ -30,6 +35,8 @@ struct Sampling {
     core::Convention convention = core::Convention::Radiological;
 
     static constexpr double kDefaultStep = 1.0;
+    static constexpr int kDefaultBrickSize = 128;
+    static constexpr double kDefaultGpuBudgetMiB = 2048;
     static constexpr double kDefaultReferenceStep = 1.0 / 16;
     // The ray caster's and the reference's step.
     double stepFor(Mode mode) const

@@ -15,7 +15,8 @@ uniform vec4 uAboveWindow;          // at t >= 1
 // Premultiplied colour and opacity of a stretch of `length` ds0 with this colour and extinction.
 vec4 segmentPiece(vec4 colourExtinction, float length)
 {
-    float a = 1.0 - exp(-colourExtinction.a * length);
+    // No length, no opacity, even for an opaque colour's infinite extinction (inf * 0 is NaN).
+    float a = length > 0.0 ? 1.0 - exp(-colourExtinction.a * length) : 0.0;
     return vec4(colourExtinction.rgb * a, a);
 }
 

@@ -11,14 +11,30 @@
 //   ENTRY_FROM_PROXY (DVR, MIP): the ray's span comes from rasterised entry and exit points (the
 //                    visible bricks' faces, raycaster/brick_proxy.h) instead of the box uRayBox
 //   COUNT_SAMPLES: the samples each ray takes, into a second target
+//   BRICKED: one pass a brick (core/brick_layout.h), drawn as its owned box's back faces in
+//            visibility order and blended under what is in front (MIP: the maximum): the ray
+//            takes only the samples of its steps that lie in the brick's part [uBrickMin,
+//            uBrickMax) of the ray, half-open, reading the brick's texture (its apron holds what
+//            a sample reads beyond the part); the steps are the unbricked ones, so the bricks'
+//            samples are the whole volume's, none doubled or lost
 //   LIGHTING, GRADIENT_RGB8 | GRADIENT_RGB16F | GRADIENT_ONTHEFLY, OPACITY_CORRECTION, JITTER, ORTHO
 // Each step is an interval of the ray sampled at its middle (jittered within it with JITTER), so
 // a step ds evaluates the same midpoint sum as view-aligned slices ds apart. The steps are laid
 // from where the ray enters the clip box whatever span is sampled, so skipping empty space never
 // moves a sample.
-in vec2 vUv;
+uniform vec2 uTargetSize;    // pixels
+#ifdef BRICKED
+uniform vec3 uBrickMin;      // the part of the volume the brick owns, world units
+uniform vec3 uBrickMax;
+uniform vec3 uVolumeDims;    // voxels of the whole volume
+uniform vec3 uBrickOrigin;   // the voxel the brick's texture starts at
+uniform vec3 uBrickDims;     // the brick texture's voxels
+#endif
 layout(location = 0) out vec4 fragColor;
-#ifdef COUNT_SAMPLES
+#if defined(COUNT_SAMPLES) && defined(BRICKED)
+layout(location = 1) out vec4 fragSampleCount;  // alpha 0: the bricks' counts add up under the blend
+float fragSamples;
+#elif defined(COUNT_SAMPLES)
 layout(location = 1) out float fragSamples;  // the samples this ray took
 #else
 float fragSamples;  // counted only when asked: the second target costs a write a pixel
@@ -49,9 +65,32 @@ vec3 toTexture(vec3 world)
     return (world - uBoxMin) / uBoxSize;
 }
 
+// Whole-volume texture coordinates -> the texture sampled (a brick's own).
+vec3 texel(vec3 p)
+{
+#ifdef BRICKED
+    // The texture unit filters at u = q dims, to a fraction of a texel (8 bits for 8-bit
+    // textures on llvmpipe): q is chosen so that u is the whole texture's p dims less the
+    // origin exactly (the subtraction of a whole number is exact; one float step of q either way
+    // mends the division's rounding), so a brick's sample weighs its voxels as the whole
+    // texture's does.
+    vec3 u = p * uVolumeDims - uBrickOrigin;
+    vec3 q = u / uBrickDims;
+    // For q > 0 one step up is bits + 1; q <= 0 (outside the texture's start) is left as it is.
+    uvec3 use = uvec3(greaterThan(q, vec3(0.0)));
+    for (int i = 0; i < 2; ++i) {
+        vec3 back = q * uBrickDims;
+        q = uintBitsToFloat(floatBitsToUint(q) + uvec3(lessThan(back, u)) * use - uvec3(greaterThan(back, u)) * use);
+    }
+    return q;
+#else
+    return p;
+#endif
+}
+
 float sampleScalar(vec3 p)
 {
-    return texture(uScalar, p).r;
+    return texture(uScalar, texel(p)).r;
 }
 
 vec3 sampleGradient(vec3 p)
@@ -59,12 +98,12 @@ vec3 sampleGradient(vec3 p)
 #ifdef GRADIENT_ONTHEFLY
     // Central differences in the shader, in world units, to compare with the precomputed textures.
     vec3 g;
-    g.x = texture(uScalar, p + vec3(uVoxel.x, 0, 0)).r - texture(uScalar, p - vec3(uVoxel.x, 0, 0)).r;
-    g.y = texture(uScalar, p + vec3(0, uVoxel.y, 0)).r - texture(uScalar, p - vec3(0, uVoxel.y, 0)).r;
-    g.z = texture(uScalar, p + vec3(0, 0, uVoxel.z)).r - texture(uScalar, p - vec3(0, 0, uVoxel.z)).r;
+    g.x = sampleScalar(p + vec3(uVoxel.x, 0, 0)) - sampleScalar(p - vec3(uVoxel.x, 0, 0));
+    g.y = sampleScalar(p + vec3(0, uVoxel.y, 0)) - sampleScalar(p - vec3(0, uVoxel.y, 0));
+    g.z = sampleScalar(p + vec3(0, 0, uVoxel.z)) - sampleScalar(p - vec3(0, 0, uVoxel.z));
     return g * uDataScale / (2.0 * uSpacing);
 #else
-    return decodeGradient(texture(uGradient, p).rgb);
+    return decodeGradient(texture(uGradient, texel(p)).rgb);
 #endif
 }
 
@@ -79,17 +118,22 @@ float jitter()
 #endif
 }
 
-void main()
+void castRay()
 {
     fragSamples = 0.0;
     fragColor = vec4(0.0);
+    // The pixel's centre, from the window position (not interpolated), so that a bricked pass
+    // drawing box faces casts the very ray of the full-screen pass.
+    vec2 vUv = gl_FragCoord.xy / uTargetSize;
     vec4 nearPoint = uInverseViewProjection * vec4(vUv * 2.0 - 1.0, -1.0, 1.0);
     vec4 farPoint = uInverseViewProjection * vec4(vUv * 2.0 - 1.0, 1.0, 1.0);
     vec3 origin = nearPoint.xyz / nearPoint.w;
     vec3 direction = normalize(farPoint.xyz / farPoint.w - origin);
     vec2 clip = slab(origin, direction, uClipMin, uClipMax);
     clip.x = max(clip.x, 0.0);
-#ifdef ENTRY_FROM_PROXY
+#if defined(BRICKED)
+    vec2 span = slab(origin, direction, uBrickMin, uBrickMax);
+#elif defined(ENTRY_FROM_PROXY)
     vec4 exitPoint = texture(uExit, vUv);
     if (exitPoint.a == 0.0)
         return;
@@ -101,7 +145,162 @@ void main()
     if (!(span.y > span.x))
         return;
     float offset = jitter();
-#if defined(COMPOSITE_DVR) && defined(PREINTEGRATED)
+#ifdef BRICKED
+    // The brick's part of the ray, from the clip box's entry: a step's sample at t (from there)
+    // is this brick's when lo <= t < hi.
+    float lo = span.x - clip.x, hi = span.y - clip.x;
+#endif
+#if defined(BRICKED) && defined(COMPOSITE_DVR) && defined(PREINTEGRATED)
+    // The unbricked segments (below), each the brick's that holds its middle; a segment whose
+    // front is in the brick before reads it from the apron.
+    float boxLength = clip.y - clip.x;
+    float o = offset;
+    int segments = max(int(ceil(boxLength / uStep - o + 1.0 - 1e-4)), 1);
+    int k = clamp(int(floor(lo / uStep - o + 0.5)) - 1, 0, segments - 1);
+    int last = clamp(int(floor(hi / uStep - o + 0.5)) + 1, k, segments - 1);
+    vec3 entry = toTexture(origin + direction * clip.x);
+    vec3 along = direction / uBoxSize;
+    vec4 accumulated = vec4(0.0);
+    int taken = 0, fetched = -2;
+    float front = 0.0, b0 = 0.0;
+    for (; k <= last && accumulated.a < uEarlyExit; ++k) {
+        float start = fetched == k - 1 ? b0 : clamp((float(k) + o - 1.0) * uStep, 0.0, boxLength);
+        float b1 = k + 1 == segments ? boxLength : clamp((float(k) + o) * uStep, 0.0, boxLength);
+        float middle = 0.5 * (start + b1);
+        if (middle < lo || middle >= hi)
+            continue;
+        if (fetched != k - 1) {
+            front = sampleScalar(entry + along * start);
+            ++taken;
+        }
+        float back = sampleScalar(entry + along * b1);
+        vec4 c = preintegrate(front, back, (b1 - start) / uReferenceDistance);
+#ifdef LIGHTING
+        if (c.a > 0.0)
+            c = shadePremultiplied(c, sampleGradient(entry + along * middle), -direction);
+#endif
+        accumulated += (1.0 - accumulated.a) * c;
+        front = back;
+        b0 = b1;
+        fetched = k;
+        ++taken;
+    }
+    fragColor = accumulated;
+    fragSamples = float(taken);
+#elif defined(BRICKED) && defined(COMPOSITE_DVR)
+    // The unbricked steps (below) whose sample is the brick's.
+    float boxLength = clip.y - clip.x;
+    int steps = max(int(ceil(boxLength / uStep - 1e-4)), 1);
+    int k = clamp(int(floor(lo / uStep - offset)), 0, steps - 1);
+    int end = clamp(int(ceil(hi / uStep - offset)) + 1, k, steps - 1);
+    vec3 first = toTexture(origin + direction * (clip.x + offset * uStep));
+    vec3 delta = direction * uStep / uBoxSize;
+    vec4 accumulated = vec4(0.0);
+    int taken = 0;
+    for (; k < end && accumulated.a < uEarlyExit; ++k) {
+        float t = (float(k) + offset) * uStep;
+        if (t < lo || t >= hi)
+            continue;
+        vec3 p = first + float(k) * delta;
+        float value = sampleScalar(p);
+#ifdef PRECLASSIFIED
+        vec4 c = classifyPremultiplied(value);
+#else
+        vec4 c = premultiply(classify(value, uStep / uReferenceDistance));
+#endif
+#ifdef LIGHTING
+        if (c.a > 0.0)
+            c = shadePremultiplied(c, sampleGradient(p), -direction);
+#endif
+        accumulated += (1.0 - accumulated.a) * c;
+        ++taken;
+    }
+    float t0 = float(steps - 1) * uStep;
+    float lastLength = boxLength - t0;
+    float tLast = t0 + offset * lastLength;
+    if (tLast >= lo && tLast < hi && accumulated.a < uEarlyExit) {
+        vec3 p = toTexture(origin + direction * (clip.x + tLast));
+        vec4 c = classify(sampleScalar(p), lastLength / uReferenceDistance);
+#ifdef LIGHTING
+        if (c.a > 0.0)
+            c.rgb = shade(c.rgb, sampleGradient(p), -direction);
+#endif
+        accumulated += (1.0 - accumulated.a) * premultiply(c);
+        ++taken;
+    }
+    fragColor = accumulated;
+    fragSamples = float(taken);
+#elif defined(BRICKED) && defined(COMPOSITE_MIP)
+    // The unbricked steps (below) whose sample is the brick's; the bricks' maxima meet in the blend.
+    float boxLength = clip.y - clip.x;
+    int steps = max(int(ceil(boxLength / uStep - 1e-4)), 1);
+    int j = clamp(int(floor(lo / uStep)) - 1, 0, steps - 1);
+    int end = clamp(int(ceil(hi / uStep)) + 1, j, steps);
+    vec3 start = origin + direction * clip.x;
+    float maximum = 0.0;
+    int taken = 0;
+    for (; j < end; ++j) {
+        float t0 = float(j) * uStep;
+        float t1 = min(t0 + uStep, boxLength);
+        float t = t0 + offset * (t1 - t0);
+        if (t < lo || t >= hi)
+            continue;
+        maximum = max(maximum, applyWindow(sampleScalar(toTexture(start + direction * t))));
+        ++taken;
+    }
+    fragColor = vec4(maximum);
+    fragSamples = float(taken);
+#elif defined(BRICKED)
+    // The unbricked steps (below) whose sample is the brick's, each with the one before it (from
+    // the apron when that is the brick before's): a crossing belongs to the brick of its later
+    // sample, and the first brick along the ray that has one covers the rest (alpha 1).
+    vec3 start = origin + direction * clip.x;
+    float rayLength = clip.y - clip.x;
+    int steps = max(int(ceil(rayLength / uStep - 1e-4)), 1);
+    int k = clamp(int(floor(lo / uStep)) - 1, 0, steps - 1);
+    int end = clamp(int(ceil(hi / uStep)) + 1, k, steps);
+    float previous = 0.0;
+    int fetched = -2, taken = 0;
+    for (; k < end; ++k) {
+        float t0 = float(k) * uStep;
+        float t1 = min(t0 + uStep, rayLength);
+        float t = t0 + offset * (t1 - t0);
+        if (t < lo || t >= hi)
+            continue;
+        if (k > 0 && fetched != k - 1) {
+            float p0 = float(k - 1) * uStep;
+            previous = sampleScalar(toTexture(start + direction * (p0 + offset * (min(p0 + uStep, rayLength) - p0))));
+            ++taken;
+        }
+        vec3 b = toTexture(start + direction * t);
+        float value = sampleScalar(b);
+        ++taken;
+        if (k > 0 && (previous - uIso) * (value - uIso) <= 0.0 && previous != value) {
+            vec3 a = toTexture(start + direction * (t0 - uStep + offset * uStep));
+            float va = previous;
+            for (int i = 0; i < 10; ++i) {
+                vec3 m = 0.5 * (a + b);
+                float vm = sampleScalar(m);
+                if ((va - uIso) * (vm - uIso) <= 0.0) {
+                    b = m;
+                } else {
+                    a = m;
+                    va = vm;
+                }
+            }
+            vec3 hit = 0.5 * (a + b);
+            vec4 c = vec4(transferFunction(clamp(applyWindow(uIso), 0.0, 1.0)).rgb, 1.0);
+#ifdef LIGHTING
+            c.rgb = shade(c.rgb, sampleGradient(hit), -direction);
+#endif
+            fragColor = c;
+            break;
+        }
+        previous = value;
+        fetched = k;
+    }
+    fragSamples = float(taken);
+#elif defined(COMPOSITE_DVR) && defined(PREINTEGRATED)
     // Segments between the samples post-classification takes, at B_k = (k + o - 1) uStep from the
     // clip box entry (o the jitter offset, 1/2 without jitter), and from the box's entry to the
     // first and from the last to its exit: the first and last are shorter, the others a full
@@ -230,5 +429,13 @@ void main()
         previous = value;
     }
     fragSamples = float(k);
+#endif
+}
+
+void main()
+{
+    castRay();
+#if defined(COUNT_SAMPLES) && defined(BRICKED)
+    fragSampleCount = vec4(fragSamples, 0.0, 0.0, 0.0);
 #endif
 }

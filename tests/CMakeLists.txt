@@ -77,6 +77,7 @@ endif()
 cornrow_add_test(quality/quality_test.cpp LABELS quality LIBS cornrow_context_osmesa cornrow_renderer cornrow_datasets)
 cornrow_add_test(quality/stiff_test.cpp LABELS quality slow LIBS cornrow_context_osmesa cornrow_renderer cornrow_datasets)
 cornrow_add_test(renderer/orientation_test.cpp LABELS gl LIBS cornrow_context_osmesa cornrow_renderer cornrow_datasets)
+cornrow_add_test(renderer/bricked_test.cpp LABELS gl LIBS cornrow_context_osmesa cornrow_renderer cornrow_datasets)
 cornrow_add_test(stability/stability_test.cpp LABELS stability LIBS cornrow_context_osmesa cornrow_renderer cornrow_datasets)
 
 # The command line as users and scripts meet it: exit codes, messages, output files.

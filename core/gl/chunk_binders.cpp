@@ -57,8 +57,8 @@ void ClassificationBinder::bind(const Program& program) const
     }
 }
 
-ShadingBinder::ShadingBinder(const Scene& scene, SceneTextures& textures, std::optional<int> stackAxis)
-    : scene_(scene), textures_(textures), stackAxis_(stackAxis)
+ShadingBinder::ShadingBinder(const Scene& scene, SceneTextures& textures, std::optional<int> stackAxis, bool bricked)
+    : scene_(scene), textures_(textures), stackAxis_(stackAxis), bricked_(bricked)
 {
     if (scene.needsGradientVolume() && !scene.gradients)
         throw InternalError("the scene needs gradients but has none");
@@ -80,7 +80,7 @@ void ShadingBinder::bind(const Program& program) const
     if (!scene_.needsGradients())
         return;
     const bool fromTexture = !scene_.gradientsOnTheFly;
-    if (fromTexture) {
+    if (fromTexture && !bricked_) {
         glActiveTexture(GL_TEXTURE0 + kGradientUnit);
         if (stackAxis_)
             glBindTexture(GL_TEXTURE_2D_ARRAY, textures_.gradientStack(*scene_.gradients, scene_.gradientPacking, *stackAxis_));

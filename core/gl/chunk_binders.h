@@ -62,10 +62,12 @@ private:
 // common_shade.glsl: LIGHTING for a lit scene, the gradients' source (GRADIENT_RGB8, _RGB16F or
 // _ONTHEFLY) wherever the scene needs gradients; uGradient, uGradientScale, uGradientThreshold,
 // uLightTerms. The gradient texture is the 3D one, or with `stackAxis` the slicer's stack along
-// that axis. CPU twin: core::blinnPhong (core/lighting.h).
+// that axis; `bricked`, none (the renderer binds each brick's, SceneTextures::gradientBrick).
+// CPU twin: core::blinnPhong (core/lighting.h).
 class ShadingBinder {
 public:
-    ShadingBinder(const Scene& scene, SceneTextures& textures, std::optional<int> stackAxis = std::nullopt);
+    ShadingBinder(const Scene& scene, SceneTextures& textures, std::optional<int> stackAxis = std::nullopt,
+                  bool bricked = false);
     void enable(ShaderFeatures& features) const;
     void bind(const Program& program) const;
 
@@ -73,6 +75,7 @@ private:
     const Scene& scene_;
     SceneTextures& textures_;
     std::optional<int> stackAxis_;
+    bool bricked_;
 };
 
 // common_box.glsl: the slab test; no defines, uniforms or textures (the callers pass their box).

@@ -69,4 +69,26 @@ GlInfo loadGlFunctions(const char* backend)
     return info;
 }
 
+std::optional<std::size_t> reportedTextureMemory()
+{
+    GLint count = 0;
+    glGetIntegerv(GL_NUM_EXTENSIONS, &count);
+    const auto has = [count](const char* name) {
+        for (GLint i = 0; i < count; ++i)
+            if (const auto* e = glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)); e && std::string(reinterpret_cast<const char*>(e)) == name)
+                return true;
+        return false;
+    };
+    GLint kib[4] = {0, 0, 0, 0};
+    if (has("GL_NVX_gpu_memory_info"))
+        glGetIntegerv(0x9047, kib);  // GPU_MEMORY_INFO_DEDICATED_VIDMEM_NVX
+    else if (has("GL_ATI_meminfo"))
+        glGetIntegerv(0x87FC, kib);  // TEXTURE_FREE_MEMORY_ATI: the total free first
+    while (glGetError() != GL_NO_ERROR) {
+    }
+    if (kib[0] <= 0)
+        return std::nullopt;
+    return static_cast<std::size_t>(kib[0]) * 1024;
+}
+
 }  // namespace cornrow::core::gl

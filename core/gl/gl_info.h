@@ -1,6 +1,8 @@
 #pragma once
 // What the current context is, and the limits renderers check their inputs against.
 
+#include <cstddef>
+#include <optional>
 #include <string>
 
 namespace cornrow::core::gl {
@@ -16,6 +18,10 @@ struct GlInfo {
     bool timerQueriesTrusted = false;
     bool khrDebug = false;
 };
+
+// The texture memory the driver reports (GL_NVX_gpu_memory_info's dedicated memory, or
+// GL_ATI_meminfo's free texture memory), in bytes; none where it reports nothing (Mesa's llvmpipe).
+std::optional<std::size_t> reportedTextureMemory();
 
 // Loads GL entry points through GLEW for the context current on this thread and fills GlInfo.
 // `backend` names the caller in error messages. Debug builds (and CORNROW_GL_DEBUG=1 in the

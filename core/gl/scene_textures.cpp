@@ -44,7 +44,7 @@ const EmptySpace& SceneTextures::emptySpace(const Classifier& classifier, const 
         const Box box = Box::centred(volume_.extent());
         const bool preintegrated = classifier.classification == Classification::Preintegrated;
         emptySpace_.visible = mip ? brightBricks(ranges, classifier.window)
-                                  : visibleBricks(ranges, classifier,
+                                  : core::visibleBricks(ranges, classifier,
                                                   preintegrated ? preintegrationMargin(preintegrationSize_) : kPostClassificationMargin);
         emptySpace_.bounds = visibleBounds(ranges, emptySpace_.visible, box, volume_.spacing(), clip);
         emptySpace_.brickSize = ranges.brickSize;
@@ -163,6 +163,61 @@ void SceneTextures::setPreintegrationFormat(int size, bool halfFloat)
     }
     preintegrationSize_ = size;
     preintegrationHalf_ = halfFloat;
+}
+
+const TexelConversion& SceneTextures::texelConversion()
+{
+    if (!conversion_)
+        conversion_ = texelConversionFor(volume_);
+    return *conversion_;
+}
+
+void SceneTextures::useLayout(const BrickLayout& layout)
+{
+    if (!brickLayout_ || !(*brickLayout_ == layout)) {
+        bricks_.clear();
+        brickLayout_ = layout;
+    }
+}
+
+GLuint SceneTextures::scalarBrick(const BrickLayout& layout, glm::ivec3 brick)
+{
+    useLayout(layout);
+    const TexelConversion& conversion = texelConversion();
+    const glm::ivec3 dims = layout.textureDims(brick);
+    const std::size_t bytes = static_cast<std::size_t>(dims.x) * dims.y * dims.z * bytesPerTexel(conversion.format);
+    return bricks_.get({nullptr, 0, layout.index(brick)}, bytes, [&] {
+        const std::vector<std::byte> texels = normaliseRegion(volume_, conversion, layout.textureOrigin(brick), dims);
+        return upload3D(volume_.name(), dims, texels, scalarLayout(conversion.format));
+    });
+}
+
+GLuint SceneTextures::gradientBrick(const GradientVolume& gradients, GradientPacking packing, const BrickLayout& layout,
+                                    glm::ivec3 brick)
+{
+    useLayout(layout);
+    const PackedGradients& p = packed(gradients, packing);
+    const TexelLayout texel = gradientLayout(packing);
+    const glm::ivec3 dims = layout.textureDims(brick);
+    const std::size_t bytes = static_cast<std::size_t>(dims.x) * dims.y * dims.z * texel.bytes;
+    return bricks_.get({&gradients, static_cast<int>(packing) + 1, layout.index(brick)}, bytes, [&] {
+        const std::vector<std::byte> texels = copyRegion(p.texels.data(), p.dims, texel.bytes, layout.textureOrigin(brick), dims);
+        return upload3D(volume_.name() + " gradients", dims, texels, texel);
+    });
+}
+
+std::size_t SceneTextures::brickBytes(const BrickLayout& layout, std::optional<GradientPacking> gradients) const
+{
+    const std::size_t perVoxel = bytesPerTexel(textureFormatFor(volume_.type())) +
+                                 (gradients ? gradientLayout(*gradients).bytes : 0);
+    return layout.largestTextureVoxels() * perVoxel;
+}
+
+const std::vector<bool>& SceneTextures::visibleBricks(const BrickLayout& layout, const EmptySpace& empty)
+{
+    if (!visibleBricks_ || !(visibleBricks_->layout == layout) || visibleBricks_->generation != empty.generation)
+        visibleBricks_ = VisibleBricks{layout, empty.generation, core::visibleBricks(layout, brickRanges(), empty.visible)};
+    return visibleBricks_->visible;
 }
 
 }  // namespace cornrow::core::gl

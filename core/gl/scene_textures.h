@@ -5,6 +5,8 @@
 // asked for, and the transfer function's lookup table. Nothing a scene does not use is uploaded.
 
 #include "core/box.h"
+#include "core/brick_layout.h"
+#include "core/gl/brick_cache.h"
 #include "core/brick_ranges.h"
 #include "core/classifier.h"
 #include "core/gl/objects.h"
@@ -55,11 +57,26 @@ public:
     }
 
     // The mapping of the scalar textures to data units (computed without uploading).
-    const TextureMapping& textureMapping() { return normalised().mapping; }
+    const TextureMapping& textureMapping() { return texelConversion().mapping; }
     // The largest gradient magnitude the packed textures are scaled by.
     float gradientScale(const GradientVolume& gradients, GradientPacking packing);
 
     std::size_t bytesUploaded() const { return bytesUploaded_; }
+
+    // Bricked rendering (core/brick_layout.h): per brick a texture of the scalar and one of the
+    // gradients, cut from the volume (and the packed gradients) on first use and kept within the
+    // GPU budget, least recently used out first. A new layout drops the old one's bricks.
+    void setGpuBudget(std::size_t bytes) { bricks_.setBudget(bytes); }
+    std::size_t gpuBudget() const { return bricks_.budget(); }
+    GLuint scalarBrick(const BrickLayout& layout, glm::ivec3 brick);
+    GLuint gradientBrick(const GradientVolume& gradients, GradientPacking packing, const BrickLayout& layout, glm::ivec3 brick);
+    // The bytes of one brick's scalar and gradient textures at most (budgets are checked against it).
+    std::size_t brickBytes(const BrickLayout& layout, std::optional<GradientPacking> gradients) const;
+    const BrickCache& brickCache() const { return bricks_; }
+    // Which of the layout's bricks the last emptySpace() leaves visible (all, before one).
+    const std::vector<bool>& visibleBricks(const BrickLayout& layout, const EmptySpace& empty);
+    // How stored values become texels (one pass over a float volume, none otherwise).
+    const TexelConversion& texelConversion();
 
     // CPU-side, for empty-space skipping: the value range of each brick of the normalised
     // voxels, computed on first use; and what a classifier and clip box (world units) leave
@@ -110,6 +127,16 @@ private:
     std::optional<double> preintegrationBuildMs_;
     bool preintegrationHalf_ = true;  // RGBA16F: the error and frame time of RGBA32F at half the memory (stiff_test)
     std::size_t bytesUploaded_ = 0;
+    std::optional<TexelConversion> conversion_;
+    std::optional<BrickLayout> brickLayout_;
+    BrickCache bricks_;
+    struct VisibleBricks {
+        BrickLayout layout;
+        unsigned generation;
+        std::vector<bool> visible;
+    };
+    std::optional<VisibleBricks> visibleBricks_;
+    void useLayout(const BrickLayout& layout);
 };
 
 }  // namespace cornrow::core::gl

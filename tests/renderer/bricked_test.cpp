@@ -1,0 +1,149 @@
+// Bricked rendering (core/brick_layout.h) gives the unbricked image: every mode the bricks reach,
+// at brick sizes that divide the volume's range bricks (16, 64) and one that does not (17), on
+// Marschner-Lobb and on the MRI, lit and unlit, ortho, perspective and with the camera inside.
+// Early termination is off, so both sides take every sample (across bricks it is per brick).
+#include "renderer/renderer.h"
+
+#include "core/error.h"
+#include "core/gl/headless_context.h"
+#include "core/image_metrics.h"
+#include "datasets/volume_spec.h"
+#include "renderer/scene_builder.h"
+#include "support/image_stats.h"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+using namespace cornrow;
+
+namespace {
+
+struct Case {
+    std::string name;
+    renderer::SceneSettings settings;
+    core::Projection projection = core::Projection::Perspective;
+    double zoom = 1.0;
+    double step = 1.0;
+};
+
+renderer::SceneSettings settingsFor(core::Compositing compositing, bool lit, const std::string& tf,
+                                    std::optional<core::IntensityWindow> window, std::optional<double> iso)
+{
+    renderer::SceneSettings s;
+    s.compositing = compositing;
+    s.lighting.enabled = lit;
+    s.transferFunction = core::TransferFunction::fromSpec(tf);
+    s.window = window;
+    s.iso = iso;
+    return s;
+}
+
+// RMSE of every bricked case against the unbricked frame, the largest over the sizes.
+void checkBricksMatch(const core::Volume& volume, const std::vector<Case>& cases, glm::ivec2 size)
+{
+    renderer::SceneData data(volume);
+    renderer::Renderer renderer(volume);
+    for (const Case& c : cases) {
+        const core::Scene scene = renderer::buildScene(data, renderer::Mode::Ray, c.settings, {});
+        const core::Camera camera = core::makeCamera({c.projection, 30.0, 20.0, c.zoom, core::View::Superior}, volume.extent(),
+                                                     size, volume.boxAxes().axes);
+        renderer::Sampling sampling;
+        sampling.step = c.step;
+        sampling.earlyExit = 1.0;
+        const core::Image whole = renderer.render(renderer::Mode::Ray, scene, camera, sampling, size);
+        REQUIRE(test::maxValue(whole) > 0.2);  // a picture, not a blank that anything matches
+        for (int brickSize : {16, 17, 64}) {
+            sampling.brickSize = brickSize;
+            const core::Image bricked = renderer.render(renderer::Mode::Ray, scene, camera, sampling, size);
+            const double e = core::rmse(bricked, whole, core::Channels::Rgba);
+            INFO(volume.name() << ", " << c.name << ", brick size " << brickSize << ": RMSE " << e);
+            CHECK(e <= 1e-5);
+        }
+        sampling.brickSize.reset();
+    }
+}
+
+std::vector<Case> casesFor(const std::string& tf, std::optional<core::IntensityWindow> window, double iso,
+                           core::IntensityWindow mipWindow)
+{
+    using core::Compositing;
+    std::vector<Case> cases;
+    cases.push_back({"DVR unlit, perspective", settingsFor(Compositing::Dvr, false, tf, window, {})});
+    cases.push_back({"DVR lit, ortho", settingsFor(Compositing::Dvr, true, tf, window, {}), core::Projection::Ortho});
+    cases.push_back({"DVR lit, camera inside", settingsFor(Compositing::Dvr, true, tf, window, {}), core::Projection::Perspective, 5.0});
+    Case onTheFly{"DVR lit, gradients on the fly", settingsFor(Compositing::Dvr, true, tf, window, {})};
+    onTheFly.settings.gradientSource = renderer::GradientSource::OnTheFly;
+    cases.push_back(onTheFly);
+    Case preintegrated{"DVR pre-integrated, step 1/2", settingsFor(Compositing::Dvr, false, tf, window, {})};
+    preintegrated.settings.classification = core::Classification::Preintegrated;
+    preintegrated.step = 0.5;
+    cases.push_back(preintegrated);
+    cases.push_back({"MIP, ortho", settingsFor(Compositing::Mip, false, tf, mipWindow, {}), core::Projection::Ortho});
+    cases.push_back({"MIP, camera inside", settingsFor(Compositing::Mip, false, tf, mipWindow, {}), core::Projection::Perspective, 5.0});
+    cases.push_back({"iso unlit, ortho", settingsFor(Compositing::Iso, false, tf, window, iso), core::Projection::Ortho});
+    cases.push_back({"iso lit, perspective, step 1/2", settingsFor(Compositing::Iso, true, tf, window, iso),
+                     core::Projection::Perspective, 1.0, 0.5});
+    return cases;
+}
+
+}  // namespace
+
+TEST_CASE("bricked ray casting gives the unbricked image: Marschner-Lobb", "[gl][bricks]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=41");
+    checkBricksMatch(ml, casesFor("ramp", core::IntensityWindow{0.5, 1.0}, 0.5, {0.5, 1.0}), {96, 96});
+}
+
+TEST_CASE("bricked ray casting gives the unbricked image: the MRI", "[gl][bricks]")
+{
+    const std::filesystem::path path = "/usr/share/mricron/templates/ch2bet.nii.gz";
+    if (!std::filesystem::exists(path)) {
+        WARN("skipped: needs mricron-data (" << path << ")");
+        return;
+    }
+    const auto context = core::gl::HeadlessContext::create();
+    const auto mri = datasets::loadVolume(path.string());
+    checkBricksMatch(mri, casesFor("brain-surface", std::nullopt, 80.0, {66.5, 133.0}), {128, 128});
+}
+
+TEST_CASE("bricks stream through a budget smaller than the volume, with the same image", "[gl][bricks]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=41");
+    renderer::SceneData data(ml);
+    renderer::Renderer renderer(ml);
+    const core::Scene scene = renderer::buildScene(data, renderer::Mode::Ray, settingsFor(core::Compositing::Dvr, true, "ramp", {}, {}), {});
+    const glm::ivec2 size{64, 64};
+    const core::Camera camera = core::makeCamera({core::Projection::Perspective, 30.0, 20.0, 1.0, core::View::Superior},
+                                                 ml.extent(), size, ml.boxAxes().axes);
+    renderer::Sampling sampling;
+    sampling.earlyExit = 1.0;
+    const core::Image whole = renderer.render(renderer::Mode::Ray, scene, camera, sampling, size);
+    // 27 bricks of 16 (18^3 texels of R32F and RGB16F: 57 KiB each), within a quarter of them.
+    sampling.brickSize = 16;
+    sampling.gpuBudgetMiB = 0.4;
+    for (int frame = 0; frame < 2; ++frame) {
+        const core::Image streamed = renderer.render(renderer::Mode::Ray, scene, camera, sampling, size);
+        CHECK(core::rmse(streamed, whole, core::Channels::Rgba) <= 1e-5);
+    }
+    const core::gl::BrickCache& cache = renderer.textures().brickCache();
+    CHECK(cache.peakResidentBytes() <= static_cast<std::size_t>(0.4 * (1 << 20)));
+    CHECK(cache.uploads() > 2 * 27);  // the second frame uploads again: nothing stayed for it
+}
+
+TEST_CASE("a budget smaller than one brick is refused, naming the budget and the brick", "[gl][bricks]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=41");
+    renderer::SceneData data(ml);
+    renderer::Renderer renderer(ml);
+    const core::Scene scene = renderer::buildScene(data, renderer::Mode::Ray, {}, {});
+    renderer::Sampling sampling;
+    sampling.brickSize = 32;
+    sampling.gpuBudgetMiB = 0.0625;
+    const core::Camera camera = core::makeCamera({}, ml.extent(), {16, 16}, ml.boxAxes().axes);
+    CHECK_THROWS_WITH(renderer.render(renderer::Mode::Ray, scene, camera, sampling, {16, 16}),
+                      Catch::Contains("--gpu-budget 0.06 MiB") && Catch::Contains("--brick-size 32"));
+}
