@@ -66,11 +66,14 @@ int Renderer::brickSizeFor(Mode mode, const core::Scene& scene, const Sampling& 
     }
     if (size == 0)
         return 0;
-    if (mode != Mode::Ray)
-        throw core::SceneError({core::Setting::Mode}, volume.name() + ": bricked rendering (" + why + ") is in --mode ray only so far; " +
-                                                          std::string(toString(mode)) + " draws one texture");
-    const raycaster::RayCastSettings settings{.step = s.stepFor(mode)};
-    const core::BrickLayout layout = core::BrickLayout::make(volume.dims(), size, raycaster::brickApron(scene, settings));
+    // The slicers' apron is the view's (slicer::sliceApron); pre-integrated, the usual one is
+    // checked here: a segment to the next plane at a cosine of 1/4 or more.
+    const double step = s.slices ? 1.0 : s.stepFor(mode);
+    const int apron = mode == Mode::Ray ? raycaster::brickApron(scene, {.step = step})
+                      : scene.classifier.classification == core::Classification::Preintegrated
+                          ? 1 + static_cast<int>(std::ceil(4.0 * step - 1e-9))
+                          : 1;
+    const core::BrickLayout layout = core::BrickLayout::make(volume.dims(), size, apron);
     const std::size_t brick = g.textures.brickBytes(layout, gradients);
     if (brick > budget)
         throw core::InputError("--gpu-budget " + mib(budget) + " MiB: smaller than one brick's textures (" + mib(brick) +
@@ -123,7 +126,7 @@ FrameFacts Renderer::draw(Mode mode, const core::Scene& scene, const core::Camer
         // Without a step the plan's own default: one plane per voxel layer along the axis
         // (axis-aligned), one voxel apart (view-aligned).
         const slicer::SlicingSettings settings{slicingMethod(mode), s.slices, s.slices ? std::nullopt : s.step,
-                                               s.skipEmptySpace, s.earlyExit};
+                                               s.skipEmptySpace, s.earlyExit, brickSize};
         slicer::SlicePlan plan;
         g.reduced.render(target, scale, [&](const auto& into) { plan = g.slicer.draw(scene, camera, settings, into); }, clock_);
         facts.slices = plan.count();

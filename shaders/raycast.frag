@@ -69,20 +69,7 @@ vec3 toTexture(vec3 world)
 vec3 texel(vec3 p)
 {
 #ifdef BRICKED
-    // The texture unit filters at u = q dims, to a fraction of a texel (8 bits for 8-bit
-    // textures on llvmpipe): q is chosen so that u is the whole texture's p dims less the
-    // origin exactly (the subtraction of a whole number is exact; one float step of q either way
-    // mends the division's rounding), so a brick's sample weighs its voxels as the whole
-    // texture's does.
-    vec3 u = p * uVolumeDims - uBrickOrigin;
-    vec3 q = u / uBrickDims;
-    // For q > 0 one step up is bits + 1; q <= 0 (outside the texture's start) is left as it is.
-    uvec3 use = uvec3(greaterThan(q, vec3(0.0)));
-    for (int i = 0; i < 2; ++i) {
-        vec3 back = q * uBrickDims;
-        q = uintBitsToFloat(floatBitsToUint(q) + uvec3(lessThan(back, u)) * use - uvec3(greaterThan(back, u)) * use);
-    }
-    return q;
+    return brickTexel(p, uVolumeDims, uBrickOrigin, uBrickDims);  // common_box.glsl
 #else
     return p;
 #endif

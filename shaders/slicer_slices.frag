@@ -11,6 +11,9 @@
 //                                     (SlicePlan::interiorCounts): no slab test
 //   PRECLASSIFIED (with KNOWN_LENGTH, ortho): every fragment stands for one distance, so the
 //                                     premultiplied table for it (common_classify.glsl) classifies
+//   BRICKED                           one brick's texture (core/brick_layout.h): samples keep
+//                                     their whole-volume coordinates, and read the brick's texels
+//                                     as the whole texture would weigh them
 //   LIGHTING, SHOW_GRADIENTS, GRADIENT_RGB8 | GRADIENT_RGB16F, OPACITY_CORRECTION, ORTHO
 in vec3 vWorld;
 in vec3 vTexture;
@@ -73,6 +76,17 @@ float segmentOf(vec3 ray)
 }
 #endif
 
+#ifdef BRICKED
+uniform vec3 uVolumeDims;   // voxels of the whole volume
+uniform vec3 uBrickOrigin;  // the voxel the brick's texture starts at
+uniform vec3 uBrickDims;    // the brick texture's voxels
+uniform vec3 uPartMin;      // the part of the clip box the brick owns, half-open, world units
+uniform vec3 uPartMax;      // (+-FLT_MAX where it meets the clip box's faces)
+#define TEXEL(p) brickTexel(p, uVolumeDims, uBrickOrigin, uBrickDims)
+#else
+#define TEXEL(p) (p)
+#endif
+
 #ifdef SOURCE_STACKS
 uniform sampler2DArray uScalar;
 uniform sampler2DArray uGradient;
@@ -88,17 +102,24 @@ uniform float uLayers;  // voxel layers along STACK_AXIS
 #define LAYER_COORD(p) p.z
 #endif
 
-// Two layers and the weight between them; without INTERMEDIATE the nearest layer alone.
+// Two layers and the weight between them; without INTERMEDIATE the nearest layer alone. Layers
+// are counted in the whole volume (a brick's stack starts at its texture's first).
 vec4 sampleStack(sampler2DArray stack, vec3 p)
 {
     float layer = LAYER_COORD(p) * uLayers - 0.5;
+    vec2 uv = LAYER_UV(TEXEL(p));
+#ifdef BRICKED
+    float first = LAYER_COORD(uBrickOrigin);
+#else
+    float first = 0.0;
+#endif
 #ifdef INTERMEDIATE
     float below = floor(layer);
-    vec4 a = texture(stack, vec3(LAYER_UV(p), clamp(below, 0.0, uLayers - 1.0)));
-    vec4 b = texture(stack, vec3(LAYER_UV(p), clamp(below + 1.0, 0.0, uLayers - 1.0)));
+    vec4 a = texture(stack, vec3(uv, clamp(below, 0.0, uLayers - 1.0) - first));
+    vec4 b = texture(stack, vec3(uv, clamp(below + 1.0, 0.0, uLayers - 1.0) - first));
     return mix(a, b, layer - below);
 #else
-    return texture(stack, vec3(LAYER_UV(p), clamp(floor(layer + 0.5), 0.0, uLayers - 1.0)));
+    return texture(stack, vec3(uv, clamp(floor(layer + 0.5), 0.0, uLayers - 1.0) - first));
 #endif
 }
 float sampleScalar(vec3 p) { return sampleStack(uScalar, p).r; }
@@ -106,12 +127,17 @@ vec3 sampleGradient(vec3 p) { return decodeGradient(sampleStack(uGradient, p).rg
 #else
 uniform sampler3D uScalar;
 uniform sampler3D uGradient;
-float sampleScalar(vec3 p) { return texture(uScalar, p).r; }
-vec3 sampleGradient(vec3 p) { return decodeGradient(texture(uGradient, p).rgb); }
+float sampleScalar(vec3 p) { return texture(uScalar, TEXEL(p)).r; }
+vec3 sampleGradient(vec3 p) { return decodeGradient(texture(uGradient, TEXEL(p)).rgb); }
 #endif
 
 void main()
 {
+#ifdef BRICKED
+    // The unbricked frame's fragments, each the brick's whose part holds it.
+    if (any(lessThan(vWorld, uPartMin)) || any(greaterThanEqual(vWorld, uPartMax)))
+        discard;
+#endif
 #ifdef ORTHO
     vec3 ray = uForward;
 #else

@@ -145,6 +145,27 @@ SlicePlan planSlices(const core::Scene& scene, const core::Camera& camera, const
     return plan;
 }
 
+int sliceApron(const core::Scene& scene, const core::Camera& camera, const SlicePlan& plan)
+{
+    if (scene.classifier.classification != core::Classification::Preintegrated)
+        return 1;
+    const core::Box clip = scene.worldClipBox();
+    double cosine = segmentCosine(clip, camera, plan.normal);
+    if (cosine <= 1e-6 && camera.projection == core::Projection::Perspective) {
+        // The eye inside the clip box: the rays within the view's frustum, whose smallest cosine
+        // is at one of its corners.
+        cosine = 1.0;
+        const glm::dmat4 inverse = glm::inverse(camera.viewProjection());
+        for (int i = 0; i < 4; ++i) {
+            const glm::dvec4 far = inverse * glm::dvec4(i & 1 ? 1.0 : -1.0, i & 2 ? 1.0 : -1.0, 1.0, 1.0);
+            cosine = std::min(cosine, std::abs(glm::dot(glm::normalize(glm::dvec3(far) / far.w - camera.eye), plan.normal)));
+        }
+    }
+    const glm::dvec3 spacing = scene.volume->spacing();
+    const double reach = plan.spacing / std::max(std::min(cosine, 0.25), 1e-3) / std::min({spacing.x, spacing.y, spacing.z});
+    return 1 + static_cast<int>(std::ceil(reach - 1e-9));
+}
+
 void checkDrawable(const core::Scene& scene)
 {
     if (scene.compositing == core::Compositing::Iso)

@@ -28,6 +28,9 @@ struct SlicingSettings {
     bool skipEmptySpace = true;
     // DVR: a pixel whose opacity has reached this takes no more planes (1: every plane is drawn).
     double earlyExit = core::kDefaultEarlyExit;
+    // Bricked (core/brick_layout.h): voxels a brick owns along each edge, or 0 for the volume in
+    // one texture. Each visible brick draws its part of the same planes, in visibility order.
+    int brickSize = 0;
 };
 
 struct SlicePlan {
@@ -70,6 +73,12 @@ SlicePlan planSlices(const core::Scene& scene, const core::Camera& camera, const
                      const core::EmptySpace* empty = nullptr);
 
 inline constexpr int kMaxSlices = 1 << 16;
+
+// The apron bricked slicing needs: a voxel for trilinear (or bilinear and intermediate-layer)
+// interpolation; pre-integrated, also the longest segment a fragment reads past its plane (the
+// spacing over the smallest cosine between a ray and the normal, with 1/4 as its floor so that a
+// camera's turning seldom changes the layout), in voxels of the smallest spacing.
+int sliceApron(const core::Scene& scene, const core::Camera& camera, const SlicePlan& plan);
 
 // Throws SceneError for a scene the slicers cannot draw (isosurfaces, on-the-fly gradients,
 // pre-integration outside DVR). SliceRenderer::draw asks it, and the scene builder before any GL work.

@@ -1,5 +1,6 @@
 #include "slicer/slice_renderer.h"
 
+#include "core/brick_order.h"
 #include "core/error.h"
 #include "core/gl/chunk_binders.h"
 #include "core/gl/scoped_render_state.h"
@@ -194,6 +195,7 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     const core::EmptySpace* empty = settings.skipEmptySpace
                                         ? &textures_.emptySpace(scene.classifier, scene.worldClipBox(), mip)
                                         : nullptr;
+    const bool bricked = settings.brickSize > 0;
     const SlicePlan plan = planSlices(scene, camera, settings, empty);
     const bool stacks = settings.method == SlicingMethod::Axis2D;
     // The shared chunks. No preclassified table near the clip box's faces: a fragment's distance
@@ -211,7 +213,8 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     const core::gl::ClassificationBinder interiorClassification(
         scene, textures_, {.preclassifiedRatio = ortho ? std::optional<double>(interiorRatio) : std::nullopt,
                            .segmentLength = plan.step()});
-    const core::gl::ShadingBinder shading(scene, textures_, stacks ? std::optional<int>(plan.stackAxis) : std::nullopt);
+    const core::gl::ShadingBinder shading(scene, textures_, stacks ? std::optional<int>(plan.stackAxis) : std::nullopt,
+                                          bricked);
 
     core::ShaderFeatures features;
     if (stacks) {
@@ -229,6 +232,8 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
         features.enable("SHOW_GRADIENTS");
     if (ortho)
         features.enable("ORTHO");
+    if (bricked)
+        features.enable("BRICKED");
     core::ShaderFeatures interiorFeatures = features;
     interiorFeatures.enable("KNOWN_LENGTH");
     interiorClassification.enable(interiorFeatures);
@@ -287,6 +292,12 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
         p.set("uClipMax", glm::vec3(clip.max));
         if (stacks)
             p.set("uLayers", static_cast<float>(volume.dims()[plan.stackAxis]));
+        if (bricked)
+            p.set("uVolumeDims", glm::vec3(volume.dims()));
+    }
+    if (bricked) {
+        drawBricks(scene, camera, settings, plan, {program, interior}, vertices, entryVertices, empty, target);
+        return plan;
     }
 
     // Empty space in front of and behind the visible bricks (view-aligned planes are cut to their
@@ -460,6 +471,203 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     }
     core::gl::lap(clock_, core::gl::Stage::Sampling);
     return plan;
+}
+
+void SliceRenderer::drawBricks(const core::Scene& scene, const core::Camera& camera, const SlicingSettings& settings,
+                               const SlicePlan& plan, BrickPrograms programs, const std::vector<glm::vec3>& vertices,
+                               GLsizei entryVertices, const core::EmptySpace* empty, const core::gl::Framebuffer& target)
+{
+    const core::Volume& volume = *scene.volume;
+    const core::BrickLayout layout = core::BrickLayout::make(volume.dims(), settings.brickSize, sliceApron(scene, camera, plan));
+    const auto planes = layout.planes(scene.worldBox(), volume.spacing());
+    const core::Box clip = scene.worldClipBox();
+    const std::vector<bool>* visible = empty ? &textures_.visibleBricks(layout, *empty) : nullptr;
+    const bool ortho = camera.projection == core::Projection::Ortho;
+    const bool mip = scene.compositing == core::Compositing::Mip;
+    const bool preintegrated = scene.classifier.classification == core::Classification::Preintegrated;
+    const std::optional<int> stackAxis =
+        settings.method == SlicingMethod::Axis2D ? std::optional<int>(plan.stackAxis) : std::nullopt;
+
+    // Each brick draws the unbricked triangles that reach its part, within its rectangle on
+    // screen, and keeps the fragments whose position lies in the part, half-open (BRICKED): the
+    // triangles and so each fragment's interpolated position are the unbricked frame's to the
+    // bit, and every fragment is one brick's. (Cut to the brick instead, polygons' edges snap to
+    // the rasteriser's grid apart and interpolate apart: seen, single pixels a sample off.)
+    struct Run {
+        const core::gl::Program* program;
+        GLint first;
+        GLsizei count;
+    };
+    struct Pass {
+        glm::ivec3 brick;
+        core::Box part;
+        std::vector<Run> entry, runs;
+    };
+    // Each polygon's first vertex (a fan of n vertices is n - 2 triangles) and which program it takes.
+    std::vector<GLint> starts{entryVertices};
+    std::vector<const core::gl::Program*> programOf;
+    for (std::size_t k = 0, plane = 0; k < plan.polygons.size(); ++k) {
+        starts.push_back(starts.back() + 3 * (static_cast<GLint>(plan.polygons[k].size()) - 2));
+        while (plan.planeEnds[plane] <= k)
+            ++plane;
+        const std::size_t planeFirst = plane == 0 ? 0 : plan.planeEnds[plane - 1];
+        programOf.push_back(k - planeFirst < plan.interiorCounts[plane] ? &programs.interior : &programs.planes);
+    }
+    const auto bounds = [](const Polygon& p) {
+        core::Box b{p[0], p[0]};
+        for (const glm::dvec3& v : p)
+            b = {glm::min(b.min, v), glm::max(b.max, v)};
+        return b;
+    };
+    const double margin = 1e-4 * glm::length(clip.size());
+    const auto reaches = [&](const core::Box& b, const core::Box& part) {
+        return glm::all(glm::lessThanEqual(b.min, part.max + margin)) && glm::all(glm::greaterThanEqual(b.max, part.min - margin));
+    };
+    std::vector<core::Box> polygonBounds;
+    for (const Polygon& p : plan.polygons)
+        polygonBounds.push_back(bounds(p));
+    const auto addRun = [](std::vector<Run>& runs, const core::gl::Program* program, GLint first, GLsizei count) {
+        if (!runs.empty() && runs.back().program == program && runs.back().first + runs.back().count == first)
+            runs.back().count += count;
+        else
+            runs.push_back({program, first, count});
+    };
+    std::vector<Pass> passes;
+    for (const glm::ivec3& b : core::visibilityOrder(planes, ortho, ortho ? camera.forward : camera.eye)) {
+        if (visible && !(*visible)[layout.index(b)])
+            continue;
+        const core::Box owned = core::BrickLayout::ownedBox(planes, b);
+        const core::Box part{glm::max(owned.min, clip.min), glm::min(owned.max, clip.max)};
+        if (part.empty())
+            continue;
+        Pass pass{b, part, {}, {}};
+        GLint entryFirst = 0;
+        for (const Polygon& face : plan.entryFaces) {
+            const auto count = static_cast<GLsizei>(3 * (face.size() - 2));
+            if (reaches(bounds(face), part))
+                addRun(pass.entry, &programs.planes, entryFirst, count);
+            entryFirst += count;
+        }
+        for (std::size_t k = 0; k < plan.polygons.size(); ++k)
+            if (reaches(polygonBounds[k], part))
+                addRun(pass.runs, programOf[k], starts[k], starts[k + 1] - starts[k]);
+        if (!pass.entry.empty() || !pass.runs.empty())
+            passes.push_back(std::move(pass));
+    }
+    // Early termination (DVR): before each brick a pass marks the pixels it covers that have
+    // saturated; its planes skip them.
+    const bool checks = !mip && settings.earlyExit < 1.0 && passes.size() > 1;
+    core::gl::lap(clock_, core::gl::Stage::Setup);
+    glClearColor(0, 0, 0, 0);
+    if (checks) {
+        prepareDepthStencil(target);
+        glBindFramebuffer(GL_FRAMEBUFFER, composite_.name());
+        glViewport(0, 0, target.size().x, target.size().y);
+        glClearStencil(0);
+        glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+        glEnable(GL_STENCIL_TEST);
+    } else {
+        target.bind();
+        glClear(GL_COLOR_BUFFER_BIT);
+    }
+    core::gl::lap(clock_, core::gl::Stage::Clear);
+    samples_ = 0;
+    if (passes.empty()) {
+        glDisable(GL_STENCIL_TEST);
+        return;
+    }
+    const core::gl::Program* saturated = checks ? &programs_.get({.vertexStage = "common_fullscreen.vert",
+                                                                  .fragmentStage = "slicer_saturated.frag",
+                                                                  .chunks = {},
+                                                                  .features = {}})
+                                                : nullptr;
+    const auto compositeState = [&] {
+        glBindVertexArray(vertexArray_.name());
+        glEnable(GL_BLEND);
+        glBlendEquation(mip ? GL_MAX : GL_FUNC_ADD);
+        glBlendFunc(mip ? GL_ONE : GL_ONE_MINUS_DST_ALPHA, GL_ONE);  // DVR front to back, premultiplied
+        glDisable(GL_DEPTH_TEST);
+        glDisable(GL_CULL_FACE);
+        if (checks) {
+            glStencilFunc(GL_EQUAL, 0, 0xFF);
+            glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+        }
+    };
+    compositeState();
+    glBindBuffer(GL_ARRAY_BUFFER, vertices_.name());
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(glm::vec3)), vertices.data(), GL_STREAM_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+    std::vector<GLuint> queries;
+    const auto draw = [&](const Run& run) {
+        run.program->use();
+        if (countSamples_) {
+            queries.push_back(0);
+            glGenQueries(1, &queries.back());
+            glBeginQuery(GL_SAMPLES_PASSED, queries.back());
+        }
+        glDrawArrays(GL_TRIANGLES, run.first, run.count);
+        if (countSamples_)
+            glEndQuery(GL_SAMPLES_PASSED);
+    };
+    const bool gradientTextures = scene.needsGradients() && !scene.gradientsOnTheFly;
+    const float earlyExit = static_cast<float>(settings.earlyExit);
+    constexpr float kFar = std::numeric_limits<float>::max();
+    for (std::size_t i = 0; i < passes.size(); ++i) {
+        const Pass& pass = passes[i];
+        const glm::ivec4 scissor = screenRectangle({pass.part.min - margin, pass.part.max + margin}, camera, target.size());
+        if (checks && i > 0) {
+            core::gl::lap(clock_, core::gl::Stage::Sampling);
+            markSaturated(*saturated, target, earlyExit, scissor, std::nullopt);
+            core::gl::lap(clock_, core::gl::Stage::Saturation);
+            glBindFramebuffer(GL_FRAMEBUFFER, composite_.name());
+            compositeState();
+        }
+        glActiveTexture(GL_TEXTURE0 + kScalarUnit);
+        glBindTexture(stackAxis ? GL_TEXTURE_2D_ARRAY : GL_TEXTURE_3D, textures_.scalarBrick(layout, pass.brick, stackAxis));
+        if (gradientTextures) {
+            glActiveTexture(GL_TEXTURE0 + core::gl::kGradientUnit);
+            glBindTexture(stackAxis ? GL_TEXTURE_2D_ARRAY : GL_TEXTURE_3D,
+                          textures_.gradientBrick(*scene.gradients, scene.gradientPacking, layout, pass.brick, stackAxis));
+        }
+        // The part, open to infinity where it meets the clip box's faces: a fragment there is
+        // the unbricked frame's whatever its position's rounding.
+        glm::vec3 lo(pass.part.min), hi(pass.part.max);
+        for (int a = 0; a < 3; ++a) {
+            if (pass.part.min[a] == clip.min[a])
+                lo[a] = -kFar;
+            if (pass.part.max[a] == clip.max[a])
+                hi[a] = kFar;
+        }
+        for (const core::gl::Program* p : {&programs.planes, &programs.interior}) {
+            p->use();
+            p->set("uBrickOrigin", glm::vec3(layout.textureOrigin(pass.brick)));
+            p->set("uBrickDims", glm::vec3(layout.textureDims(pass.brick)));
+            p->set("uPartMin", lo);
+            p->set("uPartMax", hi);
+        }
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(scissor.x, scissor.y, scissor.z, scissor.w);
+        if (preintegrated && !pass.entry.empty()) {
+            programs.planes.use();
+            programs.planes.set("uEntryFaces", 1.0f);
+            for (const Run& run : pass.entry)
+                draw(run);
+            programs.planes.use();
+            programs.planes.set("uEntryFaces", 0.0f);
+        }
+        for (const Run& run : pass.runs)
+            draw(run);
+        glDisable(GL_SCISSOR_TEST);
+    }
+    glDisable(GL_STENCIL_TEST);
+    for (GLuint query : queries) {
+        GLuint64 count = 0;
+        glGetQueryObjectui64v(query, GL_QUERY_RESULT, &count);
+        glDeleteQueries(1, &query);
+        samples_ += count;
+    }
+    core::gl::lap(clock_, core::gl::Stage::Sampling);
 }
 
 }  // namespace cornrow::slicer

@@ -66,6 +66,16 @@ private:
     void markSaturated(const core::gl::Program& saturated, const core::gl::Framebuffer& target, float earlyExit,
                        const glm::ivec4& scissor, std::optional<float> nextPlane);
 
+    // Bricked (SlicingSettings::brickSize): each visible brick's part of the planes, in
+    // visibility order, with its own textures; `programs` as draw() set them up.
+    struct BrickPrograms {
+        const core::gl::Program& planes;
+        const core::gl::Program& interior;  // KNOWN_LENGTH (and PRECLASSIFIED) for interior polygons
+    };
+    void drawBricks(const core::Scene& scene, const core::Camera& camera, const SlicingSettings& settings,
+                    const SlicePlan& plan, BrickPrograms programs, const std::vector<glm::vec3>& vertices,
+                    GLsizei entryVertices, const core::EmptySpace* empty, const core::gl::Framebuffer& target);
+
     bool countSamples_ = false;
     core::gl::StageClock* clock_ = nullptr;
     glm::ivec2 stencilSize_{0};

@@ -16,10 +16,12 @@ namespace cornrow::core::gl {
 
 class BrickCache {
 public:
-    // What a texture holds: the scalar (source null) or one gradient volume's packing, of one brick.
+    // What a texture holds: the scalar (source null) or one gradient volume's packing, of one
+    // brick, as a 3D texture (form 0) or a stack of 2D layers along axis form - 1.
     struct Key {
         const void* source = nullptr;
         int packing = 0;
+        int form = 0;
         std::size_t brick = 0;
         auto operator<=>(const Key&) const = default;
     };

@@ -180,28 +180,32 @@ void SceneTextures::useLayout(const BrickLayout& layout)
     }
 }
 
-GLuint SceneTextures::scalarBrick(const BrickLayout& layout, glm::ivec3 brick)
+GLuint SceneTextures::scalarBrick(const BrickLayout& layout, glm::ivec3 brick, std::optional<int> stackAxis)
 {
     useLayout(layout);
     const TexelConversion& conversion = texelConversion();
     const glm::ivec3 dims = layout.textureDims(brick);
     const std::size_t bytes = static_cast<std::size_t>(dims.x) * dims.y * dims.z * bytesPerTexel(conversion.format);
-    return bricks_.get({nullptr, 0, layout.index(brick)}, bytes, [&] {
+    return bricks_.get({nullptr, 0, stackAxis ? *stackAxis + 1 : 0, layout.index(brick)}, bytes, [&] {
         const std::vector<std::byte> texels = normaliseRegion(volume_, conversion, layout.textureOrigin(brick), dims);
+        if (stackAxis)
+            return uploadStack(volume_.name(), dims, texels, scalarLayout(conversion.format), *stackAxis);
         return upload3D(volume_.name(), dims, texels, scalarLayout(conversion.format));
     });
 }
 
 GLuint SceneTextures::gradientBrick(const GradientVolume& gradients, GradientPacking packing, const BrickLayout& layout,
-                                    glm::ivec3 brick)
+                                    glm::ivec3 brick, std::optional<int> stackAxis)
 {
     useLayout(layout);
     const PackedGradients& p = packed(gradients, packing);
     const TexelLayout texel = gradientLayout(packing);
     const glm::ivec3 dims = layout.textureDims(brick);
     const std::size_t bytes = static_cast<std::size_t>(dims.x) * dims.y * dims.z * texel.bytes;
-    return bricks_.get({&gradients, static_cast<int>(packing) + 1, layout.index(brick)}, bytes, [&] {
+    return bricks_.get({&gradients, static_cast<int>(packing) + 1, stackAxis ? *stackAxis + 1 : 0, layout.index(brick)}, bytes, [&] {
         const std::vector<std::byte> texels = copyRegion(p.texels.data(), p.dims, texel.bytes, layout.textureOrigin(brick), dims);
+        if (stackAxis)
+            return uploadStack(volume_.name() + " gradients", dims, texels, texel, *stackAxis);
         return upload3D(volume_.name() + " gradients", dims, texels, texel);
     });
 }

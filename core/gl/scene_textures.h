@@ -65,11 +65,13 @@ public:
 
     // Bricked rendering (core/brick_layout.h): per brick a texture of the scalar and one of the
     // gradients, cut from the volume (and the packed gradients) on first use and kept within the
-    // GPU budget, least recently used out first. A new layout drops the old one's bricks.
+    // GPU budget, least recently used out first; a 3D texture, or with `stackAxis` (axis2d) a
+    // stack of 2D layers along that axis. A new layout drops the old one's bricks.
     void setGpuBudget(std::size_t bytes) { bricks_.setBudget(bytes); }
     std::size_t gpuBudget() const { return bricks_.budget(); }
-    GLuint scalarBrick(const BrickLayout& layout, glm::ivec3 brick);
-    GLuint gradientBrick(const GradientVolume& gradients, GradientPacking packing, const BrickLayout& layout, glm::ivec3 brick);
+    GLuint scalarBrick(const BrickLayout& layout, glm::ivec3 brick, std::optional<int> stackAxis = std::nullopt);
+    GLuint gradientBrick(const GradientVolume& gradients, GradientPacking packing, const BrickLayout& layout, glm::ivec3 brick,
+                         std::optional<int> stackAxis = std::nullopt);
     // The bytes of one brick's scalar and gradient textures at most (budgets are checked against it).
     std::size_t brickBytes(const BrickLayout& layout, std::optional<GradientPacking> gradients) const;
     const BrickCache& brickCache() const { return bricks_; }
