@@ -19,13 +19,23 @@ double depthIntegral(double a)
     return a >= 1.0 ? 1.0 : (1.0 - a) * std::log1p(-a) + a;
 }
 
-// Mean extinction -ln(1 - a) over a linear from a0 to a1 (both in [0, 1], not both 1).
-double meanExtinction(double a0, double a1)
+// Mean extinction -ln(1 - a) over a linear from a0 to a1 (both in [0, 1], not both 1), given
+// also their transparencies u = 1 - a, which near an opaque end are exact where a rounds to 1
+// (seen: a pre-integration table's row from t = 1 came out NaN). Below a = 1/2 from the depth
+// integral H(a), accurate near 0; above from K(u) = integral_u^1 -ln(s) ds = u - u ln(u) (less a
+// constant), accurate near u = 0.
+double meanExtinction(double a0, double a1, double u0, double u1)
 {
     const double d = a1 - a0;
-    if (std::abs(d) <= 1e-6 * (1.0 - std::max(a0, a1)))
-        return -std::log1p(-0.5 * (a0 + a1));  // the mean of a nearly constant function: its midpoint
-    return (depthIntegral(a1) - depthIntegral(a0)) / d;
+    if (std::abs(d) <= 1e-6 * std::min(u0, u1)) {
+        // The mean of a nearly constant function: its midpoint.
+        const double a = 0.5 * (a0 + a1);
+        return a <= 0.5 ? -std::log1p(-a) : -std::log(0.5 * (u0 + u1));
+    }
+    if (std::max(a0, a1) <= 0.5)
+        return (depthIntegral(a1) - depthIntegral(a0)) / d;
+    const auto k = [](double u) { return u > 0.0 ? u - u * std::log(u) : 0.0; };
+    return (k(u0) - k(u1)) / (u0 - u1);
 }
 
 // Gauss-Legendre, 8 points on [0, 1].
@@ -54,7 +64,11 @@ glm::dvec4 integratePiece(const glm::dvec4& rgba0, const glm::dvec4& rgba1, doub
     // (An opacity of 1 at one end only is a point: its optical depth stays finite.)
     // Optical depth from 0 to x, where a(x) = a0 + (a1 - a0) x / L.
     const double slope = (a1 - a0) / length;
-    const auto depth = [&](double x) { return x * meanExtinction(a0, std::clamp(a0 + slope * x, 0.0, 1.0)); };
+    const double transparency = 1.0 - a0;  // u = 1 - a, which runs linearly too
+    const auto depth = [&](double x) {
+        const double u = std::clamp(transparency - slope * x, 0.0, 1.0);
+        return x * meanExtinction(a0, std::clamp(a0 + slope * x, 0.0, 1.0), transparency, u);
+    };
     const double total = depth(length);
     const double alpha = -std::expm1(-total);
     if (c0 == c1)
@@ -228,8 +242,11 @@ std::vector<glm::vec4> preintegrationTable(const TransferFunction& tf, int size,
                 // Opaque within the segment: the colour it shows, at the largest extinction.
                 entry = glm::vec4(glm::vec3(glm::dvec3(segment)), static_cast<float>(kMaxExtinction));
             } else if (segment.a > 0.0) {
+                // Straight colour: a mean of the function's colours, so within [0, 1]; clamped, as
+                // the division of a faint segment's rounding could leave it (seen: inf in float,
+                // and NaN where the shader weighs it by an opacity of 0).
                 const double extinction = std::min(-std::log1p(-segment.a) / length, kMaxExtinction);
-                entry = glm::vec4(glm::vec3(glm::dvec3(segment) / segment.a), static_cast<float>(extinction));
+                entry = glm::vec4(glm::vec3(glm::clamp(glm::dvec3(segment) / segment.a, 0.0, 1.0)), static_cast<float>(extinction));
             } else {
                 entry = glm::vec4(glm::vec3(glm::dvec3(tf.evaluate(0.5 * (front + last)))), 0.0f);
             }

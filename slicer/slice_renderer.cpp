@@ -260,7 +260,9 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
 
     const core::Volume& volume = *scene.volume;
     glActiveTexture(GL_TEXTURE0 + kScalarUnit);
-    if (stacks)
+    if (bricked)
+        ;  // each brick binds its own (drawBricks)
+    else if (stacks)
         glBindTexture(GL_TEXTURE_2D_ARRAY, textures_.scalarStack(plan.stackAxis));
     else
         glBindTexture(GL_TEXTURE_3D, textures_.scalar3D().name());

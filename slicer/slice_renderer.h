@@ -12,7 +12,9 @@
 // fragments in front of the visible bricks fail a depth test, and behind them, in DVR, the
 // saturation passes mark them done), early termination (DVR), pre-integrated classification (DVR: a fragment
 // classifies the segment to the next plane; the clip box's entry faces own the stretch to the
-// first plane). Leaves out: isosurfaces (the ray caster's),
+// first plane), bricked volumes (SlicingSettings::brickSize: each visible brick, in visibility
+// order, draws the unbricked triangles that reach it and keeps the fragments in its part, so the
+// image is the unbricked one). Leaves out: isosurfaces (the ray caster's),
 // on-the-fly gradients.
 
 #include "core/camera.h"

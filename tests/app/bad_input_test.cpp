@@ -146,9 +146,9 @@ const std::vector<Row>& rows()
          "cornrow render --volume synthetic:constant:dims=2x2x2,spacing=1000,1000,1 --step 1/1024",
          "2048000 planes, more than the slicers' 65536"},
         // GL
-        {"GL", "dims beyond GL_MAX_3D_TEXTURE_SIZE in a mode that draws one texture (the ray caster bricks them)",
-         "cornrow render --volume synthetic:constant:dims=4096x1x1 --out a.png",
-         "exceed GL_MAX_3D_TEXTURE_SIZE 2048) is in --mode ray only so far", {}, {"a.png"}},
+        {"GL", "dims beyond GL_MAX_3D_TEXTURE_SIZE in the 2D slice view (one texture; the other modes brick them)",
+         "cornrow render --volume synthetic:constant:dims=4096x1x1 --mode slice --out a.png",
+         "dims 4096x1x1 exceed GL_MAX_3D_TEXTURE_SIZE 2048", {}, {"a.png"}},
         {"GL", "a brick size below 2", "cornrow render --mode ray --brick-size 1 --out a.png",
          "--brick-size: expected an integer in 2..4096, got '1'", {}, {"a.png"}},
         {"GL", "a GPU budget smaller than one brick", "cornrow render --mode ray --brick-size 64 --gpu-budget 0.5 --out a.png",

@@ -227,8 +227,9 @@ TEST_CASE("every bad input is exit 2 with one line naming it", "[app]")
     checkBadInput("info " + d("junk.nii"), "junk.nii");
     std::ofstream(d("short.nii")) << "short";
     checkBadInput("info " + d("short.nii"), "short.nii");
-    // GL limits: llvmpipe's 3D textures stop at 2048 (real GPUs at 2048 to 16384).
-    checkBadInput("render --volume synthetic:constant:dims=17000x1x1", "GL_MAX_3D_TEXTURE_SIZE");
+    // GL limits: llvmpipe's 3D textures stop at 2048 (real GPUs at 2048 to 16384); the renderers
+    // brick such a volume, the 2D slice view takes one texture.
+    checkBadInput("render --mode slice --volume synthetic:constant:dims=17000x1x1", "GL_MAX_3D_TEXTURE_SIZE");
     checkBadInput("render --bogus", "--bogus");
     checkBadInput("render --slices many", "--slices");
     checkBadInput("render --size", "--size");
@@ -284,7 +285,7 @@ TEST_CASE("a failing render leaves no output file behind", "[app]")
     test::TempDir dir;
     const auto png = (dir / "a.png").string();
     checkBadInput("render --volume synthetic:nope --out " + png, "nope");
-    checkBadInput("render --volume synthetic:constant:dims=17000x1x1 --out " + png, "GL_MAX_3D_TEXTURE_SIZE");
+    checkBadInput("render --mode slice --volume synthetic:constant:dims=17000x1x1 --out " + png, "GL_MAX_3D_TEXTURE_SIZE");
     checkBadInput("render --out " + (dir / "no" / "a.png").string(), "does not exist");
     CHECK(std::filesystem::is_empty(dir.path()));
 }

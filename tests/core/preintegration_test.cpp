@@ -90,6 +90,26 @@ TEST_CASE("an opacity of 1 at one point has finite optical depth; over a stretch
     CHECK(opaque.g == Approx(0.9));
 }
 
+TEST_CASE("a segment that starts opaque and turns transparent is finite, against brute force", "[preintegration]")
+{
+    // From the ramp's top (opacity 1) down: where 1 - a rounded to 0 the depth was 0 * inf and
+    // the table's row from t = 1 came out NaN (the pre-integrated renderers' black speckles).
+    const TransferFunction ramp({{0.0, {0.0, 0.0, 0.0, 0.0}}, {1.0, {1.0, 0.5, 0.25, 1.0}}}, "ramp");
+    const core::SegmentIntegrator integrator(ramp);
+    for (const double back : {0.999, 0.99, 0.95, 0.8}) {
+        const glm::dvec4 down = integrator.integrate(1.0, back, 0.5);
+        INFO("t from 1 to " << back);
+        CHECK(std::isfinite(down.r));
+        CHECK(std::isfinite(down.a));
+        const glm::dvec4 brute = bruteForce([&](double u) { return ramp.evaluate(1.0 + (back - 1.0) * u); }, 0.5);
+        CHECK(largestDifference(down, brute) < 1e-4);
+    }
+    for (const glm::vec4& entry : core::preintegrationTable(ramp, 256, 0.5)) {
+        REQUIRE(std::isfinite(entry.r));
+        REQUIRE(std::isfinite(entry.a));
+    }
+}
+
 TEST_CASE("segments across breakpoints, both directions, against brute force", "[preintegration]")
 {
     const core::SegmentIntegrator integrator(kBand);
