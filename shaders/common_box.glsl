@@ -26,5 +26,10 @@ vec3 brickTexel(vec3 p, vec3 volumeDims, vec3 origin, vec3 dims)
         vec3 back = q * dims;
         q = uintBitsToFloat(floatBitsToUint(q) + uvec3(lessThan(back, u)) * use - uvec3(greaterThan(back, u)) * use);
     }
-    return q;
+    // Where dims is not a power of two some u have no q (q dims skips them). What must then
+    // agree is the unit's fixed-point coordinate, u in 1/256 texels rounded to nearest, ties to
+    // even (llvmpipe; u * 256 is exact): if it does not, q steps to u's other side.
+    vec3 back = q * dims;
+    uvec3 across = uvec3(notEqual(roundEven(back * 256.0), roundEven(u * 256.0))) * use;
+    return uintBitsToFloat(floatBitsToUint(q) + across * uvec3(lessThan(back, u)) - across * uvec3(greaterThan(back, u)));
 }

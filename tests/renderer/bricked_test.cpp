@@ -65,11 +65,7 @@ void checkBricksMatch(const core::Volume& volume, const std::vector<Case>& cases
                 const core::Image bricked = renderer.render(mode, scene, camera, sampling, size);
                 const double e = core::rmse(bricked, whole, core::Channels::Rgba);
                 INFO(volume.name() << ", " << toString(mode) << ", " << c.name << ", brick size " << brickSize << ": RMSE " << e);
-                // The slicers on the MRI: single pixels one 8-bit texel step off (seen: RMSE up to
-                // 3.9e-5 at 128x128, one pixel 0.006), not yet explained; the ray caster and every
-                // mode on Marschner-Lobb stay within 1e-5 (most within 1e-7).
-                const bool open = mode != renderer::Mode::Ray && volume.name().find("ch2") != std::string::npos;
-                CHECK(e <= (open ? 5e-5 : 1e-5));
+                CHECK(e <= 1e-5);
             }
         }
 }
