@@ -26,6 +26,8 @@
 #include <iostream>
 #include <sstream>
 
+#include <sys/resource.h>
+
 namespace cornrow::app {
 
 namespace {
@@ -36,8 +38,18 @@ struct RenderSummary {
     renderer::FrameFacts facts;
     std::optional<double> samplesPerRay;
     std::size_t textureBytes = 0;
+    std::size_t brickPeakBytes = 0;  // bricked: the most the brick textures held at once
+    std::size_t brickUploads = 0;
     std::optional<reference::ReferenceError> referenceError;  // --mode reference
 };
+
+// The process's peak resident memory so far (Linux reports kilobytes).
+std::size_t peakResidentBytes()
+{
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<std::size_t>(usage.ru_maxrss) * 1024;
+}
 
 nlohmann::json optional(const std::optional<double>& v)
 {
@@ -80,6 +92,14 @@ nlohmann::json statsJson(const FrameOptions& o, const core::Volume& volume, cons
     j["render_scale"] = optional(r.facts.renderScale);
     j["render_size"] = r.facts.renderSize ? nlohmann::json{r.facts.renderSize->x, r.facts.renderSize->y} : nlohmann::json(nullptr);
     j["texture_bytes"] = r.textureBytes;
+    // Memory: the process's peak resident size (a mapped volume's pages count while touched) and
+    // the GPU's textures: whole ones uploaded, and bricks at their peak within the budget.
+    j["memory"] = {{"peak_resident_bytes", peakResidentBytes()},
+                   {"volume_mapped", volume.mapped()},
+                   {"brick_size", r.facts.brickSize ? nlohmann::json(*r.facts.brickSize) : nlohmann::json(nullptr)},
+                   {"brick_peak_gpu_bytes", r.brickPeakBytes},
+                   {"brick_uploads", r.brickUploads},
+                   {"gpu_texture_bytes", r.textureBytes + r.brickPeakBytes}};
     j["window"] = {{"centre", window.centre}, {"width", window.width}};
     j["volume"] = {{"name", volume.name()},
                    {"dims", {volume.dims().x, volume.dims().y, volume.dims().z}},
@@ -202,6 +222,8 @@ int runRender(const std::vector<std::string>& args)
             image = target.read();
         }
         summary.textureBytes = renderer.textures().bytesUploaded();
+        summary.brickPeakBytes = renderer.textures().brickCache().peakResidentBytes();
+        summary.brickUploads = renderer.textures().brickCache().uploads();
     } catch (const core::SceneError& e) {
         throw core::InputError(describeRefusal(e, parsed));
     }

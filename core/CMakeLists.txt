@@ -9,6 +9,7 @@ add_library(cornrow_core STATIC
   image.cpp
   image_io.cpp
   input_limits.cpp
+  mapped_file.cpp
   image_labels.cpp
   image_metrics.cpp
   orientation.cpp

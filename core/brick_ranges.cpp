@@ -33,33 +33,67 @@ float texelAt(const NormalisedVoxels& v, std::size_t i)
 
 }  // namespace
 
-BrickRanges computeBrickRanges(const NormalisedVoxels& voxels, glm::ivec3 dims, int brickSize)
+namespace {
+
+BrickRanges emptyRanges(const TextureMapping& mapping, glm::ivec3 dims, int brickSize)
 {
     BrickRanges r;
     r.brickSize = brickSize;
     r.dims = dims;
     r.bricks = (dims + brickSize - 1) / brickSize;
-    r.mapping = voxels.mapping;
+    r.mapping = mapping;
     r.range.assign(static_cast<std::size_t>(r.bricks.x) * r.bricks.y * r.bricks.z,
                    glm::vec2(std::numeric_limits<float>::max(), std::numeric_limits<float>::lowest()));
+    return r;
+}
+
+// The ranges of brick row `bz` (each brick with the voxel beyond each face), from texels that hold
+// whole slices from `zBase` on.
+void rangesOfRow(BrickRanges& r, const NormalisedVoxels& voxels, int bz, int zBase)
+{
+    const glm::ivec3 dims = r.dims;
+    const int brickSize = r.brickSize;
+    const int z0 = std::max(bz * brickSize - 1, 0), z1 = std::min((bz + 1) * brickSize, dims.z - 1);
+    for (int z = z0; z <= z1; ++z)
+        for (int by = 0; by < r.bricks.y; ++by) {
+            const int y0 = std::max(by * brickSize - 1, 0), y1 = std::min((by + 1) * brickSize, dims.y - 1);
+            for (int y = y0; y <= y1; ++y)
+                for (int bx = 0; bx < r.bricks.x; ++bx) {
+                    const int x0 = std::max(bx * brickSize - 1, 0), x1 = std::min((bx + 1) * brickSize, dims.x - 1);
+                    glm::vec2& range = r.range[r.index({bx, by, bz})];
+                    const std::size_t row = (static_cast<std::size_t>(z - zBase) * dims.y + y) * dims.x;
+                    for (int x = x0; x <= x1; ++x) {
+                        const float t = texelAt(voxels, row + static_cast<std::size_t>(x));
+                        range.x = std::min(range.x, t);
+                        range.y = std::max(range.y, t);
+                    }
+                }
+        }
+}
+
+}  // namespace
+
+BrickRanges computeBrickRanges(const NormalisedVoxels& voxels, glm::ivec3 dims, int brickSize)
+{
+    BrickRanges r = emptyRanges(voxels.mapping, dims, brickSize);
     // One brick row of z at a time per thread: each writes only its own bricks.
+    parallelFor(0, r.bricks.z, [&](int bz) { rangesOfRow(r, voxels, bz, 0); });
+    return r;
+}
+
+BrickRanges computeBrickRanges(const Volume& volume, const TexelConversion& conversion, int brickSize)
+{
+    const glm::ivec3 dims = volume.dims();
+    BrickRanges r = emptyRanges(conversion.mapping, dims, brickSize);
+    const std::size_t slice = static_cast<std::size_t>(dims.x) * dims.y;
+    // Per brick row its slab of slices, normalised on its own and released after: no whole copy,
+    // and a mapped volume's pages leave resident memory as the rows are done.
     parallelFor(0, r.bricks.z, [&](int bz) {
         const int z0 = std::max(bz * brickSize - 1, 0), z1 = std::min((bz + 1) * brickSize, dims.z - 1);
-        for (int z = z0; z <= z1; ++z)
-            for (int by = 0; by < r.bricks.y; ++by) {
-                const int y0 = std::max(by * brickSize - 1, 0), y1 = std::min((by + 1) * brickSize, dims.y - 1);
-                for (int y = y0; y <= y1; ++y)
-                    for (int bx = 0; bx < r.bricks.x; ++bx) {
-                        const int x0 = std::max(bx * brickSize - 1, 0), x1 = std::min((bx + 1) * brickSize, dims.x - 1);
-                        glm::vec2& range = r.range[r.index({bx, by, bz})];
-                        const std::size_t row = (static_cast<std::size_t>(z) * dims.y + y) * dims.x;
-                        for (int x = x0; x <= x1; ++x) {
-                            const float t = texelAt(voxels, row + static_cast<std::size_t>(x));
-                            range.x = std::min(range.x, t);
-                            range.y = std::max(range.y, t);
-                        }
-                    }
-            }
+        const NormalisedVoxels slab{conversion.format, normaliseRegion(volume, conversion, {0, 0, z0}, {dims.x, dims.y, z1 - z0 + 1}),
+                                    conversion.mapping};
+        rangesOfRow(r, slab, bz, z0);
+        volume.releaseVoxels(static_cast<std::size_t>(z0) * slice, static_cast<std::size_t>(z1 - z0 + 1) * slice);
     });
     return r;
 }

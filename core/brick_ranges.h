@@ -31,6 +31,8 @@ struct BrickRanges {
 };
 
 BrickRanges computeBrickRanges(const NormalisedVoxels& voxels, glm::ivec3 dims, int brickSize = 8);
+// The same ranges from the volume itself, a slab of slices at a time (no whole normalised copy).
+BrickRanges computeBrickRanges(const Volume& volume, const TexelConversion& conversion, int brickSize = 8);
 
 // Per brick: can the classifier give any value of its range an opacity above 0? The range's t
 // span is widened by `margin`, how far the GPU's interpolated table reaches beyond a feature: by

@@ -37,7 +37,7 @@ std::string dimsText(glm::ivec3 dims)
 
 }  // namespace
 
-std::size_t checkedVoxelCount(const std::string& name, glm::ivec3 dims, VoxelType type)
+std::size_t checkedMappedVoxelCount(const std::string& name, glm::ivec3 dims, VoxelType type)
 {
     if (dims.x <= 0 || dims.y <= 0 || dims.z <= 0)
         throw InputError(name + ": dims " + dimsText(dims) + " must all be positive");
@@ -51,7 +51,13 @@ std::size_t checkedVoxelCount(const std::string& name, glm::ivec3 dims, VoxelTyp
     const std::size_t voxelBytes = bytesPerVoxel(type);
     if (count > std::numeric_limits<std::size_t>::max() / voxelBytes)
         throw InputError(name + ": dims " + dimsText(dims) + " overflow the byte size");
-    checkFitsMemory(name + ": dims " + dimsText(dims) + " of " + std::string(toString(type)), count * voxelBytes);
+    return count;
+}
+
+std::size_t checkedVoxelCount(const std::string& name, glm::ivec3 dims, VoxelType type)
+{
+    const std::size_t count = checkedMappedVoxelCount(name, dims, type);
+    checkFitsMemory(name + ": dims " + dimsText(dims) + " of " + std::string(toString(type)), count * bytesPerVoxel(type));
     return count;
 }
 
@@ -70,6 +76,37 @@ Volume::Volume(std::string name, glm::ivec3 dims, glm::dvec3 spacing, VoxelType 
     indexToWorld_ = glm::dmat4(1.0);
     for (int axis = 0; axis < 3; ++axis)
         indexToWorld_[axis][axis] = spacing[axis];
+}
+
+Volume::Volume(std::string name, glm::ivec3 dims, glm::dvec3 spacing, VoxelType type, std::shared_ptr<const MappedFile> mapping)
+    : name_(std::move(name)), dims_(dims), spacing_(spacing), type_(type), mapping_(std::move(mapping))
+{
+    voxelCount_ = checkedMappedVoxelCount(name_, dims, type);
+    for (int axis = 0; axis < 3; ++axis)
+        if (!(spacing[axis] > 0.0) || !std::isfinite(spacing[axis])) {
+            std::ostringstream s;
+            s << name_ << ": spacing " << spacing.x << "," << spacing.y << "," << spacing.z
+              << " must be positive and finite";
+            throw InputError(s.str());
+        }
+    if (!mapping_ || mapping_->bytes().size() != voxelCount_ * bytesPerVoxel(type))
+        throw InputError(name_ + ": the mapped bytes are not the voxels' " + std::to_string(voxelCount_ * bytesPerVoxel(type)));
+    indexToWorld_ = glm::dmat4(1.0);
+    for (int axis = 0; axis < 3; ++axis)
+        indexToWorld_[axis][axis] = spacing[axis];
+}
+
+std::span<std::byte> Volume::bytes()
+{
+    if (mapping_)
+        throw InternalError(name_ + ": a mapped volume is read-only");
+    return bytes_;
+}
+
+void Volume::releaseVoxels(std::size_t first, std::size_t count) const
+{
+    if (mapping_)
+        mapping_->release(first * bytesPerVoxel(type_), count * bytesPerVoxel(type_));
 }
 
 double Volume::value(std::size_t i) const

@@ -4,14 +4,17 @@
 // index-to-world transform where the format gives one. Conversion to normalised texture values is
 // a separate, explicit step (texture_data.h); nothing here knows about GL.
 
+#include "core/mapped_file.h"
 #include "core/orientation.h"
 #include "core/voxel_type.h"
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -34,13 +37,16 @@ public:
     // Zero-filled storage. Throws InputError naming `name` for non-positive dims or spacing, a
     // voxel count whose byte size overflows, or one larger than this machine's memory.
     Volume(std::string name, glm::ivec3 dims, glm::dvec3 spacing, VoxelType type);
+    // Read-only storage on a file's mapped bytes (out of core: not held in memory, not checked
+    // against it). Throws InputError if the mapping's length is not the voxels' byte size.
+    Volume(std::string name, glm::ivec3 dims, glm::dvec3 spacing, VoxelType type, std::shared_ptr<const MappedFile> mapping);
 
     const std::string& name() const { return name_; }
     glm::ivec3 dims() const { return dims_; }
     glm::dvec3 spacing() const { return spacing_; }
     VoxelType type() const { return type_; }
     std::size_t voxelCount() const { return voxelCount_; }
-    std::size_t byteSize() const { return bytes_.size(); }
+    std::size_t byteSize() const { return voxelCount_ * bytesPerVoxel(type_); }
     // Physical size of the box, dims times spacing (the renderers centre it at the origin).
     glm::dvec3 extent() const { return glm::dvec3(dims_) * spacing_; }
 
@@ -60,8 +66,13 @@ public:
     const AnalyticField& analytic() const { return analytic_; }
     void setAnalytic(AnalyticField field) { analytic_ = std::move(field); }
 
-    std::span<std::byte> bytes() { return bytes_; }
-    std::span<const std::byte> bytes() const { return bytes_; }
+    // A mapped volume's bytes are read-only: the writable span throws InternalError for it.
+    std::span<std::byte> bytes();
+    std::span<const std::byte> bytes() const { return mapping_ ? mapping_->bytes() : std::span<const std::byte>(bytes_); }
+    bool mapped() const { return mapping_ != nullptr; }
+    // A pass over a mapped volume is done with voxels [first, first + count): their pages leave
+    // this process's resident memory (MappedFile::release). Nothing for a volume in memory.
+    void releaseVoxels(std::size_t first, std::size_t count) const;
 
     // Typed access; T must match type() (asserted).
     template <typename T> std::span<T> voxels();
@@ -85,6 +96,7 @@ private:
     VoxelType type_;
     std::size_t voxelCount_ = 0;
     std::vector<std::byte> bytes_;
+    std::shared_ptr<const MappedFile> mapping_;  // instead of bytes_, when out of core
     Rescale rescale_;
     glm::dmat4 indexToWorld_;
     std::string orientationSource_ = "spacing";
@@ -102,13 +114,27 @@ void assertVoxelType(VoxelType actual, VoxelType expected);
 template <typename T> std::span<T> Volume::voxels()
 {
     assertVoxelType(type_, voxelTypeOf<std::remove_const_t<T>>());
-    return {reinterpret_cast<T*>(bytes_.data()), voxelCount_};
+    return {reinterpret_cast<T*>(bytes().data()), voxelCount_};
 }
 
 template <typename T> std::span<const T> Volume::voxels() const
 {
     assertVoxelType(type_, voxelTypeOf<std::remove_const_t<T>>());
-    return {reinterpret_cast<const T*>(bytes_.data()), voxelCount_};
+    return {reinterpret_cast<const T*>(bytes().data()), voxelCount_};
+}
+
+// Calls f(span, firstVoxel) for consecutive runs of whole z slices (about 16 MiB each) and
+// releases each after it (a mapped volume's pages leave resident memory as the pass goes).
+template <typename F> void forEachSlab(const Volume& volume, F&& f)
+{
+    const std::size_t slice = static_cast<std::size_t>(volume.dims().x) * volume.dims().y;
+    const std::size_t slices = std::max<std::size_t>(1, (std::size_t{16} << 20) / std::max<std::size_t>(slice * bytesPerVoxel(volume.type()), 1));
+    for (std::size_t z = 0; z < static_cast<std::size_t>(volume.dims().z); z += slices) {
+        const std::size_t first = z * slice;
+        const std::size_t count = std::min(slices, static_cast<std::size_t>(volume.dims().z) - z) * slice;
+        visitVoxels(volume, [&](auto voxels) { f(voxels.subspan(first, count), first); });
+        volume.releaseVoxels(first, count);
+    }
 }
 
 // Calls f with a typed span of the volume's voxels: visitVoxels(v, [](auto span) { ... }).
@@ -126,5 +152,7 @@ template <typename Volume_, typename F> decltype(auto) visitVoxels(Volume_& volu
 // Throws InputError "NAME: ..." for non-positive dims, or dims whose byte size overflows or does
 // not fit this machine's memory. Returns the voxel count. Used by loaders before they read.
 std::size_t checkedVoxelCount(const std::string& name, glm::ivec3 dims, VoxelType type);
+// The same checks but the memory's (a mapped volume's voxels stay in its file).
+std::size_t checkedMappedVoxelCount(const std::string& name, glm::ivec3 dims, VoxelType type);
 
 }  // namespace cornrow::core

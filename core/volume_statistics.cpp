@@ -30,7 +30,8 @@ VolumeStatistics computeStatistics(const Volume& volume, int histogramBins)
     double lo = std::numeric_limits<double>::infinity();
     double hi = -lo;
     double sum = 0.0;
-    visitVoxels(volume, [&](auto voxels) {
+    // Slab by slab: a mapped volume's pages leave resident memory as the pass goes.
+    forEachSlab(volume, [&](auto voxels, std::size_t) {
         for (const auto stored : voxels) {
             const double v = rescale.slope * static_cast<double>(stored) + rescale.intercept;
             if (std::isnan(v)) {
@@ -53,7 +54,7 @@ VolumeStatistics computeStatistics(const Volume& volume, int histogramBins)
     stats.histogram.assign(static_cast<std::size_t>(std::max(histogramBins, 1)), 0);
     const double scale = hi > lo ? static_cast<double>(stats.histogram.size()) / (hi - lo) : 0.0;
     const auto lastBin = stats.histogram.size() - 1;
-    visitVoxels(volume, [&](auto voxels) {
+    forEachSlab(volume, [&](auto voxels, std::size_t) {
         for (const auto stored : voxels) {
             const double v = rescale.slope * static_cast<double>(stored) + rescale.intercept;
             if (!std::isfinite(v))

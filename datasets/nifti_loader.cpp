@@ -326,6 +326,8 @@ public:
 
     // Whether the gzip stream ended before its trailer (its CRC and length).
     bool cutShort() const { return cutShort_; }
+    // Whether the file is gzipped (known once something has been read).
+    bool gzipped() const { return gzdirect(file_.get()) == 0; }
 
     std::size_t skip(std::size_t n)
     {
@@ -469,9 +471,14 @@ core::Volume loadNifti(const std::filesystem::path& path)
     // nifti1_io truncates a fractional offset the same way.
     const auto voxOffset = static_cast<std::size_t>(h.voxOffset);
 
-    const std::size_t voxelCount = core::checkedVoxelCount(name, dims, *datatype.type);
-    checkClaimFitsFile(path, name, voxOffset, voxelCount * static_cast<std::size_t>(datatype.bits / 8));
-    core::Volume volume(name, dims, spacing, *datatype.type);
+    const std::size_t voxelCount = core::checkedMappedVoxelCount(name, dims, *datatype.type);
+    const std::size_t expected = voxelCount * static_cast<std::size_t>(datatype.bits / 8);
+    checkClaimFitsFile(path, name, voxOffset, expected);
+    // Uncompressed, stored as the volume holds it, in the host's byte order: the file is the
+    // volume, mapped rather than read (out of core).
+    const bool mapped = !in.gzipped() && datatype.conversion == Conversion::None && !(h.swapped && datatype.bits > 8);
+    core::Volume volume = mapped ? core::Volume(name, dims, spacing, *datatype.type, core::MappedFile::open(path, voxOffset, expected))
+                                 : core::Volume(name, dims, spacing, *datatype.type);
 
     if (std::isfinite(h.sclSlope) && h.sclSlope != 0.0f) {
         const core::Rescale rescale{h.sclSlope, std::isfinite(h.sclInter) ? h.sclInter : 0.0};
@@ -495,8 +502,9 @@ core::Volume loadNifti(const std::filesystem::path& path)
         volume.setIndexToWorld(*indexToWorld);
     }
 
+    if (mapped)
+        return volume;
     const std::size_t skipped = in.skip(voxOffset - kHeaderBytes);
-    const std::size_t expected = voxelCount * static_cast<std::size_t>(datatype.bits / 8);
     if (skipped < voxOffset - kHeaderBytes)
         throwTruncated(name, expected, 0);
     readVoxels(in, name, datatype, h.swapped, volume);

@@ -156,7 +156,7 @@ core::Volume loadRaw(const std::filesystem::path& path)
     if (layout.headerBytes > actual)
         throw core::InputError(name + ": \"header_bytes\" " + std::to_string(layout.headerBytes) + " is more than the file's " +
                                std::to_string(actual) + " bytes");
-    const std::size_t count = core::checkedVoxelCount(name, layout.dims, layout.type);
+    const std::size_t count = core::checkedMappedVoxelCount(name, layout.dims, layout.type);
     const std::uint64_t expected = count * core::bytesPerVoxel(layout.type) + layout.headerBytes;
     if (actual != expected) {
         std::ostringstream s;
@@ -167,19 +167,26 @@ core::Volume loadRaw(const std::filesystem::path& path)
         s << " need " << expected << (actual < expected ? " (truncated?)" : "");
         throw core::InputError(s.str());
     }
+    const bool swapped = core::bytesPerVoxel(layout.type) > 1 && layout.bigEndian == hostIsLittleEndian();
+    const auto placed = [&](core::Volume volume) {
+        if (layout.indexToWorld) {
+            volume.setIndexToWorld(*layout.indexToWorld);
+            volume.setOrientationSource("raw sidecar");
+        }
+        return volume;
+    };
+    // In the host's byte order the file is the volume: mapped, not read (out of core).
+    if (!swapped)
+        return placed(core::Volume(name, layout.dims, layout.spacing, layout.type,
+                                   core::MappedFile::open(path, layout.headerBytes, count * core::bytesPerVoxel(layout.type))));
     core::Volume volume(name, layout.dims, layout.spacing, layout.type);
-    if (layout.indexToWorld) {
-        volume.setIndexToWorld(*layout.indexToWorld);
-        volume.setOrientationSource("raw sidecar");
-    }
     std::ifstream in(path, std::ios::binary);
     in.seekg(static_cast<std::streamoff>(layout.headerBytes));
     const auto bytes = volume.bytes();
     if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size())))
         throw core::InputError(name + ": read failed");
-    if (layout.bigEndian == hostIsLittleEndian())
-        swapBytesInPlace(bytes, core::bytesPerVoxel(layout.type));
-    return volume;
+    swapBytesInPlace(bytes, core::bytesPerVoxel(layout.type));
+    return placed(std::move(volume));
 }
 
 }  // namespace cornrow::datasets

@@ -104,6 +104,16 @@ add_dependencies(test_app_bad_input cornrow)
 if(CORNROW_BUILD_EGL)
   add_dependencies(test_app_bad_input cornrow-egl)
 endif()
+# Out of core: a 1024^3 uint16 RAW file (2 GiB of temporary disk, about 2 minutes here). Built
+# always; run only with -DCORNROW_LONG_TESTS=ON (then `ctest -L long`), outside the default suite.
+option(CORNROW_LONG_TESTS "register the long tests (out of core) with ctest" OFF)
+add_executable(test_app_out_of_core app/out_of_core_test.cpp $<TARGET_OBJECTS:cornrow_catch_main>)
+target_link_libraries(test_app_out_of_core PRIVATE cornrow_core nlohmann_json::nlohmann_json cornrow_test_support Catch2::Catch2)
+target_compile_definitions(test_app_out_of_core PRIVATE CORNROW_EXE="$<TARGET_FILE:cornrow>")
+add_dependencies(test_app_out_of_core cornrow)
+if(CORNROW_LONG_TESTS)
+  catch_discover_tests(test_app_out_of_core TEST_PREFIX "app/out_of_core: " PROPERTIES LABELS "app-long" RUN_SERIAL TRUE TIMEOUT 1200)
+endif()
 cornrow_add_test(app/golden_test.cpp LABELS app LIBS cornrow_core)
 target_compile_definitions(test_app_golden PRIVATE CORNROW_EXE="$<TARGET_FILE:cornrow>"
   CORNROW_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")

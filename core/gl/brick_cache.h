@@ -6,6 +6,8 @@
 
 #include "core/gl/objects.h"
 
+#include <glm/glm.hpp>
+
 #include <cstddef>
 #include <functional>
 #include <list>
@@ -26,10 +28,21 @@ public:
         auto operator<=>(const Key&) const = default;
     };
 
+    // A texture's dims and texel layout: one evicted for another of the same shape is written
+    // over (glTexSubImage3D), not deleted and allocated again (llvmpipe's freed storage came back
+    // to the heap only in part: 1.6 GB resident when streaming through 512 MiB).
+    struct Shape {
+        glm::ivec3 dims{0};
+        int form = 0;
+        GLenum internalFormat = 0;
+        bool operator==(const Shape&) const = default;
+    };
+
     void setBudget(std::size_t bytes) { budget_ = bytes; }
     std::size_t budget() const { return budget_; }
-    // The texture of `key`, made by `upload` (which returns a texture of `bytes`) when not resident.
-    GLuint get(const Key& key, std::size_t bytes, const std::function<TextureName()>& upload);
+    // The texture of `key`, made by `upload` when not resident: a texture of `bytes` and `shape`,
+    // written into `reuse` where that is not null (an evicted texture of the same shape).
+    GLuint get(const Key& key, std::size_t bytes, const Shape& shape, const std::function<TextureName(TextureName reuse)>& upload);
     void clear();
 
     std::size_t residentBytes() const { return resident_; }
@@ -42,11 +55,13 @@ private:
         Key key;
         TextureName texture;
         std::size_t bytes;
+        Shape shape;
     };
     std::list<Entry> lru_;  // most recently used first
     std::map<Key, std::list<Entry>::iterator> index_;
     std::size_t budget_ = 0;
     std::size_t resident_ = 0, peak_ = 0, uploads_ = 0, uploadedBytes_ = 0;
+    std::size_t trimmedAt_ = 0;  // uploadedBytes_ when the heaps were last trimmed
 };
 
 }  // namespace cornrow::core::gl

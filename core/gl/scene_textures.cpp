@@ -28,7 +28,8 @@ const NormalisedVoxels& SceneTextures::normalised()
 const BrickRanges& SceneTextures::brickRanges()
 {
     if (!brickRanges_)
-        brickRanges_ = computeBrickRanges(normalised(), volume_.dims());
+        brickRanges_ = normalised_ ? computeBrickRanges(*normalised_, volume_.dims())
+                                   : computeBrickRanges(volume_, texelConversion());
     return *brickRanges_;
 }
 
@@ -186,11 +187,16 @@ GLuint SceneTextures::scalarBrick(const BrickLayout& layout, glm::ivec3 brick, s
     const TexelConversion& conversion = texelConversion();
     const glm::ivec3 dims = layout.textureDims(brick);
     const std::size_t bytes = static_cast<std::size_t>(dims.x) * dims.y * dims.z * bytesPerTexel(conversion.format);
-    return bricks_.get({nullptr, 0, stackAxis ? *stackAxis + 1 : 0, layout.index(brick)}, bytes, [&] {
+    const int form = stackAxis ? *stackAxis + 1 : 0;
+    const TexelLayout texelLayout = scalarLayout(conversion.format);
+    return bricks_.get({nullptr, 0, form, layout.index(brick)}, bytes, {dims, form, texelLayout.internalFormat}, [&](TextureName reuse) {
         const std::vector<std::byte> texels = normaliseRegion(volume_, conversion, layout.textureOrigin(brick), dims);
+        // Out of core: the slices read leave resident memory (the page cache keeps them).
+        const std::size_t slice = static_cast<std::size_t>(volume_.dims().x) * volume_.dims().y;
+        volume_.releaseVoxels(static_cast<std::size_t>(layout.textureOrigin(brick).z) * slice, static_cast<std::size_t>(dims.z) * slice);
         if (stackAxis)
-            return uploadStack(volume_.name(), dims, texels, scalarLayout(conversion.format), *stackAxis);
-        return upload3D(volume_.name(), dims, texels, scalarLayout(conversion.format));
+            return uploadStack(volume_.name(), dims, texels, texelLayout, *stackAxis, std::move(reuse));
+        return upload3D(volume_.name(), dims, texels, texelLayout, std::move(reuse));
     });
 }
 
@@ -202,11 +208,13 @@ GLuint SceneTextures::gradientBrick(const GradientVolume& gradients, GradientPac
     const TexelLayout texel = gradientLayout(packing);
     const glm::ivec3 dims = layout.textureDims(brick);
     const std::size_t bytes = static_cast<std::size_t>(dims.x) * dims.y * dims.z * texel.bytes;
-    return bricks_.get({&gradients, static_cast<int>(packing) + 1, stackAxis ? *stackAxis + 1 : 0, layout.index(brick)}, bytes, [&] {
+    const int form = stackAxis ? *stackAxis + 1 : 0;
+    return bricks_.get({&gradients, static_cast<int>(packing) + 1, form, layout.index(brick)}, bytes, {dims, form, texel.internalFormat},
+                       [&](TextureName reuse) {
         const std::vector<std::byte> texels = copyRegion(p.texels.data(), p.dims, texel.bytes, layout.textureOrigin(brick), dims);
         if (stackAxis)
-            return uploadStack(volume_.name() + " gradients", dims, texels, texel, *stackAxis);
-        return upload3D(volume_.name() + " gradients", dims, texels, texel);
+            return uploadStack(volume_.name() + " gradients", dims, texels, texel, *stackAxis, std::move(reuse));
+        return upload3D(volume_.name() + " gradients", dims, texels, texel, std::move(reuse));
     });
 }
 

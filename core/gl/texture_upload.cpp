@@ -59,16 +59,22 @@ void setFiltering(GLenum target, GLenum filter)
 }  // namespace
 
 TextureName upload3D(const std::string& label, glm::ivec3 dims, std::span<const std::byte> texels,
-                     const TexelLayout& layout)
+                     const TexelLayout& layout, TextureName reuse)
 {
     GLint maxSize = 0;
     glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
     if (dims.x > maxSize || dims.y > maxSize || dims.z > maxSize)
         throw InputError(label + ": dims " + dimsText(dims) + " exceed GL_MAX_3D_TEXTURE_SIZE " +
                          std::to_string(maxSize));
-    TextureName texture = makeTexture();
+    const bool reused = reuse.name() != 0;
+    TextureName texture = reused ? std::move(reuse) : makeTexture();
     UploadScope scope(GL_TEXTURE_3D, GL_TEXTURE_BINDING_3D);
     glBindTexture(GL_TEXTURE_3D, texture.name());
+    if (reused) {
+        glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, dims.x, dims.y, dims.z, layout.format, layout.type, texels.data());
+        checkUpload(label, texels.size());
+        return texture;
+    }
     glTexImage3D(GL_TEXTURE_3D, 0, static_cast<GLint>(layout.internalFormat), dims.x, dims.y, dims.z, 0,
                  layout.format, layout.type, texels.data());
     checkUpload(label, texels.size());
@@ -77,7 +83,7 @@ TextureName upload3D(const std::string& label, glm::ivec3 dims, std::span<const 
 }
 
 TextureName uploadStack(const std::string& label, glm::ivec3 dims, std::span<const std::byte> texels,
-                        const TexelLayout& layout, int axis)
+                        const TexelLayout& layout, int axis, TextureName reuse)
 {
     // Layer axis and the two in-layer axes (u fastest).
     const int u = axis == 0 ? 1 : 0;
@@ -107,9 +113,15 @@ TextureName uploadStack(const std::string& label, glm::ivec3 dims, std::span<con
                 }
         data = reordered;
     }
-    TextureName texture = makeTexture();
+    const bool reused = reuse.name() != 0;
+    TextureName texture = reused ? std::move(reuse) : makeTexture();
     UploadScope scope(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_BINDING_2D_ARRAY);
     glBindTexture(GL_TEXTURE_2D_ARRAY, texture.name());
+    if (reused) {
+        glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, dims[u], dims[v], dims[axis], layout.format, layout.type, data.data());
+        checkUpload(label, data.size());
+        return texture;
+    }
     glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, static_cast<GLint>(layout.internalFormat), dims[u], dims[v],
                  dims[axis], 0, layout.format, layout.type, data.data());
     checkUpload(label, data.size());

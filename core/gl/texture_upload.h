@@ -22,14 +22,15 @@ struct TexelLayout {
     std::size_t bytes;  // per texel, as uploaded
 };
 
-// Trilinear, clamped to edge.
+// Trilinear, clamped to edge. With `reuse` (a texture of these dims and layout, made here
+// before) its storage is written over instead of a new one allocated.
 TextureName upload3D(const std::string& label, glm::ivec3 dims, std::span<const std::byte> texels,
-                     const TexelLayout& layout);
+                     const TexelLayout& layout, TextureName reuse = {});
 
 // Layers along `axis` (0 x, 1 y, 2 z); each layer is the 2D image of the other two axes in order
 // (z stack: x, y; y stack: x, z; x stack: y, z). Bilinear within a layer, none between layers.
 TextureName uploadStack(const std::string& label, glm::ivec3 dims, std::span<const std::byte> texels,
-                        const TexelLayout& layout, int axis);
+                        const TexelLayout& layout, int axis, TextureName reuse = {});
 
 // RGBA32F, linear, clamped: entries at t = i / (n - 1), sampled at (t (n - 1) + 0.5) / n.
 TextureName uploadLookupTable(const std::vector<glm::vec4>& table);

@@ -218,7 +218,8 @@ TEST_CASE("every bad input is exit 2 with one line naming it", "[app]")
     checkBadInput("info " + raw("zero.raw", R"({"dims": [0, 4, 4], "type": "uint8"})"), "zero.raw");
     checkBadInput("info " + raw("neg.raw", R"({"dims": [4, -4, 4], "type": "uint8"})"), "neg.raw");
     checkBadInput("info " + raw("ovf.raw", R"({"dims": [2000000000, 2000000000, 2000000000], "type": "float32"})"), "overflow");
-    checkBadInput("info " + raw("mem.raw", R"({"dims": [100000, 100000, 100000], "type": "uint8"})"), "more than this machine allows");
+    // Mapped, not read: a claim beyond the memory is first one beyond the file.
+    checkBadInput("info " + raw("mem.raw", R"({"dims": [100000, 100000, 100000], "type": "uint8"})"), "(truncated?)");
     checkBadInput("info synthetic:teapot", "teapot");
     checkBadInput("info synthetic:sphere:n=0", "n=0");
     std::ofstream(d("junk.tif")) << "II*\0garbage";

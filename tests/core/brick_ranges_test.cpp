@@ -38,6 +38,20 @@ TEST_CASE("brick ranges cover each brick and the one-voxel apron trilinear inter
     CHECK(b2.x == Approx(b0.y));
 }
 
+TEST_CASE("brick ranges taken slab by slab from the volume are those of the whole normalised copy", "[unit][empty-space]")
+{
+    // Out of core there is no whole copy; every type (float through its range pass), odd dims.
+    for (const char* spec : {"synthetic:marschner-lobb:dims=37x29x43,type=uint8", "synthetic:marschner-lobb:dims=37x29x43,type=uint16",
+                             "synthetic:marschner-lobb:dims=37x29x43,type=float32", "synthetic:sphere:dims=9x9x70,type=int16"}) {
+        INFO(spec);
+        const auto volume = datasets::loadVolume(spec);
+        const auto whole = core::computeBrickRanges(core::normaliseForTexture(volume), volume.dims(), 8);
+        const auto slabs = core::computeBrickRanges(volume, core::texelConversionFor(volume), 8);
+        CHECK(slabs.bricks == whole.bricks);
+        CHECK(slabs.range == whole.range);
+    }
+}
+
 TEST_CASE("a brick is visible exactly when the transfer function gives some value of its range opacity", "[unit][empty-space]")
 {
     const auto volume = datasets::loadVolume("synthetic:step:dims=24x8x8,type=uint8,axis=x,at=0.3333");

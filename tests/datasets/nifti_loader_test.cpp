@@ -420,11 +420,13 @@ TEST_CASE("loadNifti refuses bad input with one line naming the file", "[dataset
         write(volume.bytes());
         requireInputError(path, "dim[1] is 0");
     }
-    SECTION("more voxels than memory")
+    SECTION("more voxels than the file holds (or memory allows)")
     {
+        // A plain file is mapped, not read into memory: it is its length that falls short. A
+        // gzipped one cannot hold them at deflate's largest expansion.
         h.dim = {3, 30000, 30000, 30000, 1, 1, 1, 1};
         write(volume.bytes());
-        requireInputError(path, "more than this machine allows");
+        requireInputError(path, gzip ? "more than its" : "truncated: expected 54000000000000 bytes");
     }
     SECTION("zero spacing")
     {

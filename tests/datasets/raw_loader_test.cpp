@@ -39,6 +39,29 @@ TEST_CASE("RAW with a sidecar round-trips every type in both byte orders", "[dat
         }
 }
 
+TEST_CASE("RAW in the host's byte order is mapped, not read: the same voxels, read-only", "[datasets]")
+{
+    test::TempDir dir;
+    const auto volume = test::makeTestVolume(VoxelType::UInt16);
+    const auto path = dir / "mapped.raw";
+    test::writeRaw(path, volume, false);
+    test::writeRawSidecar(path, volume, false);
+    auto loaded = loadRaw(path);
+    CHECK(loaded.mapped());
+    CHECK(test::sameVoxels(loaded, volume));
+    CHECK_THROWS_AS(loaded.bytes(), cornrow::core::InternalError);  // the writable span
+    // Released pages come back from the file when touched again.
+    loaded.releaseVoxels(0, loaded.voxelCount());
+    CHECK(test::sameVoxels(loaded, volume));
+    // The other byte order is swapped into memory.
+    const auto swappedPath = dir / "swapped.raw";
+    test::writeRaw(swappedPath, volume, true);
+    test::writeRawSidecar(swappedPath, volume, true);
+    const auto swapped = loadRaw(swappedPath);
+    CHECK(!swapped.mapped());
+    CHECK(test::sameVoxels(swapped, volume));
+}
+
 TEST_CASE("RAW without a sidecar takes its layout from name_WxHxD_TYPE.raw", "[datasets]")
 {
     test::TempDir dir;
@@ -111,8 +134,9 @@ TEST_CASE("bad RAW input names the file and the problem", "[datasets]")
     CHECK_THAT(errorOf(raw("neg.raw", R"({"dims": [4, -4, 4], "type": "uint8"})")), Catch::Contains("positive"));
     CHECK_THAT(errorOf(raw("huge.raw", R"({"dims": [2000000000, 2000000000, 2000000000], "type": "float32"})")),
                Catch::Contains("huge.raw") && Catch::Contains("overflow"));
+    // Mapped, not read into memory: a claim beyond the memory is first one beyond the file.
     CHECK_THAT(errorOf(raw("big.raw", R"({"dims": [100000, 100000, 100000], "type": "uint8"})")),
-               Catch::Contains("more than this machine allows"));
+               Catch::Contains("big.raw") && Catch::Contains("(truncated?)"));
     CHECK_THAT(errorOf(raw("json.raw", "{dims")), Catch::Contains("json.raw.json") && Catch::Contains("JSON"));
     CHECK_THAT(errorOf(raw("endian.raw", R"({"dims": [4, 4, 4], "type": "uint8", "endian": "middle"})")),
                Catch::Contains("endian"));
