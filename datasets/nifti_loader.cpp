@@ -474,9 +474,10 @@ core::Volume loadNifti(const std::filesystem::path& path)
     const std::size_t voxelCount = core::checkedMappedVoxelCount(name, dims, *datatype.type);
     const std::size_t expected = voxelCount * static_cast<std::size_t>(datatype.bits / 8);
     checkClaimFitsFile(path, name, voxOffset, expected);
-    // Uncompressed, stored as the volume holds it, in the host's byte order: the file is the
-    // volume, mapped rather than read (out of core).
-    const bool mapped = !in.gzipped() && datatype.conversion == Conversion::None && !(h.swapped && datatype.bits > 8);
+    // Uncompressed, stored as the volume holds it, in the host's byte order, aligned for its type:
+    // the file is the volume, mapped rather than read (out of core).
+    const bool mapped = !in.gzipped() && datatype.conversion == Conversion::None && !(h.swapped && datatype.bits > 8) &&
+                        voxOffset % core::bytesPerVoxel(*datatype.type) == 0;
     core::Volume volume = mapped ? core::Volume(name, dims, spacing, *datatype.type, core::MappedFile::open(path, voxOffset, expected))
                                  : core::Volume(name, dims, spacing, *datatype.type);
 

@@ -175,8 +175,9 @@ core::Volume loadRaw(const std::filesystem::path& path)
         }
         return volume;
     };
-    // In the host's byte order the file is the volume: mapped, not read (out of core).
-    if (!swapped)
+    // In the host's byte order, and aligned for its type, the file is the volume: mapped, not read
+    // (out of core).
+    if (!swapped && layout.headerBytes % core::bytesPerVoxel(layout.type) == 0)
         return placed(core::Volume(name, layout.dims, layout.spacing, layout.type,
                                    core::MappedFile::open(path, layout.headerBytes, count * core::bytesPerVoxel(layout.type))));
     core::Volume volume(name, layout.dims, layout.spacing, layout.type);
@@ -185,7 +186,8 @@ core::Volume loadRaw(const std::filesystem::path& path)
     const auto bytes = volume.bytes();
     if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size())))
         throw core::InputError(name + ": read failed");
-    swapBytesInPlace(bytes, core::bytesPerVoxel(layout.type));
+    if (swapped)
+        swapBytesInPlace(bytes, core::bytesPerVoxel(layout.type));
     return placed(std::move(volume));
 }
 

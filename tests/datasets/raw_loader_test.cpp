@@ -60,6 +60,19 @@ TEST_CASE("RAW in the host's byte order is mapped, not read: the same voxels, re
     const auto swapped = loadRaw(swappedPath);
     CHECK(!swapped.mapped());
     CHECK(test::sameVoxels(swapped, volume));
+    // A header that leaves the voxels misaligned for their type: read, not mapped.
+    const auto oddPath = dir / "odd.raw";
+    {
+        std::ofstream out(oddPath, std::ios::binary);
+        out << "HDR";
+        out.write(reinterpret_cast<const char*>(volume.bytes().data()), static_cast<std::streamsize>(volume.byteSize()));
+    }
+    const glm::ivec3 d = volume.dims();
+    std::ofstream(oddPath.string() + ".json") << R"({"dims": [)" << d.x << ", " << d.y << ", " << d.z
+                                                << R"(], "type": "uint16", "header_bytes": 3})";
+    const auto odd = loadRaw(oddPath);
+    CHECK(!odd.mapped());
+    CHECK(test::sameVoxels(odd, volume));
 }
 
 TEST_CASE("RAW without a sidecar takes its layout from name_WxHxD_TYPE.raw", "[datasets]")
