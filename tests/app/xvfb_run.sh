@@ -18,7 +18,13 @@ for offset in $(seq 0 39); do
   xvfb=$!
   for _ in $(seq 200); do
     kill -0 $xvfb 2>/dev/null || break
-    DISPLAY=":$display" xdpyinfo >/dev/null 2>&1 && { started=$display; break; }
+    # Ours only if our server holds the lock: a client can reach another test's server on this
+    # number while ours is still on its way out (seen in CI: the other test ended, and with it the
+    # display this one was using).
+    if DISPLAY=":$display" xdpyinfo >/dev/null 2>&1; then
+      [ "$(tr -d ' \n' <"/tmp/.X$display-lock" 2>/dev/null)" = "$xvfb" ] && started=$display
+      break
+    fi
     sleep 0.1
   done
   [ -n "$started" ] && break
