@@ -14,7 +14,9 @@ trap '[ -n "$xvfb" ] && kill $xvfb 2>/dev/null; rm -rf "$work"' EXIT
 started=""
 for offset in $(seq 0 39); do
   display=$(( 100 + ($$ + offset * 7) % 800 ))
-  Xvfb ":$display" -screen 0 1280x1024x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
+  # -noreset: by default the server resets when its last client leaves, and a client connecting
+  # meanwhile finds no display (seen in CI between two windows of one test).
+  Xvfb ":$display" -screen 0 1280x1024x24 -nolisten tcp -noreset >"$work/xvfb.log" 2>&1 &
   xvfb=$!
   for _ in $(seq 200); do
     kill -0 $xvfb 2>/dev/null || break
