@@ -61,39 +61,46 @@ std::size_t checkedVoxelCount(const std::string& name, glm::ivec3 dims, VoxelTyp
     return count;
 }
 
+namespace {
+
+glm::dmat4 spacingToWorld(glm::dvec3 spacing)
+{
+    glm::dmat4 m(1.0);
+    for (int axis = 0; axis < 3; ++axis)
+        m[axis][axis] = spacing[axis];
+    return m;
+}
+
+}  // namespace
+
+void Volume::checkSpacing() const
+{
+    for (int axis = 0; axis < 3; ++axis)
+        if (!(spacing_[axis] > 0.0) || !std::isfinite(spacing_[axis])) {
+            std::ostringstream s;
+            s << name_ << ": spacing " << spacing_.x << "," << spacing_.y << "," << spacing_.z
+              << " must be positive and finite";
+            throw InputError(s.str());
+        }
+}
+
 Volume::Volume(std::string name, glm::ivec3 dims, glm::dvec3 spacing, VoxelType type)
     : name_(std::move(name)), dims_(dims), spacing_(spacing), type_(type)
 {
     voxelCount_ = checkedVoxelCount(name_, dims, type);
-    for (int axis = 0; axis < 3; ++axis)
-        if (!(spacing[axis] > 0.0) || !std::isfinite(spacing[axis])) {
-            std::ostringstream s;
-            s << name_ << ": spacing " << spacing.x << "," << spacing.y << "," << spacing.z
-              << " must be positive and finite";
-            throw InputError(s.str());
-        }
+    checkSpacing();
     bytes_.resize(voxelCount_ * bytesPerVoxel(type));
-    indexToWorld_ = glm::dmat4(1.0);
-    for (int axis = 0; axis < 3; ++axis)
-        indexToWorld_[axis][axis] = spacing[axis];
+    indexToWorld_ = spacingToWorld(spacing);
 }
 
 Volume::Volume(std::string name, glm::ivec3 dims, glm::dvec3 spacing, VoxelType type, std::shared_ptr<const MappedFile> mapping)
     : name_(std::move(name)), dims_(dims), spacing_(spacing), type_(type), mapping_(std::move(mapping))
 {
     voxelCount_ = checkedMappedVoxelCount(name_, dims, type);
-    for (int axis = 0; axis < 3; ++axis)
-        if (!(spacing[axis] > 0.0) || !std::isfinite(spacing[axis])) {
-            std::ostringstream s;
-            s << name_ << ": spacing " << spacing.x << "," << spacing.y << "," << spacing.z
-              << " must be positive and finite";
-            throw InputError(s.str());
-        }
+    checkSpacing();
     if (!mapping_ || mapping_->bytes().size() != voxelCount_ * bytesPerVoxel(type))
         throw InputError(name_ + ": the mapped bytes are not the voxels' " + std::to_string(voxelCount_ * bytesPerVoxel(type)));
-    indexToWorld_ = glm::dmat4(1.0);
-    for (int axis = 0; axis < 3; ++axis)
-        indexToWorld_[axis][axis] = spacing[axis];
+    indexToWorld_ = spacingToWorld(spacing);
 }
 
 std::span<std::byte> Volume::bytes()

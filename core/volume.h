@@ -90,6 +90,8 @@ public:
     void setValue(std::size_t index, double dataValue);
 
 private:
+    void checkSpacing() const;  // InputError naming the volume unless every spacing is positive and finite
+
     std::string name_;
     glm::ivec3 dims_;
     glm::dvec3 spacing_;
