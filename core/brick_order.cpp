@@ -35,4 +35,20 @@ std::vector<glm::ivec3> visibilityOrder(const std::array<std::vector<double>, 3>
     return order;
 }
 
+std::vector<BrickPart> visibleParts(const BrickLayout& layout, const std::array<std::vector<double>, 3>& planes,
+                                    const Box& clip, const std::vector<bool>* visible, bool ortho,
+                                    const glm::dvec3& eyeOrForward)
+{
+    std::vector<BrickPart> parts;
+    for (const glm::ivec3& b : visibilityOrder(planes, ortho, eyeOrForward)) {
+        if (visible && !(*visible)[layout.index(b)])
+            continue;
+        const Box owned = BrickLayout::ownedBox(planes, b);
+        const Box part{glm::max(owned.min, clip.min), glm::min(owned.max, clip.max)};
+        if (!part.empty())
+            parts.push_back({b, part});
+    }
+    return parts;
+}
+
 }  // namespace cornrow::core

@@ -8,9 +8,13 @@
 // eye inside the grid as well as outside. For bricked rendering: each brick is drawn whole, in
 // this order, and composited under what is in front.
 
+#include "core/box.h"
+#include "core/brick_layout.h"
+
 #include <glm/glm.hpp>
 
 #include <array>
+#include <cstddef>
 #include <vector>
 
 namespace cornrow::core {
@@ -19,5 +23,22 @@ namespace cornrow::core {
 // Perspective: `eyeOrForward` is the eye; ortho: the viewing direction. Every cell once.
 std::vector<glm::ivec3> visibilityOrder(const std::array<std::vector<double>, 3>& planes, bool ortho,
                                         const glm::dvec3& eyeOrForward);
+
+// The bricks of a bricked frame: those it drew (visible, and within the clip box) of all.
+struct BrickCount {
+    std::size_t drawn = 0, total = 0;
+};
+
+// A brick to draw and the part of the world it samples: the box it owns cut to the clip box.
+struct BrickPart {
+    glm::ivec3 brick;
+    Box part;
+};
+
+// The bricks a frame draws, front to back: those `visible` marks (every one where it is null)
+// whose owned box meets the clip box. `planes` from layout.planes().
+std::vector<BrickPart> visibleParts(const BrickLayout& layout, const std::array<std::vector<double>, 3>& planes,
+                                    const Box& clip, const std::vector<bool>* visible, bool ortho,
+                                    const glm::dvec3& eyeOrForward);
 
 }  // namespace cornrow::core

@@ -45,6 +45,7 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
                      const core::gl::Framebuffer& target)
 {
     checkDrawable(scene);
+    bricks_ = {};
     const bool iso = scene.compositing == core::Compositing::Iso;
     const bool mip = scene.compositing == core::Compositing::Mip;
     const glm::ivec2 size = target.size();
@@ -226,21 +227,15 @@ void RayCaster::drawBricks(const core::Scene& scene, const core::Camera& camera,
     const std::vector<bool>* visible =
         s.skipEmptySpace && !iso ? &textures_.visibleBricks(layout, textures_.emptySpace(scene.classifier, clip, mip)) : nullptr;
     const bool ortho = camera.projection == core::Projection::Ortho;
-    std::vector<glm::ivec3> drawn;
+    const std::vector<core::BrickPart> drawn =
+        core::visibleParts(layout, planes, clip, visible, ortho, ortho ? camera.forward : camera.eye);
+    bricks_ = {drawn.size(), layout.count()};
     std::vector<glm::vec3> triangles;
-    for (const glm::ivec3& b : core::visibilityOrder(planes, ortho, ortho ? camera.forward : camera.eye)) {
-        if (visible && !(*visible)[layout.index(b)])
-            continue;
-        const core::Box owned = core::BrickLayout::ownedBox(planes, b);
-        const core::Box part{glm::max(owned.min, clip.min), glm::min(owned.max, clip.max)};
-        if (part.empty())
-            continue;
-        // Drawn a quarter voxel larger: a pixel on the box's silhouette whose ray the slab test
-        // puts in the brick then still gets its fragment (the others find no span and add nothing).
-        const glm::dvec3 margin = 0.25 * volume.spacing();
-        appendBox(triangles, {part.min - margin, part.max + margin});
-        drawn.push_back(b);
-    }
+    // Drawn a quarter voxel larger: a pixel on the box's silhouette whose ray the slab test puts
+    // in the brick then still gets its fragment (the others find no span and add nothing).
+    const glm::dvec3 margin = 0.25 * volume.spacing();
+    for (const core::BrickPart& d : drawn)
+        appendBox(triangles, {d.part.min - margin, d.part.max + margin});
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     if (drawn.empty())
@@ -265,7 +260,7 @@ void RayCaster::drawBricks(const core::Scene& scene, const core::Camera& camera,
     const bool gradientTextures = scene.needsGradients() && !scene.gradientsOnTheFly;
     caster.set("uVolumeDims", glm::vec3(volume.dims()));
     for (std::size_t i = 0; i < drawn.size(); ++i) {
-        const glm::ivec3 b = drawn[i];
+        const glm::ivec3 b = drawn[i].brick;
         glActiveTexture(GL_TEXTURE0 + scalarUnit);
         glBindTexture(GL_TEXTURE_3D, textures_.scalarBrick(layout, b));
         if (gradientTextures) {

@@ -11,6 +11,7 @@
 // precomputed (RGB8, RGB16F) or on-the-fly gradients, post-classification or pre-integration (DVR:
 // segments between the samples, shaders/common_preintegrate.glsl).
 
+#include "core/brick_order.h"
 #include "core/camera.h"
 #include "core/gl/framebuffer.h"
 #include "core/gl/program_cache.h"
@@ -63,6 +64,8 @@ public:
     double meanSamplesPerRay() const;
     // All samples of the last counted draw (the sum over pixels).
     double totalSamples() const;
+    // The bricks of the last draw (both 0 where it was not bricked).
+    core::BrickCount lastBricks() const { return bricks_; }
 
 private:
     // The bricked frame: each visible brick's owned box, drawn as its back faces in visibility
@@ -74,6 +77,7 @@ private:
     std::unique_ptr<core::gl::Framebuffer> entry_, exit_, samples_;
     bool countSamples_ = false;
     core::gl::StageClock* clock_ = nullptr;
+    core::BrickCount bricks_;
     // The proxy of the last draw that skipped empty space, rebuilt when visibility or clip change:
     // its triangles wait in proxy_ until uploaded to proxyVertices_.
     unsigned proxyGeneration_ = 0;  // of the textures' EmptySpace it was built from

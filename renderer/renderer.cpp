@@ -122,6 +122,7 @@ FrameFacts Renderer::draw(Mode mode, const core::Scene& scene, const core::Camer
         const raycaster::RayCastSettings settings{s.stepFor(mode), s.jitter, s.earlyExit, s.skipEmptySpace, brickSize};
         g.reduced.render(target, scale, [&](const auto& into) { g.caster.draw(scene, camera, settings, into); }, clock_);
         facts.step = facts.sampleDistance = settings.step;
+        facts.bricks = g.caster.lastBricks();
     } else {
         // Without a step the plan's own default: one plane per voxel layer along the axis
         // (axis-aligned), one voxel apart (view-aligned).
@@ -132,6 +133,7 @@ FrameFacts Renderer::draw(Mode mode, const core::Scene& scene, const core::Camer
         facts.slices = plan.count();
         facts.step = plan.step();
         facts.sampleDistance = plan.sampleDistance(camera.forward);
+        facts.bricks = g.slicer.lastBricks();
     }
     counted_ = countSamples_ ? std::optional<Mode>(mode) : std::nullopt;
     return facts;

@@ -30,6 +30,7 @@ struct FrameFacts {
     std::optional<double> renderScale;      // the GPU modes: the fraction of the image drawn
     std::optional<glm::ivec2> renderSize;
     std::optional<int> brickSize;           // bricked frames: voxels a brick owns an edge
+    core::BrickCount bricks;                // bricked frames: the bricks drawn, of all
 };
 
 // The slicing method of a slicer mode.

@@ -8,9 +8,11 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace cornrow::slicer {
 
@@ -60,6 +62,48 @@ bool beyondNearPlane(const core::Box& region, const core::Camera& camera)
     }
     return true;
 }
+
+// Draws triangles, and where counting, counts the samples they take: one occlusion query per
+// draw (a query may not span a saturation pass, which draws too).
+class SampleCounter {
+public:
+    explicit SampleCounter(bool counting) : counting_(counting) {}
+    SampleCounter(const SampleCounter&) = delete;
+    SampleCounter& operator=(const SampleCounter&) = delete;
+    ~SampleCounter()
+    {
+        if (!queries_.empty())
+            glDeleteQueries(static_cast<GLsizei>(queries_.size()), queries_.data());
+    }
+
+    void draw(GLint first, GLsizei count)
+    {
+        if (counting_) {
+            queries_.push_back(0);
+            glGenQueries(1, &queries_.back());
+            glBeginQuery(GL_SAMPLES_PASSED, queries_.back());
+        }
+        glDrawArrays(GL_TRIANGLES, first, count);
+        if (counting_)
+            glEndQuery(GL_SAMPLES_PASSED);
+    }
+
+    // The samples of every draw so far (waits for them).
+    std::uint64_t total() const
+    {
+        std::uint64_t sum = 0;
+        for (GLuint query : queries_) {
+            GLuint64 count = 0;
+            glGetQueryObjectui64v(query, GL_QUERY_RESULT, &count);
+            sum += count;
+        }
+        return sum;
+    }
+
+private:
+    bool counting_;
+    std::vector<GLuint> queries_;
+};
 
 }  // namespace
 
@@ -188,6 +232,7 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
                               const core::gl::Framebuffer& target)
 {
     checkDrawable(scene);
+    bricks_ = {};
     const bool preintegrated = scene.classifier.classification == core::Classification::Preintegrated;
     // Empty space is skipped: planes are cut to the bricks the classifier can show (DVR) or the
     // window leaves above 0 (MIP).
@@ -260,12 +305,9 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
 
     const core::Volume& volume = *scene.volume;
     glActiveTexture(GL_TEXTURE0 + kScalarUnit);
-    if (bricked)
-        ;  // each brick binds its own (drawBricks)
-    else if (stacks)
-        glBindTexture(GL_TEXTURE_2D_ARRAY, textures_.scalarStack(plan.stackAxis));
-    else
-        glBindTexture(GL_TEXTURE_3D, textures_.scalar3D().name());
+    if (!bricked)  // each brick binds its own (drawBricks)
+        glBindTexture(stacks ? GL_TEXTURE_2D_ARRAY : GL_TEXTURE_3D,
+                      stacks ? textures_.scalarStack(plan.stackAxis) : textures_.scalar3D().name());
 
     const core::Box box = scene.worldBox();
     const core::Box clip = scene.worldClipBox();
@@ -381,21 +423,13 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
         }
     };
     compositeState();
-    // Counting, one occlusion query per draw (none spans a saturation pass).
-    std::vector<GLuint> queries;
+    SampleCounter counter(countSamples_);
     const core::gl::Program* current = nullptr;
     const auto draw = [&](const core::gl::Program& p, GLint first, GLsizei count) {
         if (current != &p)
             p.use();
         current = &p;
-        if (countSamples_) {
-            queries.push_back(0);
-            glGenQueries(1, &queries.back());
-            glBeginQuery(GL_SAMPLES_PASSED, queries.back());
-        }
-        glDrawArrays(GL_TRIANGLES, first, count);
-        if (countSamples_)
-            glEndQuery(GL_SAMPLES_PASSED);
+        counter.draw(first, count);
     };
     if (entryVertices > 0) {
         program.use();
@@ -464,13 +498,7 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     glDisable(GL_STENCIL_TEST);
     glDisable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    samples_ = 0;
-    for (GLuint query : queries) {
-        GLuint64 count = 0;
-        glGetQueryObjectui64v(query, GL_QUERY_RESULT, &count);
-        glDeleteQueries(1, &query);
-        samples_ += count;
-    }
+    samples_ = counter.total();
     core::gl::lap(clock_, core::gl::Stage::Sampling);
     return plan;
 }
@@ -535,13 +563,7 @@ void SliceRenderer::drawBricks(const core::Scene& scene, const core::Camera& cam
             runs.push_back({program, first, count});
     };
     std::vector<Pass> passes;
-    for (const glm::ivec3& b : core::visibilityOrder(planes, ortho, ortho ? camera.forward : camera.eye)) {
-        if (visible && !(*visible)[layout.index(b)])
-            continue;
-        const core::Box owned = core::BrickLayout::ownedBox(planes, b);
-        const core::Box part{glm::max(owned.min, clip.min), glm::min(owned.max, clip.max)};
-        if (part.empty())
-            continue;
+    for (const auto& [b, part] : core::visibleParts(layout, planes, clip, visible, ortho, ortho ? camera.forward : camera.eye)) {
         Pass pass{b, part, {}, {}};
         GLint entryFirst = 0;
         for (const Polygon& face : plan.entryFaces) {
@@ -556,6 +578,7 @@ void SliceRenderer::drawBricks(const core::Scene& scene, const core::Camera& cam
         if (!pass.entry.empty() || !pass.runs.empty())
             passes.push_back(std::move(pass));
     }
+    bricks_ = {passes.size(), layout.count()};
     // Early termination (DVR): before each brick a pass marks the pixels it covers that have
     // saturated; its planes skip them.
     const bool checks = !mip && settings.earlyExit < 1.0 && passes.size() > 1;
@@ -600,17 +623,10 @@ void SliceRenderer::drawBricks(const core::Scene& scene, const core::Camera& cam
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(glm::vec3)), vertices.data(), GL_STREAM_DRAW);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
-    std::vector<GLuint> queries;
+    SampleCounter counter(countSamples_);
     const auto draw = [&](const Run& run) {
         run.program->use();
-        if (countSamples_) {
-            queries.push_back(0);
-            glGenQueries(1, &queries.back());
-            glBeginQuery(GL_SAMPLES_PASSED, queries.back());
-        }
-        glDrawArrays(GL_TRIANGLES, run.first, run.count);
-        if (countSamples_)
-            glEndQuery(GL_SAMPLES_PASSED);
+        counter.draw(run.first, run.count);
     };
     const bool gradientTextures = scene.needsGradients() && !scene.gradientsOnTheFly;
     const float earlyExit = static_cast<float>(settings.earlyExit);
@@ -663,12 +679,7 @@ void SliceRenderer::drawBricks(const core::Scene& scene, const core::Camera& cam
         glDisable(GL_SCISSOR_TEST);
     }
     glDisable(GL_STENCIL_TEST);
-    for (GLuint query : queries) {
-        GLuint64 count = 0;
-        glGetQueryObjectui64v(query, GL_QUERY_RESULT, &count);
-        glDeleteQueries(1, &query);
-        samples_ += count;
-    }
+    samples_ = counter.total();
     core::gl::lap(clock_, core::gl::Stage::Sampling);
 }
 

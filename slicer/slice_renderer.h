@@ -17,6 +17,7 @@
 // image is the unbricked one). Leaves out: isosurfaces (the ray caster's),
 // on-the-fly gradients.
 
+#include "core/brick_order.h"
 #include "core/camera.h"
 #include "core/gl/framebuffer.h"
 #include "core/gl/program_cache.h"
@@ -47,6 +48,8 @@ public:
     // Books the following draws' stages to `clock` (null: none), for the bench's profiled frames.
     void setStageClock(core::gl::StageClock* clock) { clock_ = clock; }
     std::uint64_t lastSampleCount() const { return samples_; }
+    // The bricks of the last draw (both 0 where it was not bricked).
+    core::BrickCount lastBricks() const { return bricks_; }
 
 private:
     // Early termination and empty-space skipping by depth: a depth-stencil buffer of the target's
@@ -87,6 +90,7 @@ private:
     core::gl::FramebufferName farthest_;
     core::gl::VertexArrayName emptyArray_ = core::gl::makeVertexArray();
     std::uint64_t samples_ = 0;
+    core::BrickCount bricks_;
     core::gl::ProgramCache& programs_;
     core::gl::SceneTextures& textures_;
     core::gl::VertexArrayName vertexArray_ = core::gl::makeVertexArray();

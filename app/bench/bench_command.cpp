@@ -46,6 +46,7 @@ struct BenchPlan {
     std::vector<std::string> volumes;
     std::vector<Lever> picture, rows;
     std::vector<Value> modes, slices, steps;
+    std::vector<Value> brickSizes;  // each after an unbricked baseline
 };
 
 std::vector<Value> valuesOf(const ParsedArgs& parsed, const Flag& flag)
@@ -88,6 +89,8 @@ BenchPlan planBench(const ParsedArgs& parsed)
             plan.slices = values;
         } else if (f.name == "--step") {
             plan.steps = values;
+        } else if (f.name == "--brick-size") {
+            plan.brickSizes = values;
         } else if (!values.empty()) {
             (f.picture ? plan.picture : plan.rows).push_back({&f, values});
         }
@@ -216,7 +219,8 @@ int runBench(const std::vector<std::string>& args)
         samplings += renderer::isSlicer(o.frame.mode) && !plan.slices.empty() ? plan.slices.size() : plan.steps.size();
     }
     Progress progress;
-    progress.total = volumes.size() * combinations(plan.picture) * (1 + samplings * combinations(plan.rows));
+    const std::size_t bricking = plan.brickSizes.empty() ? 1 : 1 + plan.brickSizes.size();
+    progress.total = volumes.size() * combinations(plan.picture) * (1 + samplings * combinations(plan.rows) * bricking);
 
     const auto context = core::gl::HeadlessContext::create();
     const core::gl::GlInfo& gl = context->info();
@@ -269,12 +273,17 @@ int runBench(const std::vector<std::string>& args)
                 modeValue.set(withMode);
                 const Mode mode = withMode.frame.mode;
                 const bool bySlices = renderer::isSlicer(mode) && !plan.slices.empty();
-                for (const Value& samplingValue : bySlices ? plan.slices : plan.steps)
-                    forEachCombination(plan.rows, [&](const std::vector<const Value*>& rowValues) {
+                // One row: `brick` the brick size (null: none given, or the baseline), `unbricked`
+                // the baseline's image where this row is compared with one. Returns the image,
+                // none where the combination is refused.
+                const auto measureRow = [&](const Value& samplingValue, const std::vector<const Value*>& rowValues,
+                                            const Value* brick, const core::Image* unbricked) -> std::optional<core::Image> {
                         Options row = withMode;
                         samplingValue.set(row);
                         for (const Value* v : rowValues)
                             v->set(row);
+                        if (brick)
+                            brick->set(row);
                         const FrameOptions& o = row.frame;
                         bench::Row r;
                         r.volume = volume.name();
@@ -283,6 +292,9 @@ int runBench(const std::vector<std::string>& args)
                         r.compositing = toString(o.scene.compositing);
                         r.classification = o.scene.classification;
                         r.settings = varying(plan.rows, rowValues, {"--classification", "--render-scale"});
+                        if (brick)
+                            r.settings += (r.settings.empty() ? "" : " ") + std::string("--brick-size ") + brick->text;
+                        r.brickBaseline = !brick && !plan.brickSizes.empty();
                         r.azimuth = o.camera.azimuth;
                         r.referenceRmse = reference.error.rmse;
                         r.sampling = (bySlices ? samplingValue.text + " slices" : "step " + bench::fixed(o.sampling.stepFor(mode), 3)) +
@@ -302,7 +314,7 @@ int runBench(const std::vector<std::string>& args)
                         } catch (const core::SceneError& e) {
                             ++refusals[r.mode + ": " + e.what()];  // one line per mode and reason
                             progress.report(what + ": refused");
-                            return;
+                            return std::nullopt;
                         }
                         // That first frame was the warm-up.
                         r.times = core::gl::timeFrames(o.frames, gl.timerQueriesTrusted,
@@ -318,6 +330,11 @@ int runBench(const std::vector<std::string>& args)
                         r.renderScale = frameFacts.renderScale.value_or(1.0);
                         const core::Image image = target->read();
                         r.error = core::compareImages(image, reference.image);
+                        r.brickSize = frameFacts.brickSize;
+                        r.bricks = frameFacts.bricks;
+                        if (unbricked)
+                            r.unbrickedRmse = core::compareImages(image, *unbricked).rmse;
+                        r.earlyExit = o.sampling.earlyExit;
                         r.cornrow = core::cornrowMeasure(image, reference.image);
                         r.samplesPerPixel = samples / (static_cast<double>(o.size.x) * o.size.y);
                         r.samplesPerSecond = samples / (r.times.medianMs * 1e-3);
@@ -329,8 +346,16 @@ int runBench(const std::vector<std::string>& args)
                         }
                         progress.report(what + (r.renderScale != 1.0 ? " (scale " + bench::fixed(r.renderScale, 3) + ")" : "") +
                                         ": " + bench::fixed(r.times.medianMs, 1) + " ms, PSNR " +
-                                        bench::psnrText(r.claimedPsnr(), r.backed()) + " dB");
+                                        bench::psnrText(r.claimedPsnr(), r.backed()) + " dB" +
+                                        (r.unbrickedRmse ? ", RMSE against unbricked " + bench::scientific(*r.unbrickedRmse) : ""));
                         rows.push_back(r);
+                        return image;
+                };
+                for (const Value& samplingValue : bySlices ? plan.slices : plan.steps)
+                    forEachCombination(plan.rows, [&](const std::vector<const Value*>& rowValues) {
+                        const std::optional<core::Image> baseline = measureRow(samplingValue, rowValues, nullptr, nullptr);
+                        for (const Value& size : plan.brickSizes)
+                            measureRow(samplingValue, rowValues, &size, baseline ? &*baseline : nullptr);
                     });
             }
         });

@@ -32,6 +32,13 @@ std::string fixed(double v, int digits)
     return s.str();
 }
 
+std::string scientific(double v, int digits)
+{
+    std::ostringstream s;
+    s << std::scientific << std::setprecision(digits) << v;
+    return s.str();
+}
+
 std::string psnrText(double psnr) { return std::isinf(psnr) ? "inf" : fixed(psnr, 2); }
 // A claimed PSNR: "> X" where it is only a lower bound (the reference cannot resolve more).
 std::string psnrText(double psnr, bool backed) { return (backed ? "" : "> ") + psnrText(psnr); }
@@ -126,6 +133,28 @@ std::string paretoTable(const std::vector<Row>& rows, const std::string& scene)
 // For each mode, its fastest configuration at each error level (issue 8 asks for every mode's).
 namespace {
 
+// With --brick-sizes: each bricked row after its baseline (frame time against brick size and
+// bricks drawn, RMSE against the unbricked image); empty where the scene has none.
+std::string brickingTable(const std::vector<Row>& rows, const std::string& scene)
+{
+    std::ostringstream t;
+    for (const Row& r : rows) {
+        if (r.scene != scene || (!r.brickBaseline && !r.unbrickedRmse && !r.brickSize))
+            continue;
+        if (t.tellp() == 0)
+            t << "| mode | settings | sampling | azimuth | brick size | bricks drawn | of | median ms | ms per brick drawn | "
+                 "RMSE against unbricked |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+        const bool bricked = r.brickSize.has_value();
+        t << "| " << r.mode << (r.classification == core::Classification::Preintegrated ? " pre" : "") << " | "
+          << (r.settings.empty() ? "-" : r.settings) << " | " << r.sampling << " | " << r.azimuth << " | "
+          << (bricked ? std::to_string(*r.brickSize) : "whole") << " | " << (bricked ? std::to_string(r.bricks.drawn) : "1") << " | "
+          << (bricked ? std::to_string(r.bricks.total) : "1") << " | " << fixed(r.times.medianMs, 1) << " | "
+          << (bricked && r.bricks.drawn > 0 ? fixed(r.times.medianMs / static_cast<double>(r.bricks.drawn), 3) : "-") << " | "
+          << (r.unbrickedRmse ? scientific(*r.unbrickedRmse) : r.brickBaseline ? "baseline" : "-") << " |\n";
+    }
+    return t.str();
+}
+
 std::string perModeTable(const std::vector<Row>& rows, const std::string& scene)
 {
     const auto list = configurations(rows, scene);
@@ -154,6 +183,18 @@ std::string perModeTable(const std::vector<Row>& rows, const std::string& scene)
         s << "\n";
     }
     return s.str();
+}
+
+// Runs a plot script (its errors appended to plot/gnuplot.log); a failed plot leaves no image.
+bool runGnuplot(const fs::path& script, const fs::path& image, std::string& note)
+{
+    const std::string command = "gnuplot '" + script.string() + "' 2>>'" + (script.parent_path() / "gnuplot.log").string() + "'";
+    if (std::system(command.c_str()) == 0)
+        return true;
+    std::error_code ignored;
+    fs::remove(image, ignored);
+    note = "gnuplot failed (see plot/gnuplot.log)";
+    return false;
 }
 
 // PSNR against frame time, per mode its configurations and their Pareto front, log time axis;
@@ -202,12 +243,41 @@ bool plot(const fs::path& dir, const std::vector<Row>& rows, const std::vector<s
     script << "unset multiplot\n";
     const fs::path scriptPath = data / "error_vs_time.gp";
     std::ofstream(scriptPath) << script.str();
-    const std::string command = "gnuplot '" + scriptPath.string() + "' 2>'" + (data / "gnuplot.log").string() + "'";
-    if (std::system(command.c_str()) != 0) {
-        note = "gnuplot failed (see plot/gnuplot.log)";
+    return runGnuplot(scriptPath, dir / "error_vs_time.png", note);
+}
+
+// Frame time against the bricks a frame drew, per mode, log-log; drawn by gnuplot.
+bool plotBricks(const fs::path& dir, const std::vector<Row>& rows, std::string& note)
+{
+    std::map<std::string, std::vector<const Row*>> byMode;
+    for (const Row& r : rows)
+        if (r.brickSize && r.bricks.drawn > 0)
+            byMode[r.mode].push_back(&r);
+    if (byMode.empty())
         return false;
+    const fs::path data = dir / "plot";
+    fs::create_directories(data);
+    std::ostringstream script;
+    script << "set terminal pngcairo size 900,480 font 'DejaVu Sans,10'\n"
+           << "set output '" << (dir / "time_vs_bricks.png").string() << "'\n"
+           << "set logscale xy\nset grid\nset key top left\nset offsets graph 0.05, graph 0.05, graph 0.1, graph 0.05\n"
+           << "set xlabel 'bricks drawn (log scale)'\nset ylabel 'frame time (ms, log scale)'\n"
+           << "set title 'Bricked frames: frame time against the bricks drawn (labels: brick size)' noenhanced\nplot ";
+    int colour = 1;
+    for (auto& [mode, members] : byMode) {
+        const fs::path file = data / ("bricks_" + mode + ".dat");
+        std::ofstream out(file);
+        std::stable_sort(members.begin(), members.end(), [](const Row* a, const Row* b) { return a->bricks.drawn < b->bricks.drawn; });
+        for (const Row* r : members)
+            out << r->bricks.drawn << " " << r->times.medianMs << " " << *r->brickSize << "\n";
+        script << (colour == 1 ? "" : ", ") << "'" << file.string() << "' using 1:2 with linespoints pt 7 ps 0.8 lc " << colour
+               << " title '" << mode << "', '' using 1:2:3 with labels offset 0,0.8 font ',8' tc lt " << colour << " notitle";
+        ++colour;
     }
-    return true;
+    script << "\n";
+    const fs::path scriptPath = data / "time_vs_bricks.gp";
+    std::ofstream(scriptPath) << script.str();
+    return runGnuplot(scriptPath, dir / "time_vs_bricks.png", note);
 }
 
 nlohmann::json nullIfInfinite(double v) { return std::isinf(v) || std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); }
@@ -228,7 +298,8 @@ void writeResults(const fs::path& dir, const std::vector<Row>& rows, const std::
     std::ostringstream csv;
     csv << "volume,mode,compositing,slices,step,azimuth,frame_ms_median,frame_ms_p90,frame_ms_min,gpu_ms_median,"
            "rmse,psnr,ssim,cornrow,samples_per_pixel,samples_per_second,roofline_fraction,texture_bytes,render_scale,"
-           "classification,reference_rmse,psnr_backed,psnr_claimed,scene,settings,image,fixed_ms";
+           "classification,reference_rmse,psnr_backed,psnr_claimed,scene,settings,image,fixed_ms,brick_size,bricks_drawn,"
+           "bricks_total,unbricked_rmse";
     for (int st = 0; st < core::gl::kStageCount; ++st)
         csv << "," << core::gl::toString(static_cast<core::gl::Stage>(st)) << "_ms";
     csv << "\n";
@@ -242,7 +313,8 @@ void writeResults(const fs::path& dir, const std::vector<Row>& rows, const std::
             << r.rooflineFraction << "," << r.textureBytes << "," << r.renderScale << "," << toString(r.classification) << ","
             << r.referenceRmse << "," << (r.backed() ? "true" : "false") << ","
             << (std::isinf(r.claimedPsnr()) ? "inf" : std::to_string(r.claimedPsnr())) << "," << csvField(r.scene) << ","
-            << csvField(r.settings) << "," << r.image << "," << r.fixedMs;
+            << csvField(r.settings) << "," << r.image << "," << r.fixedMs << "," << (r.brickSize ? std::to_string(*r.brickSize) : "")
+            << "," << r.bricks.drawn << "," << r.bricks.total << "," << (r.unbrickedRmse ? scientific(*r.unbrickedRmse, 6) : "");
         nlohmann::json stages;
         for (int st = 0; st < core::gl::kStageCount; ++st) {
             csv << "," << r.stageMs[st];
@@ -276,6 +348,11 @@ void writeResults(const fs::path& dir, const std::vector<Row>& rows, const std::
                             {"reference_rmse", r.referenceRmse},
                             {"psnr_backed", r.backed()},
                             {"psnr_claimed", nullIfInfinite(r.claimedPsnr())},
+                            {"brick_size", r.brickSize ? nlohmann::json(*r.brickSize) : nlohmann::json(nullptr)},
+                            {"bricks_drawn", r.bricks.drawn},
+                            {"bricks_total", r.bricks.total},
+                            {"brick_baseline", r.brickBaseline},
+                            {"unbricked_rmse", r.unbrickedRmse ? nlohmann::json(*r.unbrickedRmse) : nlohmann::json(nullptr)},
                             {"image", r.image.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.image)}});
     }
     writeText(dir / "results.csv", csv.str());
@@ -302,7 +379,11 @@ void writeResults(const fs::path& dir, const std::vector<Row>& rows, const std::
     for (const auto& scene : scenes)
         names.push_back(scene.name);
     std::string plotNote;
+    std::error_code noLog;
+    fs::remove(dir / "plot" / "gnuplot.log", noLog);  // this run's errors only
     const bool plotted = plot(dir, rows, names, plotNote);
+    std::string bricksNote;
+    const bool bricksPlotted = plotBricks(dir, rows, bricksNote);
 
     std::string levers;
     for (const auto& [flag, values] : run.levers) {
@@ -336,6 +417,25 @@ void writeResults(const fs::path& dir, const std::vector<Row>& rows, const std::
         for (const auto& [azimuth, e] : scene.referenceErrors)
             report << "| " << azimuth << " | " << e.rmse << " | " << psnrText(e.psnr()) << " | " << fixed(e.maxAbs, 5) << " | "
                    << fixed(e.comparedStep, 4) << " |\n";
+        if (const std::string bricking = brickingTable(rows, scene.name); !bricking.empty()) {
+            report << "\n### Bricking\n\nEach bricked row after the unbricked frame of the same settings (\"whole\": "
+                      "one texture; a baseline beyond the texture limit or the budget is itself bricked, at the size "
+                      "shown). Bricks drawn: those the classifier leaves visible within the clip box. The RMSE is the "
+                      "bricked image's against the baseline's, over RGBA.";
+            if (const auto early = std::find_if(rows.begin(), rows.end(),
+                                                [&](const Row& r) { return r.scene == scene.name && r.unbrickedRmse && r.earlyExit < 1.0; });
+                early != rows.end())
+                report << " Early termination was on (`--early-exit " << early->earlyExit
+                       << "`): both sides stop a pixel once its opacity reaches that, but at different samples (a bricked "
+                          "ray checks within each brick, a bricked slicer before each brick as well as every 16 planes), so a "
+                          "pixel may differ by up to "
+                       << fixed(1.0 - early->earlyExit, 3) << "; `--early-exit 1` compares every sample.";
+            report << "\n\n" << bricking;
+            if (bricksPlotted)
+                report << "\n![Frame time against bricks drawn](time_vs_bricks.png)\n";
+            else if (!bricksNote.empty())
+                report << "\n(" << bricksNote << ")\n";
+        }
         report << "\n### Pareto front\n\n" << paretoTable(rows, scene.name)
                << "\n### Fastest configuration of each mode\n\n" << perModeTable(rows, scene.name)
                << "\n### All rows\n\n| mode | classification | settings | slices | step | scale | azimuth | median ms | p90 ms | fixed ms | "
@@ -356,7 +456,7 @@ void writeResults(const fs::path& dir, const std::vector<Row>& rows, const std::
     for (const auto& scene : scenes)
         std::cout << "Pareto front for " << scene.name << " (" << run.gl.renderer << ")\n\n" << paretoTable(rows, scene.name) << "\n";
     std::cout << "wrote " << (dir / "REPORT.md").string() << ", results.csv, results.json"
-              << (plotted ? ", error_vs_time.png" : "") << " in " << fixed(elapsedSeconds, 1) << " s\n";
+              << (plotted ? ", error_vs_time.png" : "") << (bricksPlotted ? ", time_vs_bricks.png" : "") << " in " << fixed(elapsedSeconds, 1) << " s\n";
 }
 
 }  // namespace cornrow::app::bench

@@ -3,6 +3,7 @@
 // REPORT.md (the reference's own error, the Pareto front, the fastest configuration of each mode,
 // every row) and error_vs_time.png (gnuplot).
 
+#include "core/brick_order.h"
 #include "core/gl/frame_timer.h"
 #include "core/gl/gl_info.h"
 #include "core/gl/sampling_roofline.h"
@@ -55,6 +56,14 @@ struct Row {
     double samplesPerSecond = 0;
     double rooflineFraction = 0;  // of the roofline of the mode's kind (ray loop, or blended slices)
     std::size_t textureBytes = 0;
+    // With --brick-sizes each combination renders unbricked first (the baseline), then at each
+    // size: the bricking the frame got (none: one texture), the bricks it drew of all, and the
+    // RMSE of a bricked row's image against the baseline's.
+    std::optional<int> brickSize;
+    core::BrickCount bricks;
+    bool brickBaseline = false;
+    std::optional<double> unbrickedRmse;
+    double earlyExit = 1.0;  // below 1 the two sides stop a pixel at different samples
     std::string image;  // with --images: the file of its image, relative to the bench folder
 };
 
@@ -76,6 +85,7 @@ struct RunFacts {
 };
 
 std::string fixed(double v, int digits);
+std::string scientific(double v, int digits = 2);
 std::string psnrText(double psnr);
 std::string psnrText(double psnr, bool backed);  // "> X" where only a lower bound
 std::string machine();

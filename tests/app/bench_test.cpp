@@ -219,3 +219,47 @@ TEST_CASE("bench: switch lists, target formats, a row refused by its first frame
             std::ofstream(entry.path()) << "{ truncated";
     CHECK(run(base + " --modes ray --steps 1", dir) == 0);
 }
+
+TEST_CASE("bench --brick-sizes: a baseline, then each size with its bricks drawn and its RMSE against it", "[app][bench][bricks]")
+{
+    test::TempDir dir;
+    const auto out = (dir / "bench").string();
+    // The clip box keeps the lower half: half the bricks of 8 (4 x 4 x 4 over 32 voxels) are drawn.
+    // Early termination off, so the bricked frames take every sample the baseline takes.
+    REQUIRE(run("bench --volume synthetic:sphere:n=32 --modes ray,view --size 48x48 --steps 1 --azimuths 30 --frames 1 "
+                "--early-exit 1 --clip 0,0,0,1,1,0.5 --brick-sizes 8,16 --out " + out, dir) == 0);
+    const auto json = nlohmann::json::parse(slurp(dir / "bench" / "results.json"));
+    const auto& rows = json["rows"];
+    REQUIRE(rows.size() == 2 * 3);  // modes x (baseline and two sizes)
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const auto& r = rows[i];
+        INFO(r.dump());
+        if (i % 3 == 0) {  // the baseline comes first
+            CHECK(r["brick_baseline"].get<bool>());
+            CHECK(r["brick_size"].is_null());
+            CHECK(r["unbricked_rmse"].is_null());
+            continue;
+        }
+        const int size = r["brick_size"].get<int>();
+        CHECK(size == (i % 3 == 1 ? 8 : 16));
+        CHECK(r["bricks_total"].get<int>() == (size == 8 ? 64 : 8));
+        CHECK(r["bricks_drawn"].get<int>() == r["bricks_total"].get<int>() / 2);
+        CHECK(r["settings"].get<std::string>() == "--brick-size " + std::to_string(size));
+        CHECK(r["unbricked_rmse"].get<double>() <= 1e-5);
+        CHECK(r["unbricked_rmse"].get<double>() < r["rmse"].get<double>());  // sharper than the error it would hide
+    }
+    const std::string csv = slurp(dir / "bench" / "results.csv");
+    CHECK(csv.find(",fixed_ms,brick_size,bricks_drawn,bricks_total,unbricked_rmse,") != std::string::npos);
+    const std::string report = slurp(dir / "bench" / "REPORT.md");
+    CHECK(report.find("### Bricking") != std::string::npos);
+    CHECK(report.find("| ray | - | step 1.000 | 30 | whole | 1 | 1 |") != std::string::npos);
+    CHECK(report.find("| ray | --brick-size 8 | step 1.000 | 30 | 8 | 32 | 64 |") != std::string::npos);
+    CHECK(report.find("Early termination was on") == std::string::npos);
+    CHECK(std::filesystem::file_size(dir / "bench" / "time_vs_bricks.png") > 1000);
+    // With early termination on, the report says why the two sides may differ.
+    REQUIRE(run("bench --volume synthetic:sphere:n=16 --modes ray --size 24x24 --steps 1 --azimuths 30 --frames 1 "
+                "--brick-sizes 8 --out " + out, dir) == 0);
+    CHECK(slurp(dir / "bench" / "REPORT.md").find("Early termination was on") != std::string::npos);
+    CHECK(run("bench --brick-sizes 1 --out " + out, dir) == 2);
+    CHECK(slurp(dir / "stderr").find("--brick-size") != std::string::npos);
+}
