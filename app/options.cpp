@@ -389,8 +389,8 @@ std::vector<Flag> makeTable()
     t.push_back({"--stats", "", "FILE.json", "frame times, planes, distances, GL renderer; the reference's own error", "", {R},
                  false, false, std::nullopt, all,
                  [](auto& f, auto& v) -> S { const auto p = withExtension(f, v, {".json"}); return [p](Options& o) { o.stats = p; }; }});
-    t.push_back({"--out", "", "DIR", "bench: the folder for results.csv, results.json, REPORT.md, error_vs_time.png and the "
-                 "reference cache", "", {B}, false, false, std::nullopt, all,
+    t.push_back({"--out", "", "DIR", "bench: the folder for results.csv, results.json, REPORT.md, error_vs_time.png (with "
+                 "--brick-sizes also time_vs_bricks.png) and the reference cache", "", {B}, false, false, std::nullopt, all,
                  [](auto&, auto& v) -> S { return [v](Options& o) { o.benchOut = v; }; }});
     t.push_back({"--reference-step", "", "S", "bench: the reference's step in voxels, 1/256..1", "1/16", {B}, false, false,
                  std::nullopt, all,

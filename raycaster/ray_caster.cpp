@@ -77,7 +77,7 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
             const glm::dvec3 corner(i & 1 ? clip.max.x : clip.min.x, i & 2 ? clip.max.y : clip.min.y, i & 4 ? clip.max.z : clip.min.z);
             inFront = inFront && -(camera.view * glm::dvec4(corner, 1.0)).z > camera.nearPlane * 1.001;
         }
-        useProxy = !bricked && inFront && !rayBox.empty() && !empty.fillsBounds;
+        useProxy = inFront && !rayBox.empty() && !empty.fillsBounds;
         if (useProxy && empty.generation != proxyGeneration_) {
             proxy_ = visibleBrickFaces(textures_.brickRanges(), empty.visible, scene.worldBox(), scene.volume->spacing(), clip);
             proxyGeneration_ = empty.generation;

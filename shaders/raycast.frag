@@ -9,7 +9,8 @@
 //   PREINTEGRATED (DVR): each segment between two samples classified from its front and back
 //                    value (common_preintegrate.glsl), lit with the gradient at its middle
 //   ENTRY_FROM_PROXY (DVR, MIP): the ray's span comes from rasterised entry and exit points (the
-//                    visible bricks' faces, raycaster/brick_proxy.h) instead of the box uRayBox
+//                    visible bricks' faces, raycaster/brick_proxy.h) instead of the box uRayBox;
+//                    with BRICKED it bounds each brick's part
 //   COUNT_SAMPLES: the samples each ray takes, into a second target
 //   BRICKED: one pass a brick (core/brick_layout.h), drawn as its owned box's back faces in
 //            visibility order and blended under what is in front (MIP: the maximum): the ray
@@ -118,7 +119,17 @@ void castRay()
     vec3 direction = normalize(farPoint.xyz / farPoint.w - origin);
     vec2 clip = slab(origin, direction, uClipMin, uClipMax);
     clip.x = max(clip.x, 0.0);
-#if defined(BRICKED)
+#if defined(BRICKED) && defined(ENTRY_FROM_PROXY)
+    // The brick's part, within a step of the visible bricks' span: every sample the unbricked
+    // pass takes is still taken (the extra ones lie in empty space), and the bricks still part
+    // the ray half-open.
+    vec4 exitPoint = texture(uExit, vUv);
+    if (exitPoint.a == 0.0)
+        return;
+    vec2 span = slab(origin, direction, uBrickMin, uBrickMax);
+    span = vec2(max(span.x, dot(texture(uEntry, vUv).xyz - origin, direction) - uStep),
+                min(span.y, dot(exitPoint.xyz - origin, direction) + uStep));
+#elif defined(BRICKED)
     vec2 span = slab(origin, direction, uBrickMin, uBrickMax);
 #elif defined(ENTRY_FROM_PROXY)
     vec4 exitPoint = texture(uExit, vUv);

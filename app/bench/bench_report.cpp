@@ -246,33 +246,42 @@ bool plot(const fs::path& dir, const std::vector<Row>& rows, const std::vector<s
     return runGnuplot(scriptPath, dir / "error_vs_time.png", note);
 }
 
-// Frame time against the bricks a frame drew, per mode, log-log; drawn by gnuplot.
+// Frame time against the bricks a frame drew, log-log: a line per mode and brick size through its
+// rows (scenes with more or fewer visible bricks: clip boxes, transfer functions, views); drawn by
+// gnuplot.
 bool plotBricks(const fs::path& dir, const std::vector<Row>& rows, std::string& note)
 {
-    std::map<std::string, std::vector<const Row*>> byMode;
+    std::map<std::string, std::map<int, std::vector<const Row*>>> series;  // mode -> brick size -> rows
     for (const Row& r : rows)
         if (r.brickSize && r.bricks.drawn > 0)
-            byMode[r.mode].push_back(&r);
-    if (byMode.empty())
+            series[r.mode][*r.brickSize].push_back(&r);
+    if (series.empty())
         return false;
     const fs::path data = dir / "plot";
     fs::create_directories(data);
     std::ostringstream script;
     script << "set terminal pngcairo size 900,480 font 'DejaVu Sans,10'\n"
            << "set output '" << (dir / "time_vs_bricks.png").string() << "'\n"
-           << "set logscale xy\nset grid\nset key top left\nset offsets graph 0.05, graph 0.05, graph 0.1, graph 0.05\n"
+           << "set logscale xy\nset grid\nset key outside right top\nset offsets graph 0.05, graph 0.05, graph 0.1, graph 0.05\n"
            << "set xlabel 'bricks drawn (log scale)'\nset ylabel 'frame time (ms, log scale)'\n"
-           << "set title 'Bricked frames: frame time against the bricks drawn (labels: brick size)' noenhanced\nplot ";
-    int colour = 1;
-    for (auto& [mode, members] : byMode) {
-        const fs::path file = data / ("bricks_" + mode + ".dat");
-        std::ofstream out(file);
-        std::stable_sort(members.begin(), members.end(), [](const Row* a, const Row* b) { return a->bricks.drawn < b->bricks.drawn; });
-        for (const Row* r : members)
-            out << r->bricks.drawn << " " << r->times.medianMs << " " << *r->brickSize << "\n";
-        script << (colour == 1 ? "" : ", ") << "'" << file.string() << "' using 1:2 with linespoints pt 7 ps 0.8 lc " << colour
-               << " title '" << mode << "', '' using 1:2:3 with labels offset 0,0.8 font ',8' tc lt " << colour << " notitle";
+           << "set title 'Bricked frames: frame time against the bricks drawn' noenhanced\nplot ";
+    int colour = 0;
+    bool first = true;
+    for (auto& [mode, bySize] : series) {
         ++colour;
+        int pointType = 5;
+        for (auto& [size, members] : bySize) {
+            const fs::path file = data / ("bricks_" + mode + "_" + std::to_string(size) + ".dat");
+            std::ofstream out(file);
+            std::stable_sort(members.begin(), members.end(),
+                             [](const Row* a, const Row* b) { return a->bricks.drawn < b->bricks.drawn; });
+            for (const Row* r : members)
+                out << r->bricks.drawn << " " << r->times.medianMs << "\n";
+            script << (first ? "" : ", ") << "'" << file.string() << "' using 1:2 with linespoints pt " << pointType
+                   << " ps 0.9 lc " << colour << " title '" << mode << ", bricks of " << size << "'";
+            first = false;
+            pointType += 2;
+        }
     }
     script << "\n";
     const fs::path scriptPath = data / "time_vs_bricks.gp";
