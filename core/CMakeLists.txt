@@ -38,6 +38,7 @@ add_library(cornrow_gl STATIC
   gl/program_cache.cpp
   gl/reduced_resolution.cpp
   gl/sampling_roofline.cpp
+  gl/saturation_stencil.cpp
   gl/scene_textures.cpp
   gl/scoped_render_state.cpp
   gl/stage_clock.cpp

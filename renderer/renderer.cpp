@@ -108,7 +108,7 @@ FrameFacts Renderer::draw(Mode mode, const core::Scene& scene, const core::Camer
         throw core::InternalError("the reference renders on the CPU: Renderer::render");
     Gpu& g = gpu();
     if (mode == Mode::Slice) {
-        g.sliceView.draw(g.textures.scalar3D(), {sliceFrameFor(*scene.volume, s), scene.classifier.window}, target);
+        g.sliceView.draw(g.textures, {sliceFrameFor(*scene.volume, s), scene.classifier.window}, target);
         facts.slices = 1;
         return facts;
     }

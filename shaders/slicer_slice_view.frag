@@ -2,7 +2,9 @@
 // and the check that the whole path (upload, normalisation, window, float target) is right.
 // The plane comes as an origin and two directions in texture coordinates (core::SliceFrame), so
 // one program draws every plane in either convention. Leaves out: transfer function, lighting, compositing (those are the volume renderers').
-uniform sampler3D uVolume;
+uniform sampler2DArray uLayers;  // the two voxel layers around the plane (one in a volume one layer deep)
+uniform int uAxis;               // the plane's texture axis: the layers lie along it
+uniform float uWeight;           // of the second layer, where the plane lies between them
 uniform vec3 uOrigin;          // texture coordinate of the slice's lower left corner
 uniform vec3 uAcross, uUp;     // texture coordinates per unit of image uv, across and up
 uniform vec4 uImageToSlice;    // (scale.xy, offset.xy): image uv -> slice-plane uv
@@ -17,6 +19,9 @@ void main()
         return;
     }
     vec3 p = uOrigin + uv.x * uAcross + uv.y * uUp;
-    float t = applyWindow(texture(uVolume, p).r);
+    // Within a layer the other two axes in order (core/gl/texture_upload.h's stacks).
+    vec2 q = uAxis == 0 ? p.yz : uAxis == 1 ? p.xz : p.xy;
+    float value = mix(texture(uLayers, vec3(q, 0.0)).r, texture(uLayers, vec3(q, 1.0)).r, uWeight);
+    float t = applyWindow(value);
     fragColor = vec4(vec3(t), 1.0);
 }

@@ -30,25 +30,6 @@ constexpr int kScalarUnit = core::gl::kFirstRendererUnit;
 constexpr int kCompositeUnit = kScalarUnit + 1;
 constexpr int kFarthestUnit = kScalarUnit + 2;
 
-// The pixels `region` covers on screen, as a scissor box (x, y, width, height); the whole target
-// where a corner is behind the camera.
-glm::ivec4 screenRectangle(const core::Box& region, const core::Camera& camera, glm::ivec2 size)
-{
-    glm::dvec2 lo(1.0), hi(-1.0);
-    for (int i = 0; i < 8; ++i) {
-        const glm::dvec3 corner(i & 1 ? region.max.x : region.min.x, i & 2 ? region.max.y : region.min.y,
-                                i & 4 ? region.max.z : region.min.z);
-        const glm::dvec4 p = camera.viewProjection() * glm::dvec4(corner, 1.0);
-        if (!(p.w > 1e-9))
-            return {0, 0, size.x, size.y};
-        lo = glm::min(lo, glm::dvec2(p) / p.w);
-        hi = glm::max(hi, glm::dvec2(p) / p.w);
-    }
-    const glm::ivec2 a = glm::clamp(glm::ivec2(glm::floor((lo * 0.5 + 0.5) * glm::dvec2(size))) - 1, glm::ivec2(0), size);
-    const glm::ivec2 b = glm::clamp(glm::ivec2(glm::ceil((hi * 0.5 + 0.5) * glm::dvec2(size))) + 1, glm::ivec2(0), size);
-    return {a.x, a.y, std::max(b.x - a.x, 0), std::max(b.y - a.y, 0)};
-}
-
 // Whether all of `region` lies beyond the camera's near plane: then every ray that meets a visible
 // brick enters it through a face the depth pass draws.
 bool beyondNearPlane(const core::Box& region, const core::Camera& camera)
@@ -110,18 +91,8 @@ private:
 void SliceRenderer::prepareDepthStencil(const core::gl::Framebuffer& target)
 {
     const core::gl::ScopedFramebufferBinding restore;
-    if (stencilSize_ != target.size()) {
-        stencil_ = core::gl::makeRenderbuffer();
-        glBindRenderbuffer(GL_RENDERBUFFER, stencil_.name());
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, target.size().x, target.size().y);
-        glBindRenderbuffer(GL_RENDERBUFFER, 0);
-        saturation_ = core::gl::makeFramebuffer();
-        glBindFramebuffer(GL_FRAMEBUFFER, saturation_.name());
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, stencil_.name());
-        glDrawBuffer(GL_NONE);
-        glReadBuffer(GL_NONE);
-        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-            throw core::InternalError("slicer saturation framebuffer incomplete");
+    saturation_.attach(target);
+    if (saturation_.remade()) {
         farthestTexture_ = core::gl::makeTexture();
         glActiveTexture(GL_TEXTURE0 + kFarthestUnit);  // a unit of its own: the chunks' stay bound
         glBindTexture(GL_TEXTURE_2D, farthestTexture_.name());
@@ -134,47 +105,20 @@ void SliceRenderer::prepareDepthStencil(const core::gl::Framebuffer& target)
         glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, farthestTexture_.name(), 0);
         if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
             throw core::InternalError("slicer farthest-offset framebuffer incomplete");
-        stencilSize_ = target.size();
-        composite_ = {};
     }
-    // The target's colour may be another texture from frame to frame: attached every time.
-    if (!composite_.name())
-        composite_ = core::gl::makeFramebuffer();
-    glBindFramebuffer(GL_FRAMEBUFFER, composite_.name());
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target.colorTexture(), 0);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, stencil_.name());
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw core::InternalError("slicer composite framebuffer incomplete");
 }
 
 void SliceRenderer::markSaturated(const core::gl::Program& saturated, const core::gl::Framebuffer& target, float earlyExit,
                                   const glm::ivec4& scissor, std::optional<float> nextPlane)
 {
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(scissor.x, scissor.y, scissor.z, scissor.w);
-    glBindFramebuffer(GL_FRAMEBUFFER, saturation_.name());
-    glDisable(GL_BLEND);
-    glDisable(GL_DEPTH_TEST);
-    // Only pixels not yet done run the test: the passes grow cheaper as pixels saturate.
-    glStencilFunc(GL_EQUAL, 0, 0xFF);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
-    glActiveTexture(GL_TEXTURE0 + kCompositeUnit);
-    glBindTexture(GL_TEXTURE_2D, target.colorTexture());
-    saturated.use();
-    saturated.set("uComposite", kCompositeUnit);
-    saturated.set("uEarlyExit", earlyExit);
-    if (nextPlane) {
+    saturation_.mark(saturated, target, earlyExit, scissor, kCompositeUnit, [&] {
+        if (!nextPlane)
+            return;
         glActiveTexture(GL_TEXTURE0 + kFarthestUnit);
         glBindTexture(GL_TEXTURE_2D, farthestTexture_.name());
         saturated.set("uFarthest", kFarthestUnit);
         saturated.set("uNextPlane", *nextPlane);
-    }
-    glBindVertexArray(emptyArray_.name());
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glDisable(GL_SCISSOR_TEST);
-    // Wait for it: without the wait llvmpipe (Mesa 22.3) was seen to drop the batch drawn next
-    // into the shared stencil on a renderbuffer's first frame; a texture barrier did not help.
-    glFinish();
+    });
 }
 
 void SliceRenderer::drawVisibleFaces(const core::Camera& camera, const SlicePlan& plan, const core::Box& box,
@@ -223,7 +167,7 @@ void SliceRenderer::drawVisibleFaces(const core::Camera& camera, const SlicePlan
     glBlendEquation(GL_MAX);
     glBlendFunc(GL_ONE, GL_ONE);
     glDrawArrays(GL_TRIANGLES, farthest->first, farthest->count);
-    glBindFramebuffer(GL_FRAMEBUFFER, composite_.name());
+    glBindFramebuffer(GL_FRAMEBUFFER, saturation_.composite());
     glViewport(0, 0, target.size().x, target.size().y);
     glEnable(GL_STENCIL_TEST);
 }
@@ -373,7 +317,7 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     glClearColor(0, 0, 0, 0);
     if (checks || depthSkip) {
         prepareDepthStencil(target);
-        glBindFramebuffer(GL_FRAMEBUFFER, composite_.name());
+        glBindFramebuffer(GL_FRAMEBUFFER, saturation_.composite());
         glViewport(0, 0, target.size().x, target.size().y);
         glClearStencil(0);
         glClearDepth(1.0);
@@ -446,7 +390,7 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
         starts.push_back(starts.back() + 3 * (static_cast<GLint>(p.size()) - 2));
     const std::size_t batch = checks ? kPlanesPerSaturationCheck : std::max<std::size_t>(planes, 1);
     // Only where the planes can reach: the saturation passes cost a fragment a pixel they cover.
-    const glm::ivec4 scissor = screenRectangle(plan.region, camera, target.size());
+    const glm::ivec4 scissor = core::gl::screenRectangle(plan.region, camera, target.size());
     const core::gl::Program* saturated =
         checks ? &programs_.get({.vertexStage = "common_fullscreen.vert",
                                  .fragmentStage = "slicer_saturated.frag",
@@ -464,7 +408,7 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
                           : std::nullopt;
             markSaturated(*saturated, target, earlyExit, scissor, nextPlane);
             core::gl::lap(clock_, core::gl::Stage::Saturation);
-            glBindFramebuffer(GL_FRAMEBUFFER, composite_.name());
+            glBindFramebuffer(GL_FRAMEBUFFER, saturation_.composite());
             current = nullptr;
             glBindVertexArray(vertexArray_.name());
             compositeState();
@@ -586,7 +530,7 @@ void SliceRenderer::drawBricks(const core::Scene& scene, const core::Camera& cam
     glClearColor(0, 0, 0, 0);
     if (checks) {
         prepareDepthStencil(target);
-        glBindFramebuffer(GL_FRAMEBUFFER, composite_.name());
+        glBindFramebuffer(GL_FRAMEBUFFER, saturation_.composite());
         glViewport(0, 0, target.size().x, target.size().y);
         glClearStencil(0);
         glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
@@ -633,12 +577,12 @@ void SliceRenderer::drawBricks(const core::Scene& scene, const core::Camera& cam
     constexpr float kFar = std::numeric_limits<float>::max();
     for (std::size_t i = 0; i < passes.size(); ++i) {
         const Pass& pass = passes[i];
-        const glm::ivec4 scissor = screenRectangle({pass.part.min - margin, pass.part.max + margin}, camera, target.size());
+        const glm::ivec4 scissor = core::gl::screenRectangle({pass.part.min - margin, pass.part.max + margin}, camera, target.size());
         if (checks && i > 0) {
             core::gl::lap(clock_, core::gl::Stage::Sampling);
             markSaturated(*saturated, target, earlyExit, scissor, std::nullopt);
             core::gl::lap(clock_, core::gl::Stage::Saturation);
-            glBindFramebuffer(GL_FRAMEBUFFER, composite_.name());
+            glBindFramebuffer(GL_FRAMEBUFFER, saturation_.composite());
             compositeState();
         }
         glActiveTexture(GL_TEXTURE0 + kScalarUnit);

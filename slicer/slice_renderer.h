@@ -21,6 +21,7 @@
 #include "core/camera.h"
 #include "core/gl/framebuffer.h"
 #include "core/gl/program_cache.h"
+#include "core/gl/saturation_stencil.h"
 #include "core/gl/scene_textures.h"
 #include "core/gl/stage_clock.h"
 #include "core/scene.h"
@@ -52,10 +53,9 @@ public:
     core::BrickCount lastBricks() const { return bricks_; }
 
 private:
-    // Early termination and empty-space skipping by depth: a depth-stencil buffer of the target's
-    // size, attached beside the target's colour (composite_) and alone (saturation_, so the pass
-    // that marks saturated pixels can read the colour as a texture), and a one-channel float
-    // target of that size for the farthest visible offsets (farthest_).
+    // Early termination and empty-space skipping by depth: the depth-stencil buffer beside the
+    // target's colour (saturation_), and a one-channel float target of that size for the
+    // farthest visible offsets (farthest_).
     void prepareDepthStencil(const core::gl::Framebuffer& target);
     // View-aligned empty space, into composite_ (left bound): the depth of the visible bricks'
     // nearest camera-facing faces (`nearest`, vertices of the bound buffer), and with `farthest`
@@ -83,9 +83,7 @@ private:
 
     bool countSamples_ = false;
     core::gl::StageClock* clock_ = nullptr;
-    glm::ivec2 stencilSize_{0};
-    core::gl::RenderbufferName stencil_;
-    core::gl::FramebufferName composite_, saturation_;
+    core::gl::SaturationStencil saturation_;
     core::gl::TextureName farthestTexture_;  // R32F: the farthest visible offset along the normal
     core::gl::FramebufferName farthest_;
     core::gl::VertexArrayName emptyArray_ = core::gl::makeVertexArray();

@@ -4,6 +4,7 @@
 #include "core/gl/scoped_render_state.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace cornrow::slicer {
 
@@ -19,8 +20,7 @@ glm::vec4 fitSliceIntoImage(glm::dvec2 slice, glm::ivec2 image)
     return glm::vec4(1.0 / f, 1.0, -(1.0 - f) / (2.0 * f), 0.0);
 }
 
-void SliceView::draw(const core::gl::VolumeTexture& volume, const SliceViewSettings& settings,
-                     const core::gl::Framebuffer& target)
+void SliceView::draw(core::gl::SceneTextures& textures, const SliceViewSettings& settings, const core::gl::Framebuffer& target)
 {
     const core::gl::Program& program = programs_.get({.vertexStage = "common_fullscreen.vert",
                                                       .fragmentStage = "slicer_slice_view.frag",
@@ -28,7 +28,21 @@ void SliceView::draw(const core::gl::VolumeTexture& volume, const SliceViewSetti
                                                       .features = {}});
     // The window in texture units; the texture's own position along the axis is texel-centred,
     // so a normalised box position maps to the same texture coordinate.
-    const glm::vec2 window = volume.mapping().window(settings.window);
+    const glm::vec2 window = textures.textureMapping().window(settings.window);
+    // The plane's axis: the one neither image direction moves along. Its texture coordinate w
+    // lies between voxel layers `first` and `first + 1` at `weight`, as trilinear filtering
+    // clamped to the edge takes them.
+    const core::SliceFrame& f = settings.frame;
+    int axis = 0;
+    for (int a = 1; a < 3; ++a)
+        if (std::abs(f.u[a]) + std::abs(f.v[a]) < std::abs(f.u[axis]) + std::abs(f.v[axis]))
+            axis = a;
+    const int layers = textures.volume().dims()[axis];
+    const double position = std::clamp(f.origin[axis] * layers - 0.5, 0.0, static_cast<double>(layers - 1));
+    const int first = std::min(static_cast<int>(std::floor(position)), std::max(layers - 2, 0));
+    const int count = std::min(layers, 2);
+    const double weight = count == 2 ? position - first : 0.0;
+    const GLuint stack = textures.scalarLayers(axis, first, count);
 
     const core::gl::ScopedRenderState restore;
     glActiveTexture(GL_TEXTURE0);
@@ -37,13 +51,15 @@ void SliceView::draw(const core::gl::VolumeTexture& volume, const SliceViewSetti
     glClearColor(0, 0, 0, 0);
     glClear(GL_COLOR_BUFFER_BIT);
     program.use();
-    program.set("uVolume", 0);
-    program.set("uOrigin", glm::vec3(settings.frame.origin));
-    program.set("uAcross", glm::vec3(settings.frame.u));
-    program.set("uUp", glm::vec3(settings.frame.v));
-    program.set("uImageToSlice", fitSliceIntoImage(settings.frame.size, target.size()));
+    program.set("uLayers", 0);
+    program.set("uAxis", axis);
+    program.set("uWeight", static_cast<float>(weight));
+    program.set("uOrigin", glm::vec3(f.origin));
+    program.set("uAcross", glm::vec3(f.u));
+    program.set("uUp", glm::vec3(f.v));
+    program.set("uImageToSlice", fitSliceIntoImage(f.size, target.size()));
     program.set("uWindow", window);
-    glBindTexture(GL_TEXTURE_3D, volume.name());
+    glBindTexture(GL_TEXTURE_2D_ARRAY, stack);
     glBindVertexArray(emptyVertexArray_.name());
     glDrawArrays(GL_TRIANGLES, 0, 3);
 }

@@ -4,12 +4,13 @@
 // which way it faces is a core::SliceFrame (orientation.h: axial, coronal or sagittal in world
 // space, in either convention). Supports: any plane and position, any window (width 0 is a step).
 // Leaves out: the transfer function, lighting and compositing, which belong to the volume
-// renderers of this folder, and oblique planes (the frame follows the nearest box axis).
+// renderers of this folder, and oblique planes (the frame follows the nearest box axis, so the
+// plane lies at one texture coordinate along one texture axis).
 
 #include "core/gl/framebuffer.h"
 #include "core/gl/objects.h"
 #include "core/gl/program_cache.h"
-#include "core/gl/volume_texture.h"
+#include "core/gl/scene_textures.h"
 #include "core/intensity_window.h"
 #include "core/orientation.h"
 
@@ -27,8 +28,10 @@ class SliceView {
 public:
     explicit SliceView(core::gl::ProgramCache& programs) : programs_(programs) {}
 
-    // Draws into `target` (cleared first).
-    void draw(const core::gl::VolumeTexture& volume, const SliceViewSettings& settings, const core::gl::Framebuffer& target);
+    // Draws into `target` (cleared first), from the two voxel layers around the plane
+    // (SceneTextures::scalarLayers), interpolated between them as the 3D texture would: the
+    // rest of the volume is never uploaded, so any volume whose layers fit a 2D texture draws.
+    void draw(core::gl::SceneTextures& textures, const SliceViewSettings& settings, const core::gl::Framebuffer& target);
 
 private:
     core::gl::ProgramCache& programs_;

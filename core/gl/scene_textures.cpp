@@ -81,6 +81,24 @@ GLuint SceneTextures::scalarStack(int axis)
     return stack.name();
 }
 
+GLuint SceneTextures::scalarLayers(int axis, int first, int count)
+{
+    if (!scalarLayers_ || scalarLayers_->axis != axis || scalarLayers_->first != first || scalarLayers_->count != count) {
+        const TexelConversion& conversion = texelConversion();
+        glm::ivec3 origin(0), dims = volume_.dims();
+        origin[axis] = first;
+        dims[axis] = count;
+        const std::vector<std::byte> texels = normaliseRegion(volume_, conversion, origin, dims);
+        // Out of core: the pages read leave resident memory (the page cache keeps them).
+        const glm::ivec3 d = volume_.dims();
+        volume_.releaseVoxels(0, static_cast<std::size_t>(d.x) * d.y * d.z);
+        scalarLayers_.reset();  // the old texture goes before the new one is made
+        scalarLayers_ = Layers{axis, first, count, uploadStack(volume_.name(), dims, texels, scalarLayout(conversion.format), axis)};
+        bytesUploaded_ += texels.size();
+    }
+    return scalarLayers_->texture.name();
+}
+
 const PackedGradients& SceneTextures::packed(const GradientVolume& gradients, GradientPacking packing)
 {
     const GradientKey key{&gradients, packing};

@@ -31,6 +31,10 @@ public:
     const Volume& volume() const { return volume_; }
     const VolumeTexture& scalar3D();
     GLuint scalarStack(int axis);
+    // The 2D slice view's texture: `count` voxel layers along `axis` from `first`, as a stack of
+    // 2D layers (uploadStack), the last asked for kept. A slice needs only these, so the volume
+    // may exceed GL_MAX_3D_TEXTURE_SIZE and the GPU budget.
+    GLuint scalarLayers(int axis, int first, int count);
     GLuint gradients3D(const GradientVolume& gradients, GradientPacking packing);
     GLuint gradientStack(const GradientVolume& gradients, GradientPacking packing, int axis);
     // Re-uploaded only when the function changes.
@@ -105,6 +109,11 @@ private:
     EmptySpace emptySpace_;
     std::unique_ptr<VolumeTexture> scalar3D_;
     std::array<TextureName, 3> scalarStacks_;
+    struct Layers {
+        int axis, first, count;
+        TextureName texture;
+    };
+    std::optional<Layers> scalarLayers_;
     // Per gradient volume (a bench run can compare filters) and packing; the stacks per axis too.
     using GradientKey = std::pair<const GradientVolume*, GradientPacking>;
     std::map<GradientKey, PackedGradients> packed_;

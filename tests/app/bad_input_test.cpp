@@ -146,9 +146,9 @@ const std::vector<Row>& rows()
          "cornrow render --volume synthetic:constant:dims=2x2x2,spacing=1000,1000,1 --step 1/1024",
          "2048000 planes, more than the slicers' 65536"},
         // GL
-        {"GL", "dims beyond GL_MAX_3D_TEXTURE_SIZE in the 2D slice view (one texture; the other modes brick them)",
-         "cornrow render --volume synthetic:constant:dims=4096x1x1 --mode slice --out a.png",
-         "dims 4096x1x1 exceed GL_MAX_3D_TEXTURE_SIZE 2048", {}, {"a.png"}},
+        {"GL", "a slice wider than GL_MAX_TEXTURE_SIZE (llvmpipe: 16384; the 2D slice view uploads only its two voxel layers)",
+         "cornrow render --volume synthetic:constant:dims=17000x1x1 --mode slice --out a.png",
+         "dims 17000x1x1 exceed this GL's 2D texture stacks (2048 layers of at most 16384)", {}, {"a.png"}},
         {"GL", "a brick size below 2", "cornrow render --mode ray --brick-size 1 --out a.png",
          "--brick-size: expected an integer in 2..4096, got '1'", {}, {"a.png"}},
         {"GL", "a GPU budget smaller than one brick", "cornrow render --mode ray --brick-size 64 --gpu-budget 0.5 --out a.png",

@@ -228,9 +228,9 @@ TEST_CASE("every bad input is exit 2 with one line naming it", "[app]")
     checkBadInput("info " + d("junk.nii"), "junk.nii");
     std::ofstream(d("short.nii")) << "short";
     checkBadInput("info " + d("short.nii"), "short.nii");
-    // GL limits: llvmpipe's 3D textures stop at 2048 (real GPUs at 2048 to 16384); the renderers
-    // brick such a volume, the 2D slice view takes one texture.
-    checkBadInput("render --mode slice --volume synthetic:constant:dims=17000x1x1", "GL_MAX_3D_TEXTURE_SIZE");
+    // GL limits: the renderers brick a volume beyond GL_MAX_3D_TEXTURE_SIZE, the 2D slice view
+    // takes its two layers as 2D textures, which stop at GL_MAX_TEXTURE_SIZE (llvmpipe: 16384).
+    checkBadInput("render --mode slice --volume synthetic:constant:dims=17000x1x1", "2D texture stacks");
     checkBadInput("render --bogus", "--bogus");
     checkBadInput("render --slices many", "--slices");
     checkBadInput("render --size", "--size");
@@ -286,7 +286,7 @@ TEST_CASE("a failing render leaves no output file behind", "[app]")
     test::TempDir dir;
     const auto png = (dir / "a.png").string();
     checkBadInput("render --volume synthetic:nope --out " + png, "nope");
-    checkBadInput("render --mode slice --volume synthetic:constant:dims=17000x1x1 --out " + png, "GL_MAX_3D_TEXTURE_SIZE");
+    checkBadInput("render --mode slice --volume synthetic:constant:dims=17000x1x1 --out " + png, "2D texture stacks");
     checkBadInput("render --out " + (dir / "no" / "a.png").string(), "does not exist");
     CHECK(std::filesystem::is_empty(dir.path()));
 }

@@ -17,7 +17,7 @@ TEST_CASE("a composed shader is version, defines, chunks, stage, in that order",
     const auto lighting = t.find("#define LIGHTING\n");
     const auto axis = t.find("#define SLICE_AXIS 2\n");
     const auto window = t.find("float applyWindow(");
-    const auto stage = t.find("uniform sampler3D uVolume;");
+    const auto stage = t.find("uniform sampler2DArray uLayers;");
     REQUIRE(lighting != std::string::npos);
     REQUIRE(axis != std::string::npos);
     REQUIRE(window != std::string::npos);

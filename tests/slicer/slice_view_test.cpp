@@ -26,11 +26,11 @@ slicer::SliceViewSettings settingsFor(const core::Volume& volume, SlicePlane pla
 
 Rendered render(const core::Volume& volume, const slicer::SliceViewSettings& settings, glm::ivec2 size)
 {
-    const core::gl::VolumeTexture texture(volume);
+    core::gl::SceneTextures textures(volume);
     const core::gl::Framebuffer target(size, core::gl::ColorFormat::RGBA32F);
     core::gl::ProgramCache programs;
     slicer::SliceView view(programs);
-    view.draw(texture, settings, target);
+    view.draw(textures, settings, target);
     Rendered r;
     glGetIntegerv(GL_CURRENT_PROGRAM, &r.programAfter);
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &r.framebufferAfter);
@@ -123,12 +123,42 @@ TEST_CASE("one program draws every plane", "[gl]")
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto volume = datasets::loadVolume("synthetic:sphere:n=8");
-    const core::gl::VolumeTexture texture(volume);
+    core::gl::SceneTextures textures(volume);
     const core::gl::Framebuffer target({8, 8}, core::gl::ColorFormat::RGBA32F);
     core::gl::ProgramCache programs;
     slicer::SliceView view(programs);
-    view.draw(texture, settingsFor(volume, SlicePlane::Axial, 0.5, {0.5, 1.0}), target);
-    view.draw(texture, settingsFor(volume, SlicePlane::Axial, 0.3, {0.2, 1.0}), target);
-    view.draw(texture, settingsFor(volume, SlicePlane::Sagittal, 0.5, {0.5, 1.0}), target);
+    view.draw(textures, settingsFor(volume, SlicePlane::Axial, 0.5, {0.5, 1.0}), target);
+    view.draw(textures, settingsFor(volume, SlicePlane::Axial, 0.3, {0.2, 1.0}), target);
+    view.draw(textures, settingsFor(volume, SlicePlane::Sagittal, 0.5, {0.5, 1.0}), target);
     CHECK(programs.size() == 1);  // every plane is a uniform
+}
+
+TEST_CASE("between two voxel layers the slice interpolates as trilinear filtering would, clamped at the ends", "[gl]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto rampZ = datasets::loadVolume("synthetic:ramp:n=8,axis=z");  // voxel k holds (k + 0.5) / 8
+    // Linear in z between the first and last voxel centres; the edge voxel's value beyond them.
+    for (const auto& [position, expected] : {std::pair{0.3, 0.3}, {0.77, 0.77}, {0.5, 0.5}, {0.02, 0.0625}, {0.99, 0.9375}}) {
+        INFO("position " << position);
+        const auto r = render(rampZ, settingsFor(rampZ, SlicePlane::Axial, position, {0.5, 1.0}), {8, 8});
+        CHECK(r.image.at(3, 3).r == Approx(expected).margin(1e-6));
+    }
+}
+
+TEST_CASE("a slice of a volume beyond GL_MAX_3D_TEXTURE_SIZE uploads only its two layers", "[gl][bricks]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    GLint max3D = 0;
+    glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3D);
+    const int wide = max3D + 256;
+    const auto ramp = datasets::loadVolume("synthetic:ramp:dims=" + std::to_string(wide) + "x4x6,axis=x");
+    core::gl::SceneTextures textures(ramp);
+    const core::gl::Framebuffer target({wide, 4}, core::gl::ColorFormat::RGBA32F);
+    core::gl::ProgramCache programs;
+    slicer::SliceView view(programs);
+    view.draw(textures, settingsFor(ramp, SlicePlane::Axial, 0.5, {0.5, 1.0}, core::Convention::Neurological), target);
+    const core::Image image = target.read();
+    for (int x : {0, 1, wide / 2, wide - 1})
+        CHECK(image.at(x, 2).r == Approx((x + 0.5) / wide).margin(1e-6));
+    CHECK(textures.bytesUploaded() == static_cast<std::size_t>(wide) * 4 * 2 * sizeof(float));  // R32F, two z layers
 }
