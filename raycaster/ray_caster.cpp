@@ -16,6 +16,9 @@ namespace cornrow::raycaster {
 
 namespace {
 
+// Bricked early termination: at most about this many saturation checks a frame.
+constexpr std::size_t kChecksPerFrame = 32;
+
 // The 36 vertices of a box's faces, counter-clockwise seen from outside.
 void appendBox(std::vector<glm::vec3>& out, const core::Box& box)
 {
@@ -206,7 +209,7 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     caster.set("uSpacing", glm::vec3(volume.spacing()));
     caster.set("uDataScale", static_cast<float>(mapping.scale()));
     if (bricked) {
-        drawBricks(scene, camera, s, caster);
+        drawBricks(scene, camera, s, caster, target, framebuffer.name());
     } else {
         glBindVertexArray(emptyArray_.name());
         glDrawArrays(GL_TRIANGLES, 0, 3);
@@ -215,7 +218,7 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
 }
 
 void RayCaster::drawBricks(const core::Scene& scene, const core::Camera& camera, const RayCastSettings& s,
-                           const core::gl::Program& caster)
+                           const core::gl::Program& caster, const core::gl::Framebuffer& target, GLuint framebuffer)
 {
     const core::Volume& volume = *scene.volume;
     const core::BrickLayout layout = core::BrickLayout::make(volume.dims(), s.brickSize, brickApron(scene, s));
@@ -236,31 +239,73 @@ void RayCaster::drawBricks(const core::Scene& scene, const core::Camera& camera,
     const glm::dvec3 margin = 0.25 * volume.spacing();
     for (const core::BrickPart& d : drawn)
         appendBox(triangles, {d.part.min - margin, d.part.max + margin});
+    // A pixel is done once its opacity reaches the bound (DVR), or at a surface hit (alpha 1):
+    // what later bricks would add there is at most 1 - earlyExit, or nothing.
+    const bool checks = (iso || (!mip && s.earlyExit < 1.0)) && drawn.size() > 1;
+    const float doneAt = iso ? 1.0f : static_cast<float>(s.earlyExit);
+    // A check is a pass and a wait (SaturationStencil::mark): one before each brick while they
+    // are few, before every n-th of many.
+    const std::size_t checkEvery = std::max<std::size_t>(1, drawn.size() / kChecksPerFrame);
+    if (checks) {
+        saturation_.attach(target);
+        glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, saturation_.renderbuffer());
+        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+            throw core::InternalError("ray caster framebuffer with stencil incomplete");
+        glClearStencil(0);
+    }
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
+    glClear(GL_COLOR_BUFFER_BIT | (checks ? GL_STENCIL_BUFFER_BIT : 0));
     if (drawn.empty())
         return;
-    glBindVertexArray(brickArray_.name());
+    const core::gl::Program* saturated = checks ? &programs_.get({.vertexStage = "common_fullscreen.vert",
+                                                                  .fragmentStage = "slicer_saturated.frag",
+                                                                  .chunks = {},
+                                                                  .features = {}})
+                                                : nullptr;
+    const auto brickState = [&] {
+        glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+        glBindVertexArray(brickArray_.name());
+        // Under the frame, front to back (premultiplied: what is in front stays); MIP the maximum.
+        glEnable(GL_BLEND);
+        glBlendEquation(mip ? GL_MAX : GL_FUNC_ADD);
+        glBlendFunc(mip ? GL_ONE : GL_ONE_MINUS_DST_ALPHA, GL_ONE);
+        // Back faces only: one fragment a pixel whose ray meets the box, the eye inside it too;
+        // depth clamped, so no face is lost to the near or far plane.
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_FRONT);
+        glFrontFace(camera.mirrored() ? GL_CW : GL_CCW);
+        glEnable(GL_DEPTH_CLAMP);
+        if (checks) {
+            glEnable(GL_STENCIL_TEST);
+            glStencilFunc(GL_EQUAL, 0, 0xFF);
+            glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+        }
+        caster.use();
+    };
+    brickState();
     glBindBuffer(GL_ARRAY_BUFFER, brickVertices_.name());
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(triangles.size() * sizeof(glm::vec3)), triangles.data(), GL_STREAM_DRAW);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
-    // Under the frame, front to back (premultiplied: what is in front stays); MIP the maximum.
-    glEnable(GL_BLEND);
-    glBlendEquation(mip ? GL_MAX : GL_FUNC_ADD);
-    glBlendFunc(mip ? GL_ONE : GL_ONE_MINUS_DST_ALPHA, GL_ONE);
-    // Back faces only: one fragment a pixel whose ray meets the box, the eye inside it too; depth
-    // clamped, so no face is lost to the near or far plane.
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_FRONT);
-    glFrontFace(camera.mirrored() ? GL_CW : GL_CCW);
-    glEnable(GL_DEPTH_CLAMP);
     caster.set("uViewProjection", glm::mat4(camera.viewProjection()));
-    constexpr int scalarUnit = core::gl::kFirstRendererUnit + 2;
+    constexpr int scalarUnit = core::gl::kFirstRendererUnit + 2, compositeUnit = scalarUnit + 1;
     const bool gradientTextures = scene.needsGradients() && !scene.gradientsOnTheFly;
     caster.set("uVolumeDims", glm::vec3(volume.dims()));
     for (std::size_t i = 0; i < drawn.size(); ++i) {
         const glm::ivec3 b = drawn[i].brick;
+        if (checks && i > 0 && i % checkEvery == 0) {
+            // Over the rectangles of the bricks up to the next check.
+            glm::ivec2 lo = target.size(), hi(0);
+            for (std::size_t j = i; j < std::min(i + checkEvery, drawn.size()); ++j) {
+                const core::Box& part = drawn[j].part;
+                const glm::ivec4 r = core::gl::screenRectangle({part.min - margin, part.max + margin}, camera, target.size());
+                lo = glm::min(lo, glm::ivec2(r.x, r.y));
+                hi = glm::max(hi, glm::ivec2(r.x + r.z, r.y + r.w));
+            }
+            saturation_.mark(*saturated, target, doneAt, {lo, glm::max(hi - lo, glm::ivec2(0))}, compositeUnit);
+            brickState();
+        }
         glActiveTexture(GL_TEXTURE0 + scalarUnit);
         glBindTexture(GL_TEXTURE_3D, textures_.scalarBrick(layout, b));
         if (gradientTextures) {
@@ -275,6 +320,7 @@ void RayCaster::drawBricks(const core::Scene& scene, const core::Camera& camera,
         glDrawArrays(GL_TRIANGLES, static_cast<GLint>(36 * i), 36);
     }
     glDisable(GL_DEPTH_CLAMP);
+    glDisable(GL_STENCIL_TEST);
     glBlendEquation(GL_FUNC_ADD);
 }
 

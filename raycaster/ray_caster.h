@@ -15,6 +15,7 @@
 #include "core/camera.h"
 #include "core/gl/framebuffer.h"
 #include "core/gl/program_cache.h"
+#include "core/gl/saturation_stencil.h"
 #include "core/gl/scene_textures.h"
 #include "core/gl/stage_clock.h"
 #include "core/scene.h"
@@ -70,14 +71,18 @@ public:
 private:
     // The bricked frame: each visible brick's owned box, drawn as its back faces in visibility
     // order with its textures bound, blended under the frame (MIP: the maximum).
+    // With early termination (DVR) or isosurfaces, before each brick but the first a pass marks
+    // the pixels of its rectangle that are done (opacity at the bound; a surface hit), and the
+    // brick's rays there are not cast. `framebuffer` is the frame's, onto `target`.
     void drawBricks(const core::Scene& scene, const core::Camera& camera, const RayCastSettings& settings,
-                    const core::gl::Program& caster);
+                    const core::gl::Program& caster, const core::gl::Framebuffer& target, GLuint framebuffer);
     // Entry and exit points (only when the brick proxy is drawn) and the per-pixel sample count
     // (only when counting), kept between frames of one size.
     std::unique_ptr<core::gl::Framebuffer> entry_, exit_, samples_;
     bool countSamples_ = false;
     core::gl::StageClock* clock_ = nullptr;
     core::BrickCount bricks_;
+    core::gl::SaturationStencil saturation_;  // bricked: the pixels that are done
     // The proxy of the last draw that skipped empty space, rebuilt when visibility or clip change:
     // its triangles wait in proxy_ until uploaded to proxyVertices_.
     unsigned proxyGeneration_ = 0;  // of the textures' EmptySpace it was built from

@@ -141,6 +141,42 @@ TEST_CASE("bricked early termination stops each pixel within its bound, in every
     }
 }
 
+TEST_CASE("a bricked ray stops at the brick where its pixel saturates or meets the surface", "[gl][bricks]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=41");
+    renderer::SceneData data(ml);
+    renderer::Renderer renderer(ml);
+    const glm::ivec2 size{64, 64};
+    const core::Camera camera = core::makeCamera({core::Projection::Perspective, 30.0, 20.0, 1.0, core::View::Superior},
+                                                 ml.extent(), size, ml.boxAxes().axes);
+    const auto samples = [&](const core::Scene& scene, renderer::Sampling sampling) {
+        renderer.setCountSamples(true);
+        renderer.render(renderer::Mode::Ray, scene, camera, sampling, size);
+        renderer.setCountSamples(false);
+        return renderer.lastSampleCount();
+    };
+    // Opaque DVR and an isosurface: the unbricked rays stop early, and so must the bricked ones,
+    // within a brick's samples of where they do (bricks of 8 on 41^3: 6 along an edge).
+    const core::Scene dvr =
+        renderer::buildScene(data, renderer::Mode::Ray, settingsFor(core::Compositing::Dvr, false, "ramp", {}, {}), {});
+    const core::Scene iso =
+        renderer::buildScene(data, renderer::Mode::Ray, settingsFor(core::Compositing::Iso, false, "ramp", {}, 0.5), {});
+    for (const auto& [name, scene] : {std::pair{"DVR, --early-exit 0.95", &dvr}, {"iso", &iso}}) {
+        renderer::Sampling sampling;
+        sampling.earlyExit = 0.95;
+        const double whole = samples(*scene, sampling);
+        sampling.brickSize = 8;
+        const double bricked = samples(*scene, sampling);
+        sampling.earlyExit = 1.0;
+        const double everySample = samples(*scene, sampling);
+        INFO(name << ": unbricked " << whole << ", bricked " << bricked << ", bricked without stopping " << everySample);
+        CHECK(bricked < 1.35 * whole);
+        if (scene == &dvr)
+            CHECK(bricked < 0.8 * everySample);  // the bound is not met by taking every sample anyway
+    }
+}
+
 TEST_CASE("bricks stream through a budget smaller than the volume, with the same image", "[gl][bricks]")
 {
     const auto context = core::gl::HeadlessContext::create();
