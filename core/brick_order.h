@@ -15,6 +15,7 @@
 
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 namespace cornrow::core {
@@ -24,9 +25,22 @@ namespace cornrow::core {
 std::vector<glm::ivec3> visibilityOrder(const std::array<std::vector<double>, 3>& planes, bool ortho,
                                         const glm::dvec3& eyeOrForward);
 
-// The bricks of a bricked frame: those it drew (visible, and within the clip box) of all.
+// The bricks of a bricked frame: those it draws (visible, and within the clip box) of all, and
+// where a frame drawn in several calls goes on (BrickSpan): `drawn` once it is done.
 struct BrickCount {
     std::size_t drawn = 0, total = 0;
+    std::size_t next = 0;
+    bool done() const { return next >= drawn; }
+};
+
+// Which of a bricked frame's bricks (in visibility order) one call draws. The viewer draws a
+// frame whose bricks stream over several calls, showing each call's picture: every call but the
+// first goes on from where the last stopped, on the same target, scene and view, and keeps what
+// they composited. The bricks are drawn as in one call, so the finished frame is the same.
+struct BrickSpan {
+    std::size_t first = 0;  // 0: a new frame (the target is cleared)
+    // Stop after the brick (its upload and draw) that passes this; at least one is drawn.
+    double budgetMs = std::numeric_limits<double>::infinity();
 };
 
 // A brick to draw and the part of the world it samples: the box it owns cut to the clip box.

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <tuple>
 #include <vector>
 
@@ -232,7 +233,9 @@ void RayCaster::drawBricks(const core::Scene& scene, const core::Camera& camera,
     const bool ortho = camera.projection == core::Projection::Ortho;
     const std::vector<core::BrickPart> drawn =
         core::visibleParts(layout, planes, clip, visible, ortho, ortho ? camera.forward : camera.eye);
-    bricks_ = {drawn.size(), layout.count()};
+    const auto started = std::chrono::steady_clock::now();
+    const std::size_t first = std::min(s.span.first, drawn.size());
+    bricks_ = {drawn.size(), layout.count(), drawn.size()};
     std::vector<glm::vec3> triangles;
     // Drawn a quarter voxel larger: a pixel on the box's silhouette whose ray the slab test puts
     // in the brick then still gets its fragment (the others find no span and add nothing).
@@ -254,9 +257,11 @@ void RayCaster::drawBricks(const core::Scene& scene, const core::Camera& camera,
             throw core::InternalError("ray caster framebuffer with stencil incomplete");
         glClearStencil(0);
     }
+    // A new frame starts clear; one that goes on keeps its colour and its marks.
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-    glClear(GL_COLOR_BUFFER_BIT | (checks ? GL_STENCIL_BUFFER_BIT : 0));
-    if (drawn.empty())
+    if (first == 0)
+        glClear(GL_COLOR_BUFFER_BIT | (checks ? GL_STENCIL_BUFFER_BIT : 0));
+    if (first == drawn.size())
         return;
     const core::gl::Program* saturated = checks ? &programs_.get({.vertexStage = "common_fullscreen.vert",
                                                                   .fragmentStage = "slicer_saturated.frag",
@@ -292,7 +297,7 @@ void RayCaster::drawBricks(const core::Scene& scene, const core::Camera& camera,
     constexpr int scalarUnit = core::gl::kFirstRendererUnit + 2, compositeUnit = scalarUnit + 1;
     const bool gradientTextures = scene.needsGradients() && !scene.gradientsOnTheFly;
     caster.set("uVolumeDims", glm::vec3(volume.dims()));
-    for (std::size_t i = 0; i < drawn.size(); ++i) {
+    for (std::size_t i = first; i < drawn.size(); ++i) {
         const glm::ivec3 b = drawn[i].brick;
         if (checks && i > 0 && i % checkEvery == 0) {
             // Over the rectangles of the bricks up to the next check.
@@ -318,6 +323,10 @@ void RayCaster::drawBricks(const core::Scene& scene, const core::Camera& camera,
         caster.set("uBrickOrigin", glm::vec3(layout.textureOrigin(b)));
         caster.set("uBrickDims", glm::vec3(layout.textureDims(b)));
         glDrawArrays(GL_TRIANGLES, static_cast<GLint>(36 * i), 36);
+        if (std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count() >= s.span.budgetMs) {
+            bricks_.next = i + 1;
+            break;
+        }
     }
     glDisable(GL_DEPTH_CLAMP);
     glDisable(GL_STENCIL_TEST);

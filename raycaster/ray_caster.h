@@ -35,6 +35,7 @@ struct RayCastSettings {
     // Bricked (core/brick_layout.h): voxels a brick owns along each edge, or 0 for the volume in
     // one texture. Each visible brick is one pass, front to back, with the same samples.
     int brickSize = 0;
+    core::BrickSpan span = {};  // bricked: which bricks this call draws (all, by default)
 };
 
 // The apron bricks need for these settings: a voxel for trilinear interpolation, one more for

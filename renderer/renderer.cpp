@@ -101,7 +101,7 @@ core::SliceFrame sliceFrameFor(const core::Volume& volume, const Sampling& s)
 }
 
 FrameFacts Renderer::draw(Mode mode, const core::Scene& scene, const core::Camera& camera, const Sampling& s,
-                          const core::gl::Framebuffer& target)
+                          const core::gl::Framebuffer& target, core::BrickSpan span)
 {
     FrameFacts facts;
     if (mode == Mode::Reference)
@@ -119,7 +119,7 @@ FrameFacts Renderer::draw(Mode mode, const core::Scene& scene, const core::Camer
     if (brickSize > 0)
         facts.brickSize = brickSize;
     if (mode == Mode::Ray) {
-        const raycaster::RayCastSettings settings{s.stepFor(mode), s.jitter, s.earlyExit, s.skipEmptySpace, brickSize};
+        const raycaster::RayCastSettings settings{s.stepFor(mode), s.jitter, s.earlyExit, s.skipEmptySpace, brickSize, span};
         g.reduced.render(target, scale, [&](const auto& into) { g.caster.draw(scene, camera, settings, into); }, clock_);
         facts.step = facts.sampleDistance = settings.step;
         facts.bricks = g.caster.lastBricks();
@@ -127,7 +127,7 @@ FrameFacts Renderer::draw(Mode mode, const core::Scene& scene, const core::Camer
         // Without a step the plan's own default: one plane per voxel layer along the axis
         // (axis-aligned), one voxel apart (view-aligned).
         const slicer::SlicingSettings settings{slicingMethod(mode), s.slices, s.slices ? std::nullopt : s.step,
-                                               s.skipEmptySpace, s.earlyExit, brickSize};
+                                               s.skipEmptySpace, s.earlyExit, brickSize, span};
         slicer::SlicePlan plan;
         g.reduced.render(target, scale, [&](const auto& into) { plan = g.slicer.draw(scene, camera, settings, into); }, clock_);
         facts.slices = plan.count();

@@ -44,9 +44,11 @@ public:
     explicit Renderer(const core::Volume& volume);
 
     // Clears `target` and draws one frame of a GPU mode into it (at the sampling's render scale,
-    // upsampled). Throws SceneError for what the mode cannot draw.
+    // upsampled). Throws SceneError for what the mode cannot draw. A bricked frame may be drawn
+    // in parts (`span`; facts.bricks says where the next goes on, and done()); an unbricked frame
+    // is always whole.
     FrameFacts draw(Mode mode, const core::Scene& scene, const core::Camera& camera, const Sampling& sampling,
-                    const core::gl::Framebuffer& target);
+                    const core::gl::Framebuffer& target, core::BrickSpan span = {});
     // One frame of any mode as an image of the camera's size: the reference on the CPU, a GPU
     // mode through a target of `format`.
     core::Image render(Mode mode, const core::Scene& scene, const core::Camera& camera, const Sampling& sampling,

@@ -8,6 +8,7 @@
 // the smallest spacing) sets the spacing. Planes are centred on the clip box, so axis3d and view
 // cut the same planes at azimuth 0.
 
+#include "core/brick_order.h"
 #include "core/brick_ranges.h"
 #include "core/camera.h"
 #include "core/scene.h"
@@ -31,6 +32,7 @@ struct SlicingSettings {
     // Bricked (core/brick_layout.h): voxels a brick owns along each edge, or 0 for the volume in
     // one texture. Each visible brick draws its part of the same planes, in visibility order.
     int brickSize = 0;
+    core::BrickSpan span = {};  // bricked: which bricks this call draws (all, by default)
 };
 
 struct SlicePlan {

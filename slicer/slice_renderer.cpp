@@ -8,6 +8,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -522,26 +523,30 @@ void SliceRenderer::drawBricks(const core::Scene& scene, const core::Camera& cam
         if (!pass.entry.empty() || !pass.runs.empty())
             passes.push_back(std::move(pass));
     }
-    bricks_ = {passes.size(), layout.count()};
+    const std::size_t first = std::min(settings.span.first, passes.size());
+    bricks_ = {passes.size(), layout.count(), passes.size()};
     // Early termination (DVR): before each brick a pass marks the pixels it covers that have
     // saturated; its planes skip them.
     const bool checks = !mip && settings.earlyExit < 1.0 && passes.size() > 1;
     core::gl::lap(clock_, core::gl::Stage::Setup);
     glClearColor(0, 0, 0, 0);
+    // A new frame starts clear; one that goes on keeps its colour and its marks.
     if (checks) {
         prepareDepthStencil(target);
         glBindFramebuffer(GL_FRAMEBUFFER, saturation_.composite());
         glViewport(0, 0, target.size().x, target.size().y);
         glClearStencil(0);
-        glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+        if (first == 0)
+            glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
         glEnable(GL_STENCIL_TEST);
     } else {
         target.bind();
-        glClear(GL_COLOR_BUFFER_BIT);
+        if (first == 0)
+            glClear(GL_COLOR_BUFFER_BIT);
     }
     core::gl::lap(clock_, core::gl::Stage::Clear);
     samples_ = 0;
-    if (passes.empty()) {
+    if (first == passes.size()) {
         glDisable(GL_STENCIL_TEST);
         return;
     }
@@ -575,7 +580,8 @@ void SliceRenderer::drawBricks(const core::Scene& scene, const core::Camera& cam
     const bool gradientTextures = scene.needsGradients() && !scene.gradientsOnTheFly;
     const float earlyExit = static_cast<float>(settings.earlyExit);
     constexpr float kFar = std::numeric_limits<float>::max();
-    for (std::size_t i = 0; i < passes.size(); ++i) {
+    const auto started = std::chrono::steady_clock::now();
+    for (std::size_t i = first; i < passes.size(); ++i) {
         const Pass& pass = passes[i];
         const glm::ivec4 scissor = core::gl::screenRectangle({pass.part.min - margin, pass.part.max + margin}, camera, target.size());
         if (checks && i > 0) {
@@ -621,6 +627,10 @@ void SliceRenderer::drawBricks(const core::Scene& scene, const core::Camera& cam
         for (const Run& run : pass.runs)
             draw(run);
         glDisable(GL_SCISSOR_TEST);
+        if (std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count() >= settings.span.budgetMs) {
+            bricks_.next = i + 1;
+            break;
+        }
     }
     glDisable(GL_STENCIL_TEST);
     samples_ = counter.total();

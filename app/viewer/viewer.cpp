@@ -181,8 +181,8 @@ int Viewer::run()
 {
     while (!glfwWindowShouldClose(window_)) {
         // Sleep until something happens; a pending frame or a running PSNR keeps the loop going.
-        if (dirty_ || gpu_->psnr.valid())
-            glfwWaitEventsTimeout(dirty_ ? 0.0 : 0.1);
+        if (dirty_ || streaming_ || gpu_->psnr.valid())
+            glfwWaitEventsTimeout(dirty_ || streaming_ ? 0.0 : 0.1);
         else
             glfwWaitEventsTimeout(0.25);
         turn();
@@ -687,6 +687,8 @@ void Viewer::panel()
         const double median = core::gl::percentile(frameTimes_, 0.5);
         ImGui::Text("frame %.1f ms (median of %zu)", median, frameTimes_.size());
     }
+    if (streaming_)
+        ImGui::Text("streaming bricks: %zu of %zu drawn", streaming_->next, streaming_->drawn);
     if (gpu_->psnr.valid()) {
         ImGui::TextUnformatted("PSNR against the reference: computing...");
     } else {
@@ -897,9 +899,15 @@ void Viewer::render(glm::ivec2 paneSize)
         FrameOptions reference = first;
         reference.scene.showGradients = false;  // the reference shades; it shows no gradient colours
         g.referenceScene = renderer::buildScene(l.data, Mode::Reference, reference.scene, {});
-        ms = core::gl::timeFrames(1, false, [&] { l.renderer.draw(first.mode, scene, g.camera, first.sampling, *g.first); },
+        // A bricked frame draws its bricks for streamBudgetMs_ a turn (the rest in the turns
+        // after: continueFrame), so the window keeps answering while they stream. The split
+        // view's difference needs both panes whole.
+        const core::BrickSpan span = s.split ? core::BrickSpan{} : core::BrickSpan{0, streamBudgetMs_};
+        renderer::FrameFacts facts;
+        ms = core::gl::timeFrames(1, false, [&] { facts = l.renderer.draw(first.mode, scene, g.camera, first.sampling, *g.first, span); },
                                   core::gl::WarmUp::None)
                  .medianMs;
+        streaming_ = facts.bricks.done() ? std::nullopt : std::optional(facts.bricks);
         if (s.split && splitRefusal(s).empty()) {
             const FrameOptions other = renderedFrame(s, secondMode(s), renderSize_);
             const core::Scene secondScene = renderer::buildScene(l.data, other.mode, other.scene, other.sampling);
@@ -918,16 +926,56 @@ void Viewer::render(glm::ivec2 paneSize)
         // What this frame cannot be drawn with (too many planes): said in the panel, and the
         // window stays open for the next change.
         refusal_ = e.what();
+        streaming_.reset();
         g.first->clear(glm::vec4(0.0f));
     }
-    frameMs_ = ms;
-    frameTimes_.push_back(ms);
-    if (frameTimes_.size() > kFrameTimesKept)
-        frameTimes_.erase(frameTimes_.begin());
+    streamedMs_ = ms;
+    finishTurn(first);
+}
+
+void Viewer::continueFrame()
+{
+    Loaded& l = *loaded_;
+    Gpu& g = *gpu_;
+    const FrameOptions first = renderedFrame(state_, state_.frame.mode, renderSize_);
+    try {
+        const core::Scene scene = renderer::buildScene(l.data, first.mode, first.scene, first.sampling);
+        renderer::FrameFacts facts;
+        streamedMs_ += core::gl::timeFrames(1, false,
+                                            [&] {
+                                                facts = l.renderer.draw(first.mode, scene, g.camera, first.sampling, *g.first,
+                                                                        {streaming_->next, streamBudgetMs_});
+                                            },
+                                            core::gl::WarmUp::None)
+                           .medianMs;
+        streaming_ = facts.bricks.done() ? std::nullopt : std::optional(facts.bricks);
+    } catch (const core::SceneError& e) {
+        refusal_ = e.what();
+        streaming_.reset();
+        g.first->clear(glm::vec4(0.0f));
+    }
+    finishTurn(first);
+}
+
+void Viewer::finishTurn(const FrameOptions& first)
+{
+    const ViewState& s = state_;
+    Loaded& l = *loaded_;
+    // A frame's time is that of all its turns, counted once it is done.
+    if (!streaming_) {
+        frameMs_ = streamedMs_;
+        frameTimes_.push_back(streamedMs_);
+        if (frameTimes_.size() > kFrameTimesKept)
+            frameTimes_.erase(frameTimes_.begin());
+    }
     preintegrationMs_ = l.renderer.textures().lastPreintegrationBuildMs();
+    char streaming[64] = "";
+    if (streaming_)
+        std::snprintf(streaming, sizeof streaming, " - streaming bricks %zu of %zu", streaming_->next, streaming_->drawn);
     char title[512];
-    std::snprintf(title, sizeof title, "cornrow-view - %s - %s%s - %dx%d - %.1f ms", l.volume.name().c_str(),
-                  modeLabel(s.frame.mode, first).c_str(), s.split ? " (split)" : "", renderSize_.x, renderSize_.y, ms);
+    std::snprintf(title, sizeof title, "cornrow-view - %s - %s%s - %dx%d - %.1f ms%s", l.volume.name().c_str(),
+                  modeLabel(s.frame.mode, first).c_str(), s.split ? " (split)" : "", renderSize_.x, renderSize_.y, streamedMs_,
+                  streaming);
     title_ = title;
     glfwSetWindowTitle(window_, title);
 }
@@ -960,7 +1008,7 @@ void Viewer::show(const ViewLayout& layout, glm::ivec2 framebuffer)
 
 void Viewer::writeRequestedScreenshots(glm::ivec2 framebuffer)
 {
-    if (screenshotRequested_ && gpu_->first) {
+    if (screenshotRequested_ && gpu_->first && !streaming_) {  // S writes the whole frame
         const auto path = nextFree(screenshotDir_, "cornrow-view", "png");
         attempt([&] {
             core::writePng(path, gpu_->first->read());
@@ -1013,6 +1061,8 @@ void Viewer::turn()
         render(paneSize);
         renderedPane_ = paneSize;
         dirty_ = false;
+    } else if (streaming_) {
+        continueFrame();
     }
     pictureLabels(layout);
     ImGui::Render();
@@ -1020,14 +1070,17 @@ void Viewer::turn()
     // The PSNR request: the reference of this scene and view, on another thread, from the frame
     // read back once (never every frame).
     Gpu& g = *gpu_;
-    if (psnrRequested_ && !g.psnr.valid() && g.first && !refusal_) {
-        const core::Image shown = g.first->read();
-        g.psnr = std::async(std::launch::async, [scene = g.referenceScene, camera = g.camera, shown] {
-            const core::Image reference = reference::renderReference(scene, camera, {shown.width(), shown.height()}, {});
-            return core::psnr(core::rmse(shown, reference));
-        });
+    // (Of a whole frame: a request waits while bricks stream.)
+    if (psnrRequested_ && !streaming_) {
+        if (!g.psnr.valid() && g.first && !refusal_) {
+            const core::Image shown = g.first->read();
+            g.psnr = std::async(std::launch::async, [scene = g.referenceScene, camera = g.camera, shown] {
+                const core::Image reference = reference::renderReference(scene, camera, {shown.width(), shown.height()}, {});
+                return core::psnr(core::rmse(shown, reference));
+            });
+        }
+        psnrRequested_ = false;
     }
-    psnrRequested_ = false;
     if (g.psnr.valid() && g.psnr.wait_for(std::chrono::seconds(0)) == std::future_status::ready)
         referencePsnr_ = g.psnr.get();
 

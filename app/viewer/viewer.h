@@ -12,7 +12,7 @@
 // second mode, their difference x10 as a heat map); R resets the camera; S writes the frame as a
 // numbered PNG, W the whole window; C copies the `cornrow render` line of the view; Tab hides
 // the sidebar; H help; Esc quits. While the mouse drags, frames render at half resolution; when
-// nothing changes, nothing renders.
+// nothing changes, nothing renders. A frame whose bricks stream is drawn over several turns.
 //
 // Tests drive it without an event loop: renderFrame() is one turn of it, and the rest of the
 // public interface is what the panel's buttons do.
@@ -21,6 +21,7 @@
 #include "app/viewer/transfer_editor.h"
 #include "app/viewer/view_layout.h"
 #include "app/viewer/view_state.h"
+#include "core/brick_order.h"
 #include "core/image.h"
 #include "core/volume.h"
 
@@ -98,6 +99,14 @@ public:
     const std::optional<std::filesystem::path>& lastScreenshot() const { return lastScreenshot_; }
     const std::optional<std::filesystem::path>& lastWindowScreenshot() const { return lastWindowScreenshot_; }
 
+    // A bricked frame whose bricks stream draws for about this long a turn (the first pane; the
+    // split view draws whole), showing what it has composited so far; the frame goes on in the
+    // next turns, unless something changes, when a new one starts. While it does, streaming()
+    // says how far it is; S and the PSNR wait for the whole frame.
+    static constexpr double kStreamBudgetMs = 100.0;
+    void setStreamBudgetMs(double ms) { streamBudgetMs_ = ms; }
+    const std::optional<core::BrickCount>& streaming() const { return streaming_; }
+
     ViewLayout layout() const;
     float sidebarWidth() const { return sidebar_.width; }
     std::string title() const { return title_; }
@@ -125,6 +134,8 @@ private:
                  const std::function<void(const std::filesystem::path&)>& onLoad);
     void pictureLabels(const ViewLayout& layout);
     void render(glm::ivec2 paneSize);
+    void continueFrame();                          // the next bricks of the frame streaming_
+    void finishTurn(const FrameOptions& first);    // the frame time and the title
     void show(const ViewLayout& layout, glm::ivec2 framebuffer);
     void writeRequestedScreenshots(glm::ivec2 framebuffer);
     void changed() { dirty_ = true; }
@@ -148,6 +159,8 @@ private:
     std::string error_, note_, title_;
     std::optional<double> splitPsnr_, frameMs_, preintegrationMs_;
     std::optional<std::string> refusal_;  // why the current frame cannot be drawn
+    std::optional<core::BrickCount> streaming_;  // the first pane's frame, while it is drawn in turns
+    double streamBudgetMs_ = kStreamBudgetMs, streamedMs_ = 0.0;
     std::vector<double> frameTimes_;      // the last 30
     bool screenshotRequested_ = false, windowScreenshotRequested_ = false;
     std::optional<std::filesystem::path> lastScreenshot_, lastWindowScreenshot_;

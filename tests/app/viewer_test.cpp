@@ -17,6 +17,8 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <chrono>
+#include <iostream>
 #include <cmath>
 #include <fstream>
 
@@ -386,4 +388,97 @@ TEST_CASE("the sidebar fits its labels and the picture is beside it; Tab hides i
     CHECK(v.state().frame.scene.window->centre == 0.2);
     CHECK(v.state().frame.scene.transferFunction.name() == "mid-band");
     CHECK(difference(v.frameImage(), moved) > 1e-3);
+}
+
+TEST_CASE("a bricked frame streams over several turns, shown as it fills, and ends as the frame drawn at once", "[viewer][gl][bricks]")
+{
+    test::TempDir dir;
+    ViewerOptions o = options(dir.path());
+    o.frame.mode = renderer::Mode::Ray;
+    o.frame.sampling.brickSize = 8;  // 27 bricks of the 24^3 ball
+    Viewer v(o);
+    settle(v);  // each frame whole, in one turn: bricks of 8 take well under the default budget
+    REQUIRE_FALSE(v.streaming());
+    const core::Image atOnce = v.frameImage();
+
+    // No time a turn: one brick each. The frame starts again, and shows what it has so far.
+    v.setStreamBudgetMs(0.0);
+    v.setState(v.state());
+    v.renderFrame();
+    REQUIRE(v.streaming());
+    CHECK(v.streaming()->next == 1);
+    const std::size_t bricks = v.streaming()->drawn;
+    CHECK(bricks > 8);
+    CHECK(v.title().find("streaming bricks 1 of " + std::to_string(bricks)) != std::string::npos);
+    const core::Image partial = v.frameImage();
+    CHECK(difference(partial, atOnce) > 1e-3);
+    v.requestScreenshot();  // waits for the whole frame
+    for (std::size_t turn = 2; turn < bricks; ++turn) {
+        v.renderFrame();
+        REQUIRE(v.streaming());
+        CHECK(v.streaming()->next == turn);
+        CHECK_FALSE(v.lastScreenshot());
+    }
+    // A change starts the frame again.
+    ViewState turned = v.state();
+    turned.frame.camera.azimuth += 10.0;
+    v.setState(turned);
+    v.renderFrame();
+    REQUIRE(v.streaming());
+    CHECK(v.streaming()->next == 1);
+    v.setState(v.state());
+    std::size_t turns = 0;
+    do {
+        v.renderFrame();
+        ++turns;
+    } while (v.streaming() && turns < 1000);
+    CHECK(turns == bricks);
+    REQUIRE(v.lastScreenshot());
+    // The finished frame is the frame drawn in one turn, to the bit.
+    v.setStreamBudgetMs(Viewer::kStreamBudgetMs);
+    const core::Image streamed = v.frameImage();
+    v.setState(v.state());
+    v.renderFrame();
+    REQUIRE_FALSE(v.streaming());
+    CHECK(difference(streamed, v.frameImage()) == 0.0);
+    CHECK(difference(streamed, atOnce) > 1e-3);  // the turned view
+}
+
+// Not in the suite (hidden): the README's measurement of a volume over the texture limit
+// streaming in the viewer. Run: xvfb_run.sh test_app_viewer "[measure]"
+TEST_CASE("measure: the viewer's turns while the bricks of 2304 x 2304 x 96 stream", "[.][measure]")
+{
+    test::TempDir dir;
+    ViewerOptions o = options(dir.path());
+    o.frame.volume = "synthetic:marschner-lobb:dims=2304x2304x96,type=uint8";
+    o.frame.mode = renderer::Mode::Ray;
+    o.frame.size = {800, 512};
+    o.frame.camera.elevation = 30.0;
+    o.frame.camera.azimuth = 20.0;
+    const auto loading = std::chrono::steady_clock::now();
+    Viewer v(o);
+    const auto ms = [](auto from) { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - from).count(); };
+    std::cout << "loaded in " << ms(loading) << " ms\n";
+    // The first frame uploads its bricks as it goes; the next ones find them resident.
+    for (const auto& [what, budget] : {std::pair{"first frame, streaming", Viewer::kStreamBudgetMs},
+                                       {"next frame, in turns", Viewer::kStreamBudgetMs},
+                                       {"next frame, at once", 1e9}}) {
+        v.setStreamBudgetMs(budget);
+        ViewState s = v.state();
+        s.frame.camera.azimuth += 5.0;
+        v.setState(s);
+        const auto start = std::chrono::steady_clock::now();
+        double longest = 0.0, firstTurn = 0.0;
+        int turns = 0;
+        do {
+            const auto turn = std::chrono::steady_clock::now();
+            v.renderFrame();
+            longest = std::max(longest, ms(turn));
+            if (turns == 0)
+                firstTurn = ms(turn);
+            ++turns;
+        } while (v.streaming());
+        std::cout << what << ": " << turns << " turns, the first " << firstTurn << " ms, the longest " << longest
+                  << " ms, done in " << ms(start) << " ms (" << v.title() << ")\n";
+    }
 }

@@ -216,3 +216,40 @@ TEST_CASE("a budget smaller than one brick is refused, naming the budget and the
     CHECK_THROWS_WITH(renderer.render(renderer::Mode::Ray, scene, camera, sampling, {16, 16}),
                       Catch::Contains("--gpu-budget 0.06 MiB") && Catch::Contains("--brick-size 32"));
 }
+
+TEST_CASE("a bricked frame drawn a brick a call is the frame drawn in one, in every mode", "[gl][bricks]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=41");
+    renderer::SceneData data(ml);
+    renderer::Renderer renderer(ml);
+    const glm::ivec2 size{64, 64};
+    const core::Camera camera = core::makeCamera({core::Projection::Perspective, 30.0, 20.0, 1.0, core::View::Superior},
+                                                 ml.extent(), size, ml.boxAxes().axes);
+    const core::gl::Framebuffer target(size, core::gl::ColorFormat::RGBA32F);
+    for (const renderer::Mode mode : kModes) {
+        INFO(toString(mode));
+        // Lit DVR with early termination: the saturation marks carry from call to call too.
+        const core::Scene scene =
+            renderer::buildScene(data, mode, settingsFor(core::Compositing::Dvr, true, "ramp", {}, {}), {});
+        renderer::Sampling sampling;
+        sampling.brickSize = 16;
+        sampling.earlyExit = 0.95;
+        const renderer::FrameFacts whole = renderer.draw(mode, scene, camera, sampling, target);
+        REQUIRE(whole.bricks.done());
+        const core::Image oneCall = target.read();
+        std::size_t calls = 0;
+        core::BrickSpan span{0, 0.0};  // no time: one brick a call
+        renderer::FrameFacts facts;
+        do {
+            facts = renderer.draw(mode, scene, camera, sampling, target, span);
+            ++calls;
+            CHECK(facts.bricks.next == std::min(span.first + 1, facts.bricks.drawn));
+            span.first = facts.bricks.next;
+        } while (!facts.bricks.done() && calls < 1000);
+        CHECK(facts.bricks.drawn == whole.bricks.drawn);
+        CHECK(calls == whole.bricks.drawn);
+        CHECK(calls > 1);
+        CHECK(core::rmse(target.read(), oneCall, core::Channels::Rgba) == 0.0);
+    }
+}

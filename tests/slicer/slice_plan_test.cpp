@@ -41,7 +41,7 @@ TEST_CASE("axis3d and view cut the same planes at azimuth 0", "[slicer]")
 {
     const auto volume = datasets::loadVolume("synthetic:sphere:n=32");
     const auto scene = test::sceneOf(volume);
-    for (const slicer::SlicingSettings s : {slicer::SlicingSettings{slicer::SlicingMethod::Axis3D, {}, {}},
+    for (const slicer::SlicingSettings& s : {slicer::SlicingSettings{slicer::SlicingMethod::Axis3D, {}, {}},
                                              slicer::SlicingSettings{slicer::SlicingMethod::Axis3D, 50, {}},
                                              slicer::SlicingSettings{slicer::SlicingMethod::Axis3D, {}, 0.25}}) {
         auto viewSettings = s;
