@@ -473,12 +473,13 @@ TEST_CASE("measure: the viewer's turns while the bricks of 2304 x 2304 x 96 stre
         do {
             const auto turn = std::chrono::steady_clock::now();
             v.renderFrame();
-            longest = std::max(longest, ms(turn));
             if (turns == 0)
                 firstTurn = ms(turn);
+            else
+                longest = std::max(longest, ms(turn));
             ++turns;
         } while (v.streaming());
-        std::cout << what << ": " << turns << " turns, the first " << firstTurn << " ms, the longest " << longest
+        std::cout << what << ": " << turns << " turns, the first " << firstTurn << " ms, the longest after it " << longest
                   << " ms, done in " << ms(start) << " ms (" << v.title() << ")\n";
     }
 }
