@@ -9,12 +9,14 @@
 
 namespace cornrow::core {
 
-PackedGradients packGradients(const GradientVolume& g, GradientPacking packing)
+PackedGradients packGradients(const GradientVolume& g, GradientPacking packing) { return packGradients(g, packing, packingScale(g)); }
+
+PackedGradients packGradients(const GradientVolume& g, GradientPacking packing, float scale)
 {
     PackedGradients p;
     p.packing = packing;
     p.dims = g.dims;
-    p.scale = g.maxMagnitude > 0.0f ? g.maxMagnitude : 1.0f;
+    p.scale = scale;
     const float inverse = 1.0f / p.scale;
     const std::size_t n = g.gradients.size();
     p.texels.resize(n * (packing == GradientPacking::Rgb8 ? 3 : 6));

@@ -5,14 +5,22 @@
 #include <glm/glm.hpp>
 
 #include <cstddef>
+#include <functional>
+#include <string>
 #include <vector>
 
 namespace cornrow::core {
 
 struct GradientVolume {
     glm::ivec3 dims{0};
-    std::vector<glm::vec3> gradients;  // x fastest
+    std::vector<glm::vec3> gradients;  // x fastest; empty where made by region
     float maxMagnitude = 0.0f;
+    // Out of core (a volume whose gradient volume does not fit memory): no voxel is kept, and
+    // `region` makes the gradients of [origin, origin + dims) when asked (a brick's texture), as
+    // the whole volume would have them; `refusal` says why what needs them all cannot have them.
+    std::function<GradientVolume(glm::ivec3 origin, glm::ivec3 dims)> region;
+    std::string refusal;
+    bool whole() const { return !region; }
 
     const glm::vec3& at(int x, int y, int z) const
     {
@@ -34,6 +42,10 @@ struct PackedGradients {
 // RGB8 or RGB16F of the gradient divided by its largest magnitude, so the error of 8-bit gradients
 // can be measured against 16-bit floats. A zero field packs with scale 1 (no division by zero).
 PackedGradients packGradients(const GradientVolume& gradients, GradientPacking packing);
+// The same with a given scale: a region's gradients packed as their whole volume's are.
+PackedGradients packGradients(const GradientVolume& gradients, GradientPacking packing, float scale);
+// The scale packGradients divides by: the largest magnitude, or 1 for a zero field.
+inline float packingScale(const GradientVolume& gradients) { return gradients.maxMagnitude > 0.0f ? gradients.maxMagnitude : 1.0f; }
 // The gradient one packed voxel decodes to (tests and the CPU reference).
 glm::vec3 unpackGradient(const PackedGradients& packed, std::size_t index);
 

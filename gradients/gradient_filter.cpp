@@ -12,43 +12,49 @@ namespace cornrow::gradients {
 
 namespace {
 
-// Data values as floats, non-finite ones replaced as core/texture_data.h replaces them.
-std::vector<float> finiteValues(const core::Volume& volume)
+// Data values as floats, non-finite ones replaced as core/texture_data.h replaces them (by the
+// volume's finite minimum `lo` and maximum `hi`).
+struct Finite {
+    double lo, hi;
+    float operator()(double v) const { return static_cast<float>(std::isnan(v) ? lo : std::isinf(v) ? (v > 0 ? hi : lo) : v); }
+};
+
+Finite finiteOf(const core::Volume& volume)
 {
     const auto stats = core::computeStatistics(volume, 1);
-    std::vector<float> values(volume.voxelCount());
-    core::parallelFor(0, volume.dims().z, [&](int z) {
-        const std::size_t begin = volume.index(0, 0, z);
-        const std::size_t end = begin + static_cast<std::size_t>(volume.dims().x) * volume.dims().y;
-        for (std::size_t i = begin; i < end; ++i) {
-            const double v = volume.value(i);
-            values[i] = static_cast<float>(std::isnan(v) ? stats.min : std::isinf(v) ? (v > 0 ? stats.max : stats.min) : v);
-        }
-    });
-    return values;
+    return {stats.min, stats.max};
 }
 
-}  // namespace
-
-core::GradientVolume computeGradients(const core::Volume& volume, GradientMethod method)
+// The gradients of the voxels in [origin, origin + size), from a float copy of that box and the
+// voxel around it (clamped to the volume): so a region's gradients are the whole volume's there.
+core::GradientVolume regionGradients(const core::Volume& volume, GradientMethod method, Finite finite, glm::ivec3 origin,
+                                     glm::ivec3 size)
 {
     const glm::ivec3 d = volume.dims();
     const glm::dvec3 spacing = volume.spacing();
-    // The float copy of the values and the gradients themselves, beside the volume.
-    core::checkFitsMemory(volume.name() + ": its gradient volume", volume.voxelCount() * (sizeof(float) + sizeof(glm::vec3)));
-    const std::vector<float> v = finiteValues(volume);
+    const glm::ivec3 from = glm::max(origin - 1, glm::ivec3(0)), to = glm::min(origin + size + 1, d);
+    const glm::ivec3 copy = to - from;
+    std::vector<float> v(static_cast<std::size_t>(copy.x) * copy.y * copy.z);
+    core::parallelFor(0, copy.z, [&](int z) {
+        for (int y = 0; y < copy.y; ++y) {
+            const std::size_t in = volume.index(from.x, from.y + y, from.z + z);
+            float* out = &v[(static_cast<std::size_t>(z) * copy.y + y) * copy.x];
+            for (int x = 0; x < copy.x; ++x)
+                out[x] = finite(volume.value(in + static_cast<std::size_t>(x)));
+        }
+    });
     const auto at = [&](int x, int y, int z) {
-        return v[(static_cast<std::size_t>(z) * d.y + y) * d.x + x];
+        return v[(static_cast<std::size_t>(z - from.z) * copy.y + (y - from.y)) * copy.x + (x - from.x)];
     };
     core::GradientVolume result;
-    result.dims = d;
-    result.gradients.resize(volume.voxelCount());
-    std::vector<float> maxPerSlice(static_cast<std::size_t>(d.z), 0.0f);
-    core::parallelFor(0, d.z, [&](int z) {
+    result.dims = size;
+    result.gradients.resize(static_cast<std::size_t>(size.x) * size.y * size.z);
+    std::vector<float> maxPerSlice(static_cast<std::size_t>(size.z), 0.0f);
+    core::parallelFor(0, size.z, [&](int rz) {
         float sliceMax = 0.0f;
-        for (int y = 0; y < d.y; ++y)
-            for (int x = 0; x < d.x; ++x) {
-                const glm::ivec3 p(x, y, z);
+        for (int ry = 0; ry < size.y; ++ry)
+            for (int rx = 0; rx < size.x; ++rx) {
+                const glm::ivec3 p = origin + glm::ivec3(rx, ry, rz);
                 glm::ivec3 lo, hi;
                 for (int a = 0; a < 3; ++a) {
                     lo[a] = std::max(p[a] - 1, 0);
@@ -84,12 +90,53 @@ core::GradientVolume computeGradients(const core::Volume& volume, GradientMethod
                         }
                     g[a] = sum / (weights * distance);
                 }
-                result.gradients[volume.index(x, y, z)] = g;
+                result.gradients[(static_cast<std::size_t>(rz) * size.y + ry) * size.x + rx] = g;
                 sliceMax = std::max(sliceMax, glm::length(g));
             }
-        maxPerSlice[static_cast<std::size_t>(z)] = sliceMax;
+        maxPerSlice[static_cast<std::size_t>(rz)] = sliceMax;
     });
-    result.maxMagnitude = *std::max_element(maxPerSlice.begin(), maxPerSlice.end());
+    result.maxMagnitude = maxPerSlice.empty() ? 0.0f : *std::max_element(maxPerSlice.begin(), maxPerSlice.end());
+    return result;
+}
+
+}  // namespace
+
+std::uintmax_t wholeGradientBytes(const core::Volume& volume)
+{
+    // The float copy of the values and the gradients themselves, beside the volume.
+    return volume.voxelCount() * (sizeof(float) + sizeof(glm::vec3));
+}
+
+core::GradientVolume computeGradients(const core::Volume& volume, GradientMethod method)
+{
+    core::checkFitsMemory(volume.name() + ": its gradient volume", wholeGradientBytes(volume));
+    return regionGradients(volume, method, finiteOf(volume), glm::ivec3(0), volume.dims());
+}
+
+core::GradientVolume gradientsByRegion(const core::Volume& volume, GradientMethod method)
+{
+    const Finite finite = finiteOf(volume);
+    const glm::ivec3 d = volume.dims();
+    core::GradientVolume result;
+    result.dims = d;
+    // The largest magnitude (the packing's scale), a slab of layers at a time: at most about
+    // 256 MiB of copy and gradients each, the slab's pages let go after it.
+    const std::size_t layer = static_cast<std::size_t>(d.x) * d.y;
+    const int slab = static_cast<int>(std::clamp<std::size_t>((std::size_t{256} << 20) / (layer * 16), 1, static_cast<std::size_t>(d.z)));
+    for (int z = 0; z < d.z; z += slab) {
+        const int layers = std::min(slab, d.z - z);
+        result.maxMagnitude = std::max(result.maxMagnitude, regionGradients(volume, method, finite, {0, 0, z}, {d.x, d.y, layers}).maxMagnitude);
+        const int first = std::max(z - 1, 0), last = std::min(z + layers + 1, d.z);
+        volume.releaseVoxels(static_cast<std::size_t>(first) * layer, static_cast<std::size_t>(last - first) * layer);
+    }
+    result.region = [&volume, method, finite](glm::ivec3 origin, glm::ivec3 size) {
+        return regionGradients(volume, method, finite, origin, size);
+    };
+    try {
+        core::checkFitsMemory(volume.name() + ": its gradient volume", wholeGradientBytes(volume));
+    } catch (const core::InputError& e) {
+        result.refusal = std::string(e.what()) + "; the GPU modes make them brick by brick";
+    }
     return result;
 }
 

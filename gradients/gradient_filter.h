@@ -10,11 +10,20 @@
 #include "core/gradient_volume.h"
 #include "core/volume.h"
 
+#include <cstdint>
+
 namespace cornrow::gradients {
 
 enum class GradientMethod { CentralDifference, Sobel };
 
+// Throws InputError where the gradient volume (wholeGradientBytes) does not fit memory.
 core::GradientVolume computeGradients(const core::Volume& volume,
                                       GradientMethod method = GradientMethod::CentralDifference);
+std::uintmax_t wholeGradientBytes(const core::Volume& volume);
+
+// Out of core: the same gradients by region (core::GradientVolume::region), for bricks, made when
+// asked and never all at once; a pass over the volume (a slab at a time) finds their largest
+// magnitude first. `volume` must outlive the result.
+core::GradientVolume gradientsByRegion(const core::Volume& volume, GradientMethod method = GradientMethod::CentralDifference);
 
 }  // namespace cornrow::gradients

@@ -170,6 +170,8 @@ core::Image renderReference(const core::Scene& scene, const core::Camera& camera
     const bool lit = scene.lit();
     if (lit && !scene.gradients)
         throw core::InternalError("the reference of a lit scene needs its gradient volume");
+    if (lit && !scene.gradients->whole())
+        throw core::InputError(scene.gradients->refusal);  // it reads them all
     const GridField grid(volume, lit ? scene.gradients : nullptr);
     const core::Box box = scene.worldBox();
     const core::Box clip = scene.worldClipBox();

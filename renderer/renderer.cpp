@@ -58,6 +58,8 @@ int Renderer::brickSizeFor(Mode mode, const core::Scene& scene, const Sampling& 
         const std::string dims = std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z);
         if (std::max({d.x, d.y, d.z}) > g.max3DTextureSize)
             why = "dims " + dims + " exceed GL_MAX_3D_TEXTURE_SIZE " + std::to_string(g.max3DTextureSize);
+        else if (gradients && scene.gradients && !scene.gradients->whole())
+            why = "its gradient volume does not fit memory";  // made brick by brick
         else if (bytes > budget)
             why = "its textures (" + mib(bytes) + " MiB) exceed --gpu-budget " + mib(budget) + " MiB";
         else

@@ -1,5 +1,7 @@
 #include "renderer/scene_builder.h"
 
+#include "core/input_limits.h"
+
 #include "core/error.h"
 #include "core/volume_statistics.h"
 #include "gradients/gradient_filter.h"
@@ -38,9 +40,12 @@ const core::IntensityWindow& SceneData::defaultWindow()
 const core::GradientVolume& SceneData::gradients(gradients::GradientMethod filter)
 {
     auto it = gradients_.find(filter);
+    // Whole where they fit memory; else by region, for bricks (the renderer then bricks).
     if (it == gradients_.end())
         it = gradients_
-                 .emplace(filter, gradients::computeGradients(volume_, filter))
+                 .emplace(filter, gradients::wholeGradientBytes(volume_) <= core::memoryBudgetBytes()
+                                      ? gradients::computeGradients(volume_, filter)
+                                      : gradients::gradientsByRegion(volume_, filter))
                  .first;
     return it->second;
 }

@@ -1,9 +1,11 @@
 #include "core/gl/scene_textures.h"
 
 #include "core/classifier.h"
+#include "core/error.h"
 #include "core/gl/texture_upload.h"
 #include "core/texture_data.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace cornrow::core::gl {
@@ -101,6 +103,8 @@ GLuint SceneTextures::scalarLayers(int axis, int first, int count)
 
 const PackedGradients& SceneTextures::packed(const GradientVolume& gradients, GradientPacking packing)
 {
+    if (!gradients.whole())
+        throw InputError(gradients.refusal);
     const GradientKey key{&gradients, packing};
     auto it = packed_.find(key);
     if (it == packed_.end())
@@ -110,6 +114,8 @@ const PackedGradients& SceneTextures::packed(const GradientVolume& gradients, Gr
 
 float SceneTextures::gradientScale(const GradientVolume& gradients, GradientPacking packing)
 {
+    if (!gradients.whole())
+        return packingScale(gradients);
     return packed(gradients, packing).scale;
 }
 
@@ -222,14 +228,23 @@ GLuint SceneTextures::gradientBrick(const GradientVolume& gradients, GradientPac
                                     glm::ivec3 brick, std::optional<int> stackAxis)
 {
     useLayout(layout);
-    const PackedGradients& p = packed(gradients, packing);
     const TexelLayout texel = gradientLayout(packing);
     const glm::ivec3 dims = layout.textureDims(brick);
     const std::size_t bytes = static_cast<std::size_t>(dims.x) * dims.y * dims.z * texel.bytes;
     const int form = stackAxis ? *stackAxis + 1 : 0;
     return bricks_.get({&gradients, static_cast<int>(packing) + 1, form, layout.index(brick)}, bytes, {dims, form, texel.internalFormat},
                        [&](TextureName reuse) {
-        const std::vector<std::byte> texels = copyRegion(p.texels.data(), p.dims, texel.bytes, layout.textureOrigin(brick), dims);
+        // Out of core the brick's gradients are made now, packed as the whole volume's would be.
+        const std::vector<std::byte> texels =
+            gradients.whole() ? copyRegion(packed(gradients, packing).texels.data(), gradients.dims, texel.bytes,
+                                           layout.textureOrigin(brick), dims)
+                              : packGradients(gradients.region(layout.textureOrigin(brick), dims), packing, packingScale(gradients)).texels;
+        if (!gradients.whole()) {
+            const std::size_t slice = static_cast<std::size_t>(volume_.dims().x) * volume_.dims().y;
+            const int first = std::max(layout.textureOrigin(brick).z - 1, 0);
+            const int last = std::min(layout.textureOrigin(brick).z + dims.z + 1, volume_.dims().z);
+            volume_.releaseVoxels(static_cast<std::size_t>(first) * slice, static_cast<std::size_t>(last - first) * slice);
+        }
         if (stackAxis)
             return uploadStack(volume_.name() + " gradients", dims, texels, texel, *stackAxis, std::move(reuse));
         return upload3D(volume_.name() + " gradients", dims, texels, texel, std::move(reuse));

@@ -139,9 +139,10 @@ const std::vector<Row>& rows()
          "needs 3814697265 MiB, more than this machine allows"},
         {"sizes", "an image beyond the memory budget", "CORNROW_MEMORY_LIMIT=2 cornrow render --size 1024x1024 --out a.png",
          "an image of 1024x1024 needs 16 MiB, more than this machine allows (2 MiB: CORNROW_MEMORY_LIMIT)", {}, {"a.png"}},
-        {"sizes", "a gradient volume beyond the memory budget",
-         "CORNROW_MEMORY_LIMIT=2 cornrow render --size 64x64 --lighting --out a.png",
-         "its gradient volume needs 4 MiB, more than this machine allows", {}, {"a.png"}},
+        {"sizes", "a lit reference whose gradient volume is beyond the memory budget (the GPU modes brick it)",
+         "CORNROW_MEMORY_LIMIT=2 cornrow render --mode reference --size 64x64 --lighting --out a.png",
+         "its gradient volume needs 4 MiB, more than this machine allows (2 MiB: CORNROW_MEMORY_LIMIT); the GPU modes make "
+         "them brick by brick", {}, {"a.png"}},
         {"sizes", "more planes than the slicers take",
          "cornrow render --volume synthetic:constant:dims=2x2x2,spacing=1000,1000,1 --step 1/1024",
          "2048000 planes, more than the slicers' 65536"},

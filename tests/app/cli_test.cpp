@@ -467,3 +467,39 @@ TEST_CASE("render's outputs are all or nothing: one that cannot be written stops
     const Result tf = runCornrow("render --size 8x8 --tf " + dir.path().string() + "/dir.tif.json");
     CHECK(tf.exitCode == 2);
 }
+
+TEST_CASE("a lit volume whose gradient volume does not fit memory renders bricked, its gradients made by brick", "[app][bricks]")
+{
+    test::TempDir dir;
+    // ML 64^3: its gradient volume takes 4 MiB; CORNROW_MEMORY_LIMIT=2 allows 2.
+    const std::string scene = "--size 64x64 --lighting --azimuth 30 --elevation 20 --early-exit 1 ";
+    const auto limited = [&](const std::string& args) {
+        return run("env", std::string("CORNROW_MEMORY_LIMIT=2 '") + CORNROW_EXE + "' render " + args);
+    };
+    for (const std::string mode : {"ray", "axis2d", "axis3d", "view"}) {
+        for (const std::string gradients : {"rgb16f", "rgb8"}) {
+            INFO(mode << ", --gradients " << gradients);
+            const std::string flags = scene + "--mode " + mode + " --gradients " + gradients + " ";
+            const std::string whole = (dir / (mode + gradients + "_whole.tif")).string();
+            REQUIRE(runCornrow("render " + flags + "--out-float " + whole).exitCode == 0);
+            // Bricked on its own (at the default size), and at a size that does not divide the volume.
+            for (const std::string bricks : {"", "--brick-size 17 "}) {
+                INFO("bricks: '" << bricks << "'");
+                const std::string out = (dir / (mode + gradients + "_limited.tif")).string();
+                const std::string stats = (dir / "stats.json").string();
+                const Result r = limited(flags + bricks + "--stats " + stats + " --out-float " + out);
+                INFO(r.err);
+                REQUIRE(r.exitCode == 0);
+                const auto json = nlohmann::json::parse(slurp(stats));
+                CHECK(json["memory"]["brick_size"].get<int>() == (bricks.empty() ? 128 : 17));
+                CHECK(cornrow::core::rmse(cornrow::core::readImage(out), cornrow::core::readImage(whole),
+                                          cornrow::core::Channels::Rgba) <= 1e-5);
+            }
+        }
+    }
+    // What needs them all at once is refused, in one line: the lit reference.
+    const Result reference = limited(scene + "--mode reference --out " + (dir / "ref.png").string());
+    CHECK(reference.exitCode == 2);
+    CHECK(reference.err.find("its gradient volume needs 4 MiB") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(dir / "ref.png"));
+}

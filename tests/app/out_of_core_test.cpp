@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <iostream>
 #include <vector>
 
 using namespace cornrow;
@@ -43,7 +44,8 @@ TEST_CASE("a 1024^3 uint16 RAW file renders through a 512 MiB GPU budget, reside
     writeShells(raw, 1024);
     const auto stats = dir / "stats.json";
     const auto png = dir / "a.png";
-    for (const std::string mode : {"ray", "view"}) {
+    // Lit, the gradients do not fit memory either (16 GiB as floats): each brick makes its own.
+    for (const std::string mode : {"ray", "view", "ray --lighting", "view --lighting"}) {
         INFO("--mode " << mode);
         const auto r = test::runCommand(CORNROW_EXE, "render --volume '" + raw.string() + "' --mode " + mode +
                                                          " --gpu-budget 512 --size 256x256 --elevation 30 --azimuth 20 --stats '" +
@@ -60,5 +62,7 @@ TEST_CASE("a 1024^3 uint16 RAW file renders through a 512 MiB GPU budget, reside
         CHECK(memory.at("brick_uploads").get<int>() > 0);
         // The volume is 2 GiB; the budget's textures live in the driver's (llvmpipe: host) memory.
         CHECK(memory.at("peak_resident_bytes").get<double>() < (512 + 1024) * mib);
+        std::cout << "--mode " << mode << ": frame " << json.at("frame_ms").at("median").get<double>() << " ms, peak resident "
+                  << memory.at("peak_resident_bytes").get<double>() / 1e9 << " GB\n";
     }
 }

@@ -73,3 +73,32 @@ TEST_CASE("packing error: RGB8 within half a step of 255, RGB16F within half pre
     CHECK(worst16 < worst8 / 4);
     WARN("worst packing error, fraction of the largest magnitude: rgb8 " << worst8 / scale << ", rgb16f " << worst16 / scale);
 }
+
+TEST_CASE("gradients by region are the whole volume's there, at its borders too, with the same largest magnitude",
+          "[gradients][bricks]")
+{
+    // Uneven dims and spacing, a NaN and an infinity: every rule of the whole computation at a region's edge.
+    auto volume = datasets::loadVolume("synthetic:marschner-lobb:dims=23x17x19,spacing=1,2,0.5");
+    volume.setValue(volume.index(0, 5, 7), std::numeric_limits<double>::quiet_NaN());
+    volume.setValue(volume.index(11, 16, 0), std::numeric_limits<double>::infinity());
+    for (const auto method : {gradients::GradientMethod::CentralDifference, gradients::GradientMethod::Sobel}) {
+        const core::GradientVolume whole = gradients::computeGradients(volume, method);
+        const core::GradientVolume byRegion = gradients::gradientsByRegion(volume, method);
+        CHECK(byRegion.gradients.empty());
+        CHECK_FALSE(byRegion.whole());
+        CHECK(byRegion.dims == whole.dims);
+        CHECK(byRegion.maxMagnitude == whole.maxMagnitude);
+        for (const auto& [origin, size] : {std::pair{glm::ivec3(0), glm::ivec3(8, 8, 8)}, {glm::ivec3(7, 3, 9), glm::ivec3(9, 14, 10)},
+                                           {glm::ivec3(15, 9, 11), glm::ivec3(8, 8, 8)}, {glm::ivec3(0), glm::ivec3(23, 17, 19)}}) {
+            const core::GradientVolume part = byRegion.region(origin, size);
+            REQUIRE(part.dims == size);
+            int differing = 0;
+            for (int z = 0; z < size.z; ++z)
+                for (int y = 0; y < size.y; ++y)
+                    for (int x = 0; x < size.x; ++x)
+                        differing += part.at(x, y, z) != whole.at(origin.x + x, origin.y + y, origin.z + z);
+            INFO("origin " << origin.x << "," << origin.y << "," << origin.z);
+            CHECK(differing == 0);
+        }
+    }
+}
