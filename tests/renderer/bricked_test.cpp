@@ -95,6 +95,18 @@ std::vector<Case> casesFor(const std::string& tf, std::optional<core::IntensityW
     return cases;
 }
 
+// The scene of the early-termination, streaming and in-parts tests: ML 41^3 at 64x64, in perspective
+// from azimuth 30 and elevation 20.
+struct SmallScene {
+    std::unique_ptr<core::gl::HeadlessContext> context = core::gl::HeadlessContext::create();
+    core::Volume ml = datasets::loadVolume("synthetic:marschner-lobb:n=41");
+    renderer::SceneData data{ml};
+    renderer::Renderer renderer{ml};
+    glm::ivec2 size{64, 64};
+    core::Camera camera = core::makeCamera({core::Projection::Perspective, 30.0, 20.0, 1.0, core::View::Superior}, ml.extent(),
+                                           size, ml.boxAxes().axes);
+};
+
 }  // namespace
 
 TEST_CASE("bricked ray casting gives the unbricked image: Marschner-Lobb", "[gl][bricks]")
@@ -118,13 +130,8 @@ TEST_CASE("bricked ray casting gives the unbricked image: the MRI", "[gl][bricks
 
 TEST_CASE("bricked early termination stops each pixel within its bound, in every mode", "[gl][bricks]")
 {
-    const auto context = core::gl::HeadlessContext::create();
-    const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=41");
-    renderer::SceneData data(ml);
-    renderer::Renderer renderer(ml);
-    const glm::ivec2 size{64, 64};
-    const core::Camera camera = core::makeCamera({core::Projection::Perspective, 30.0, 20.0, 1.0, core::View::Superior},
-                                                 ml.extent(), size, ml.boxAxes().axes);
+    SmallScene small;
+    auto& [context, ml, data, renderer, size, camera] = small;
     for (const renderer::Mode mode : kModes) {
         // Opaque enough that most pixels saturate.
         renderer::SceneSettings settings = settingsFor(core::Compositing::Dvr, false, "ramp", {}, {});
@@ -143,13 +150,8 @@ TEST_CASE("bricked early termination stops each pixel within its bound, in every
 
 TEST_CASE("a bricked ray stops at the brick where its pixel saturates or meets the surface", "[gl][bricks]")
 {
-    const auto context = core::gl::HeadlessContext::create();
-    const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=41");
-    renderer::SceneData data(ml);
-    renderer::Renderer renderer(ml);
-    const glm::ivec2 size{64, 64};
-    const core::Camera camera = core::makeCamera({core::Projection::Perspective, 30.0, 20.0, 1.0, core::View::Superior},
-                                                 ml.extent(), size, ml.boxAxes().axes);
+    SmallScene small;
+    auto& [context, ml, data, renderer, size, camera] = small;
     const auto samples = [&](const core::Scene& scene, renderer::Sampling sampling) {
         renderer.setCountSamples(true);
         renderer.render(renderer::Mode::Ray, scene, camera, sampling, size);
@@ -179,14 +181,9 @@ TEST_CASE("a bricked ray stops at the brick where its pixel saturates or meets t
 
 TEST_CASE("bricks stream through a budget smaller than the volume, with the same image", "[gl][bricks]")
 {
-    const auto context = core::gl::HeadlessContext::create();
-    const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=41");
-    renderer::SceneData data(ml);
-    renderer::Renderer renderer(ml);
+    SmallScene small;
+    auto& [context, ml, data, renderer, size, camera] = small;
     const core::Scene scene = renderer::buildScene(data, renderer::Mode::Ray, settingsFor(core::Compositing::Dvr, true, "ramp", {}, {}), {});
-    const glm::ivec2 size{64, 64};
-    const core::Camera camera = core::makeCamera({core::Projection::Perspective, 30.0, 20.0, 1.0, core::View::Superior},
-                                                 ml.extent(), size, ml.boxAxes().axes);
     renderer::Sampling sampling;
     sampling.earlyExit = 1.0;
     const core::Image whole = renderer.render(renderer::Mode::Ray, scene, camera, sampling, size);
@@ -219,13 +216,8 @@ TEST_CASE("a budget smaller than one brick is refused, naming the budget and the
 
 TEST_CASE("a bricked frame drawn a brick a call is the frame drawn in one, in every mode", "[gl][bricks]")
 {
-    const auto context = core::gl::HeadlessContext::create();
-    const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=41");
-    renderer::SceneData data(ml);
-    renderer::Renderer renderer(ml);
-    const glm::ivec2 size{64, 64};
-    const core::Camera camera = core::makeCamera({core::Projection::Perspective, 30.0, 20.0, 1.0, core::View::Superior},
-                                                 ml.extent(), size, ml.boxAxes().axes);
+    SmallScene small;
+    auto& [context, ml, data, renderer, size, camera] = small;
     const core::gl::Framebuffer target(size, core::gl::ColorFormat::RGBA32F);
     for (const renderer::Mode mode : kModes) {
         INFO(toString(mode));
