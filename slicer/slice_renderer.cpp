@@ -284,11 +284,6 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
         if (bricked)
             p.set("uVolumeDims", glm::vec3(volume.dims()));
     }
-    if (bricked) {
-        drawBricks(scene, camera, settings, plan, {program, interior}, vertices, entryVertices, empty, target);
-        return plan;
-    }
-
     // Empty space in front of and behind the visible bricks (view-aligned planes are cut to their
     // bounds only: cut per brick, the many small polygons cost more than their fragments saved).
     // The visible bricks' faces that face the camera write their depth first, and plane fragments
@@ -308,6 +303,12 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     }
     const auto nearCount = static_cast<GLsizei>(3 * 2 * nearFaces.size());
     const auto farCount = static_cast<GLsizei>(3 * 2 * farFaces.size());
+    if (bricked) {
+        // The bricks skip what lies in front of the nearest visible face the same way.
+        const std::optional<FaceRange> nearest = depthSkip ? std::optional<FaceRange>({nearFirst, nearCount}) : std::nullopt;
+        drawBricks(scene, camera, settings, plan, {program, interior}, vertices, entryVertices, empty, nearest, target);
+        return plan;
+    }
     // Early termination (DVR): every few planes a pass marks in the stencil the pixels that have
     // saturated (what later planes would add is at most 1 - earlyExit), or whose ray has left the
     // visible bricks; later planes skip them.
@@ -450,7 +451,8 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
 
 void SliceRenderer::drawBricks(const core::Scene& scene, const core::Camera& camera, const SlicingSettings& settings,
                                const SlicePlan& plan, BrickPrograms programs, const std::vector<glm::vec3>& vertices,
-                               GLsizei entryVertices, const core::EmptySpace* empty, const core::gl::Framebuffer& target)
+                               GLsizei entryVertices, const core::EmptySpace* empty, std::optional<FaceRange> nearest,
+                               const core::gl::Framebuffer& target)
 {
     const core::Volume& volume = *scene.volume;
     const core::BrickLayout layout = core::BrickLayout::make(volume.dims(), settings.brickSize, sliceApron(scene, camera, plan));
@@ -530,14 +532,17 @@ void SliceRenderer::drawBricks(const core::Scene& scene, const core::Camera& cam
     const bool checks = !mip && settings.earlyExit < 1.0 && passes.size() > 1;
     core::gl::lap(clock_, core::gl::Stage::Setup);
     glClearColor(0, 0, 0, 0);
-    // A new frame starts clear; one that goes on keeps its colour and its marks.
-    if (checks) {
+    // A new frame starts clear; one that goes on keeps its colour, its marks and its depth.
+    if (checks || nearest) {
         prepareDepthStencil(target);
         glBindFramebuffer(GL_FRAMEBUFFER, saturation_.composite());
         glViewport(0, 0, target.size().x, target.size().y);
         glClearStencil(0);
+        glClearDepth(1.0);
+        glDepthMask(GL_TRUE);
         if (first == 0)
-            glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+            glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glDepthMask(GL_FALSE);
         glEnable(GL_STENCIL_TEST);
     } else {
         target.bind();
@@ -560,18 +565,28 @@ void SliceRenderer::drawBricks(const core::Scene& scene, const core::Camera& cam
         glEnable(GL_BLEND);
         glBlendEquation(mip ? GL_MAX : GL_FUNC_ADD);
         glBlendFunc(mip ? GL_ONE : GL_ONE_MINUS_DST_ALPHA, GL_ONE);  // DVR front to back, premultiplied
-        glDisable(GL_DEPTH_TEST);
+        if (nearest) {
+            glEnable(GL_DEPTH_TEST);
+            glDepthFunc(GL_GEQUAL);
+        } else {
+            glDisable(GL_DEPTH_TEST);
+        }
         glDisable(GL_CULL_FACE);
-        if (checks) {
+        if (checks || nearest) {
             glStencilFunc(GL_EQUAL, 0, 0xFF);
             glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
         }
     };
-    compositeState();
+    glBindVertexArray(vertexArray_.name());
     glBindBuffer(GL_ARRAY_BUFFER, vertices_.name());
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(glm::vec3)), vertices.data(), GL_STREAM_DRAW);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+    if (nearest && first == 0) {
+        drawVisibleFaces(camera, plan, scene.worldBox(), *nearest, std::nullopt, target);
+        core::gl::lap(clock_, core::gl::Stage::Proxy);
+    }
+    compositeState();
     SampleCounter counter(countSamples_);
     const auto draw = [&](const Run& run) {
         run.program->use();
@@ -633,6 +648,8 @@ void SliceRenderer::drawBricks(const core::Scene& scene, const core::Camera& cam
         }
     }
     glDisable(GL_STENCIL_TEST);
+    glDisable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
     samples_ = counter.total();
     core::gl::lap(clock_, core::gl::Stage::Sampling);
 }

@@ -72,14 +72,17 @@ private:
                        const glm::ivec4& scissor, std::optional<float> nextPlane);
 
     // Bricked (SlicingSettings::brickSize): each visible brick's part of the planes, in
-    // visibility order, with its own textures; `programs` as draw() set them up.
+    // visibility order, with its own textures; `programs` as draw() set them up; with `nearest`
+    // (view-aligned, skipping empty space) the fragments in front of the visible bricks' nearest
+    // face fail the depth test, as unbricked.
     struct BrickPrograms {
         const core::gl::Program& planes;
         const core::gl::Program& interior;  // KNOWN_LENGTH (and PRECLASSIFIED) for interior polygons
     };
     void drawBricks(const core::Scene& scene, const core::Camera& camera, const SlicingSettings& settings,
                     const SlicePlan& plan, BrickPrograms programs, const std::vector<glm::vec3>& vertices,
-                    GLsizei entryVertices, const core::EmptySpace* empty, const core::gl::Framebuffer& target);
+                    GLsizei entryVertices, const core::EmptySpace* empty, std::optional<FaceRange> nearest,
+                    const core::gl::Framebuffer& target);
 
     bool countSamples_ = false;
     core::gl::StageClock* clock_ = nullptr;
