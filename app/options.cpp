@@ -277,7 +277,8 @@ std::vector<Flag> makeTable()
                  }});
     t.push_back({"--brick-size", "--brick-sizes", "N", "bricks of N voxels an edge (2..4096), each its own texture with a "
                  "voxel apron, drawn front to back with the same samples; without it only a volume beyond the texture "
-                 "limit or the GPU budget is bricked, at 128", "whole volume", {R, B, V}, false, false,
+                 "limit or the GPU budget, or lit with a gradient volume beyond the memory, is bricked, at 128 "
+                 "(bench: each size after an unbricked baseline)", "whole volume", {R, B, V}, false, false,
                  std::nullopt, gpuCompositing,
                  [](auto& f, auto& v) -> S { const int n = integer(f, v, 2, 4096); return [n](Options& o) { o.frame.sampling.brickSize = n; }; }});
     t.push_back({"--gpu-budget", "", "MiB", "the texture memory bricks may take; a frame whose visible bricks exceed it "

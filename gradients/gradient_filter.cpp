@@ -107,6 +107,16 @@ std::uintmax_t wholeGradientBytes(const core::Volume& volume)
     return volume.voxelCount() * (sizeof(float) + sizeof(glm::vec3));
 }
 
+std::optional<std::string> wholeGradientRefusal(const core::Volume& volume)
+{
+    try {
+        core::checkFitsMemory(volume.name() + ": its gradient volume", wholeGradientBytes(volume));
+    } catch (const core::InputError& e) {
+        return std::string(e.what()) + "; the GPU modes make them brick by brick";
+    }
+    return std::nullopt;
+}
+
 core::GradientVolume computeGradients(const core::Volume& volume, GradientMethod method)
 {
     core::checkFitsMemory(volume.name() + ": its gradient volume", wholeGradientBytes(volume));
@@ -119,8 +129,9 @@ core::GradientVolume gradientsByRegion(const core::Volume& volume, GradientMetho
     const glm::ivec3 d = volume.dims();
     core::GradientVolume result;
     result.dims = d;
-    // The largest magnitude (the packing's scale), a slab of layers at a time: at most about
-    // 256 MiB of copy and gradients each, the slab's pages let go after it.
+    // The largest magnitude (the packing's scale), a slab of layers at a time: about 256 MiB of
+    // copy and gradients together (16 bytes a voxel; at least one layer), the slab's pages let go
+    // after it.
     const std::size_t layer = static_cast<std::size_t>(d.x) * d.y;
     const int slab = static_cast<int>(std::clamp<std::size_t>((std::size_t{256} << 20) / (layer * 16), 1, static_cast<std::size_t>(d.z)));
     for (int z = 0; z < d.z; z += slab) {
@@ -132,11 +143,7 @@ core::GradientVolume gradientsByRegion(const core::Volume& volume, GradientMetho
     result.region = [&volume, method, finite](glm::ivec3 origin, glm::ivec3 size) {
         return regionGradients(volume, method, finite, origin, size);
     };
-    try {
-        core::checkFitsMemory(volume.name() + ": its gradient volume", wholeGradientBytes(volume));
-    } catch (const core::InputError& e) {
-        result.refusal = std::string(e.what()) + "; the GPU modes make them brick by brick";
-    }
+    result.refusal = wholeGradientRefusal(volume).value_or(volume.name() + ": its gradients are made by region, not whole");
     return result;
 }
 

@@ -11,6 +11,8 @@
 #include "core/volume.h"
 
 #include <cstdint>
+#include <optional>
+#include <string>
 
 namespace cornrow::gradients {
 
@@ -20,6 +22,9 @@ enum class GradientMethod { CentralDifference, Sobel };
 core::GradientVolume computeGradients(const core::Volume& volume,
                                       GradientMethod method = GradientMethod::CentralDifference);
 std::uintmax_t wholeGradientBytes(const core::Volume& volume);
+// Where they do not fit: why, as the one line that refuses what needs them whole (the lit
+// reference); none where they fit.
+std::optional<std::string> wholeGradientRefusal(const core::Volume& volume);
 
 // Out of core: the same gradients by region (core::GradientVolume::region), for bricks, made when
 // asked and never all at once; a pass over the volume (a slab at a time) finds their largest

@@ -3,6 +3,7 @@
 #include "core/brick_order.h"
 #include "core/error.h"
 #include "core/gl/chunk_binders.h"
+#include "core/gl/frame_timer.h"
 #include "core/gl/scoped_render_state.h"
 #include "raycaster/brick_proxy.h"
 #include "raycaster/ray_scene_check.h"
@@ -105,7 +106,9 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
         samples_ = std::make_unique<core::gl::Framebuffer>(size, core::gl::ColorFormat::RGBA32F);
     core::gl::lap(clock_, core::gl::Stage::Setup);
     if (rayBox.empty()) {
-        // Nothing the classifier can show: no ray to cast.
+        // Nothing the classifier can show: no ray to cast (bricked: none of the bricks drawn).
+        if (bricked)
+            bricks_.total = core::BrickLayout::make(scene.volume->dims(), s.brickSize, brickApron(scene, s)).count();
         target.clear(glm::vec4(0.0f));
         if (countSamples_)
             samples_->clear(glm::vec4(0.0f));
@@ -248,7 +251,7 @@ void RayCaster::drawBricks(const core::Scene& scene, const core::Camera& camera,
     const float doneAt = iso ? 1.0f : static_cast<float>(s.earlyExit);
     // A check is a pass and a wait (SaturationStencil::mark): one before each brick while they
     // are few, before every n-th of many.
-    const std::size_t checkEvery = std::max<std::size_t>(1, drawn.size() / kChecksPerFrame);
+    const std::size_t checkEvery = std::max<std::size_t>(1, (drawn.size() + kChecksPerFrame - 1) / kChecksPerFrame);
     if (checks) {
         saturation_.attach(target);
         glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
@@ -323,7 +326,7 @@ void RayCaster::drawBricks(const core::Scene& scene, const core::Camera& camera,
         caster.set("uBrickOrigin", glm::vec3(layout.textureOrigin(b)));
         caster.set("uBrickDims", glm::vec3(layout.textureDims(b)));
         glDrawArrays(GL_TRIANGLES, static_cast<GLint>(36 * i), 36);
-        if (std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count() >= s.span.budgetMs) {
+        if (core::gl::spanSpent(s.span, started)) {
             bricks_.next = i + 1;
             break;
         }

@@ -72,9 +72,10 @@ public:
 private:
     // The bricked frame: each visible brick's owned box, drawn as its back faces in visibility
     // order with its textures bound, blended under the frame (MIP: the maximum).
-    // With early termination (DVR) or isosurfaces, before each brick but the first a pass marks
-    // the pixels of its rectangle that are done (opacity at the bound; a surface hit), and the
-    // brick's rays there are not cast. `framebuffer` is the frame's, onto `target`.
+    // With early termination (DVR) or isosurfaces, a pass marks the pixels that are done (opacity
+    // at the bound; a surface hit) before every n-th brick (n: one while there are few, so that a
+    // frame takes at most about 32 passes), over the rectangles of the bricks up to the next
+    // pass, and their rays there are not cast. `framebuffer` is the frame's, onto `target`.
     void drawBricks(const core::Scene& scene, const core::Camera& camera, const RayCastSettings& settings,
                     const core::gl::Program& caster, const core::gl::Framebuffer& target, GLuint framebuffer);
     // Entry and exit points (only when the brick proxy is drawn) and the per-pixel sample count

@@ -45,8 +45,8 @@ public:
 
     // Clears `target` and draws one frame of a GPU mode into it (at the sampling's render scale,
     // upsampled). Throws SceneError for what the mode cannot draw. A bricked frame may be drawn
-    // in parts (`span`; facts.bricks says where the next goes on, and done()); an unbricked frame
-    // is always whole.
+    // in parts (`span`; facts.bricks says where the next goes on, and done()): a part after the
+    // first keeps what `target` holds and adds to it. An unbricked frame is always whole.
     FrameFacts draw(Mode mode, const core::Scene& scene, const core::Camera& camera, const Sampling& sampling,
                     const core::gl::Framebuffer& target, core::BrickSpan span = {});
     // One frame of any mode as an image of the camera's size: the reference on the CPU, a GPU

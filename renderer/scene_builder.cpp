@@ -101,7 +101,11 @@ core::Scene buildScene(SceneData& data, Mode mode, const SceneSettings& s, const
                                                                      : core::GradientPacking::Rgb16F;
     if (composites(mode))
         checkDrawable(mode, scene);
-    // Computed once per filter, before any timed frame, and only when this frame uses them.
+    // Computed once per filter, before any timed frame, and only when this frame uses them. The
+    // reference reads them whole: refused before any pass where they do not fit.
+    if (mode == Mode::Reference && scene.needsGradientVolume())
+        if (const auto refusal = gradients::wholeGradientRefusal(volume))
+            throw core::InputError(*refusal);
     if (composites(mode) && scene.needsGradientVolume())
         scene.gradients = &data.gradients(s.gradientFilter);
     return scene;

@@ -3,6 +3,7 @@
 #include "core/brick_order.h"
 #include "core/error.h"
 #include "core/gl/chunk_binders.h"
+#include "core/gl/frame_timer.h"
 #include "core/gl/scoped_render_state.h"
 
 #include <glm/gtc/type_ptr.hpp>
@@ -295,7 +296,8 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
                            !plan.polygons.empty() && beyondNearPlane(plan.region, camera);
     const glm::dvec3 eyeOrForward = ortho ? camera.forward : camera.eye;
     const std::vector<Polygon> nearFaces = depthSkip ? visibleFaces(empty->grid, ortho, eyeOrForward, true) : std::vector<Polygon>{};
-    const std::vector<Polygon> farFaces = depthSkip ? visibleFaces(empty->grid, ortho, eyeOrForward, false) : std::vector<Polygon>{};
+    const std::vector<Polygon> farFaces =
+        depthSkip && !bricked ? visibleFaces(empty->grid, ortho, eyeOrForward, false) : std::vector<Polygon>{};  // unbricked only
     const auto nearFirst = static_cast<GLint>(vertices.size());
     for (const auto* faces : {&nearFaces, &farFaces}) {
         const std::vector<glm::vec3> faceVertices = triangulate(*faces);
@@ -583,6 +585,8 @@ void SliceRenderer::drawBricks(const core::Scene& scene, const core::Camera& cam
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
     if (nearest && first == 0) {
+        glStencilFunc(GL_EQUAL, 0, 0xFF);  // the faces write depth only, wherever they are
+        glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
         drawVisibleFaces(camera, plan, scene.worldBox(), *nearest, std::nullopt, target);
         core::gl::lap(clock_, core::gl::Stage::Proxy);
     }
@@ -642,7 +646,7 @@ void SliceRenderer::drawBricks(const core::Scene& scene, const core::Camera& cam
         for (const Run& run : pass.runs)
             draw(run);
         glDisable(GL_SCISSOR_TEST);
-        if (std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count() >= settings.span.budgetMs) {
+        if (core::gl::spanSpent(settings.span, started)) {
             bricks_.next = i + 1;
             break;
         }

@@ -57,7 +57,7 @@ private:
     // target's colour (saturation_), and a one-channel float target of that size for the
     // farthest visible offsets (farthest_).
     void prepareDepthStencil(const core::gl::Framebuffer& target);
-    // View-aligned empty space, into composite_ (left bound): the depth of the visible bricks'
+    // View-aligned empty space, into saturation_.composite() (left bound): the depth of the visible bricks'
     // nearest camera-facing faces (`nearest`, vertices of the bound buffer), and with `farthest`
     // the largest offset along the planes' normal of their away-facing ones into farthest_.
     struct FaceRange {

@@ -435,9 +435,9 @@ void writeResults(const fs::path& dir, const std::vector<Row>& rows, const std::
                                                 [&](const Row& r) { return r.scene == scene.name && r.unbrickedRmse && r.earlyExit < 1.0; });
                 early != rows.end())
                 report << " Early termination was on (`--early-exit " << early->earlyExit
-                       << "`): both sides stop a pixel once its opacity reaches that, but at different samples (a bricked "
-                          "ray checks within each brick, a bricked slicer before each brick as well as every 16 planes), so a "
-                          "pixel may differ by up to "
+                       << "`): both sides stop a pixel once its opacity reaches that, but at different samples (an unbricked "
+                          "ray at once, a bricked one within each brick and across bricks at up to 32 checks a frame; an "
+                          "unbricked slicer every 16 planes, a bricked one before each brick), so a pixel may differ by up to "
                        << fixed(1.0 - early->earlyExit, 3) << "; `--early-exit 1` compares every sample.";
             report << "\n\n" << bricking;
             if (bricksPlotted)

@@ -98,7 +98,7 @@ struct Viewer::Loaded {
 struct Viewer::Gpu {
     std::unique_ptr<core::gl::Framebuffer> first, second, difference;
     std::future<double> psnr;
-    core::Scene referenceScene;
+    renderer::SceneSettings referenceSettings;  // of the first pane's frame, for the PSNR
     core::Camera camera;
 };
 
@@ -896,9 +896,8 @@ void Viewer::render(glm::ivec2 paneSize)
     try {
         const core::Scene scene = renderer::buildScene(l.data, first.mode, first.scene, first.sampling);
         g.camera = cameraFor(first);
-        FrameOptions reference = first;
-        reference.scene.showGradients = false;  // the reference shades; it shows no gradient colours
-        g.referenceScene = renderer::buildScene(l.data, Mode::Reference, reference.scene, {});
+        g.referenceSettings = first.scene;
+        g.referenceSettings.showGradients = false;  // the reference shades; it shows no gradient colours
         // A bricked frame draws its bricks for streamBudgetMs_ a turn (the rest in the turns
         // after: continueFrame), so the window keeps answering while they stream. The split
         // view's difference needs both panes whole.
@@ -1071,18 +1070,30 @@ void Viewer::turn()
     // read back once (never every frame).
     Gpu& g = *gpu_;
     // (Of a whole frame: a request waits while bricks stream.)
+    // What the reference cannot draw (a lit volume whose gradients do not fit memory) is said in
+    // the panel.
     if (psnrRequested_ && !streaming_) {
         if (!g.psnr.valid() && g.first && !refusal_) {
-            const core::Image shown = g.first->read();
-            g.psnr = std::async(std::launch::async, [scene = g.referenceScene, camera = g.camera, shown] {
-                const core::Image reference = reference::renderReference(scene, camera, {shown.width(), shown.height()}, {});
-                return core::psnr(core::rmse(shown, reference));
-            });
+            try {
+                const core::Scene scene = renderer::buildScene(loaded_->data, Mode::Reference, g.referenceSettings, {});
+                const core::Image shown = g.first->read();
+                g.psnr = std::async(std::launch::async, [scene, camera = g.camera, shown] {
+                    const core::Image reference = reference::renderReference(scene, camera, {shown.width(), shown.height()}, {});
+                    return core::psnr(core::rmse(shown, reference));
+                });
+            } catch (const core::InputError& e) {
+                error_ = e.what();
+            }
         }
         psnrRequested_ = false;
     }
-    if (g.psnr.valid() && g.psnr.wait_for(std::chrono::seconds(0)) == std::future_status::ready)
-        referencePsnr_ = g.psnr.get();
+    if (g.psnr.valid() && g.psnr.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+        try {
+            referencePsnr_ = g.psnr.get();
+        } catch (const core::InputError& e) {
+            error_ = e.what();
+        }
+    }
 
     show(layout, framebuffer);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace cornrow::core::gl {
 
@@ -55,6 +56,14 @@ FrameTimes timeFrames(int frames, bool useGpuTimer, const std::function<void()>&
     if (!gpuMs.empty())
         times.gpuMedianMs = percentile(gpuMs, 0.5);
     return times;
+}
+
+bool spanSpent(const BrickSpan& span, std::chrono::steady_clock::time_point started)
+{
+    if (!std::isfinite(span.budgetMs))
+        return false;
+    glFinish();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count() >= span.budgetMs;
 }
 
 }  // namespace cornrow::core::gl

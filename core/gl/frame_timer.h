@@ -3,6 +3,9 @@
 // after one warm-up frame; GL_TIME_ELAPSED only where the driver's queries are truthful
 // (GlInfo::timerQueriesTrusted), otherwise absent.
 
+#include "core/brick_order.h"
+
+#include <chrono>
 #include <functional>
 #include <optional>
 #include <vector>
@@ -25,5 +28,10 @@ enum class WarmUp { Once, None };
 // Runs drawFrame once untimed (unless WarmUp::None), then `frames` times timed.
 FrameTimes timeFrames(int frames, bool useGpuTimer, const std::function<void()>& drawFrame,
                       WarmUp warmUp = WarmUp::Once);
+
+// Whether a bricked frame drawn in parts has spent its span's time since `started`. With a
+// budget the GL's queued work is finished first: the time is that of the bricks drawn, not of
+// their draws queued. Without one, never (and no wait).
+bool spanSpent(const BrickSpan& span, std::chrono::steady_clock::time_point started);
 
 }  // namespace cornrow::core::gl

@@ -35,8 +35,9 @@ public:
     // Within `scissor`, marks the pixels whose opacity in `target` has reached `earlyExit`
     // (`saturated`: slicer_saturated.frag, reading the colour from texture unit `unit`; `extra`
     // sets any further uniforms and textures of its features). Leaves blending, the depth test,
-    // face culling and the scissor test off, the stencil-only framebuffer bound and the stencil
-    // test on; the caller restores its own state.
+    // face culling and the scissor test off, the stencil-only framebuffer bound, the stencil test
+    // on with its operation incrementing, its own program and vertex array bound and `unit`
+    // active; the caller restores its own state.
     void mark(const Program& saturated, const Framebuffer& target, float earlyExit, const glm::ivec4& scissor, int unit,
               const std::function<void()>& extra = {});
 

@@ -1,7 +1,7 @@
 #pragma once
 // Saves every piece of GL state a renderer's draw call may change and restores it on scope exit,
 // so no GL state leaks out of a draw (STYLE.md): the program, vertex array and array buffer, the
-// texture bindings of units 0-5 (1D, 2D, 3D, 2D array), the active unit, blending (enable,
+// texture bindings of units 0-7 (1D, 2D, 3D, 2D array), the active unit, blending (enable,
 // functions, equations), depth test, face culling and winding, and the framebuffer bindings and viewport.
 
 #include "core/gl/objects.h"
@@ -16,7 +16,7 @@ public:
     ScopedRenderState& operator=(const ScopedRenderState&) = delete;
 
 private:
-    static constexpr int kUnits = 6;
+    static constexpr int kUnits = 8;  // the shared chunks' and every renderer's own
     ScopedFramebufferBinding framebuffer_;
     GLboolean blend_ = GL_FALSE, depth_ = GL_FALSE, cull_ = GL_FALSE;
     GLint srcRgb_ = 0, dstRgb_ = 0, srcAlpha_ = 0, dstAlpha_ = 0, equationRgb_ = 0, equationAlpha_ = 0;

@@ -219,29 +219,38 @@ TEST_CASE("a bricked frame drawn a brick a call is the frame drawn in one, in ev
     SmallScene small;
     auto& [context, ml, data, renderer, size, camera] = small;
     const core::gl::Framebuffer target(size, core::gl::ColorFormat::RGBA32F);
-    for (const renderer::Mode mode : kModes) {
-        INFO(toString(mode));
-        // Lit DVR with early termination: the saturation marks carry from call to call too.
-        const core::Scene scene =
-            renderer::buildScene(data, mode, settingsFor(core::Compositing::Dvr, true, "ramp", {}, {}), {});
-        renderer::Sampling sampling;
-        sampling.brickSize = 16;
-        sampling.earlyExit = 0.95;
-        const renderer::FrameFacts whole = renderer.draw(mode, scene, camera, sampling, target);
-        REQUIRE(whole.bricks.done());
-        const core::Image oneCall = target.read();
-        std::size_t calls = 0;
-        core::BrickSpan span{0, 0.0};  // no time: one brick a call
-        renderer::FrameFacts facts;
-        do {
-            facts = renderer.draw(mode, scene, camera, sampling, target, span);
-            ++calls;
-            CHECK(facts.bricks.next == std::min(span.first + 1, facts.bricks.drawn));
-            span.first = facts.bricks.next;
-        } while (!facts.bricks.done() && calls < 1000);
-        CHECK(facts.bricks.drawn == whole.bricks.drawn);
-        CHECK(calls == whole.bricks.drawn);
-        CHECK(calls > 1);
-        CHECK(core::rmse(target.read(), oneCall, core::Channels::Rgba) == 0.0);
-    }
+    // Lit DVR with early termination: the saturation marks carry from call to call too. Then a
+    // narrow band (empty space: the ray caster's entry points, the view slicer's depth skip),
+    // 216 bricks (a saturation pass every few), drawn at half the resolution and upsampled.
+    struct Variant {
+        const char* tf;
+        int brickSize;
+        double renderScale;
+    };
+    for (const Variant& v : {Variant{"ramp", 16, 1.0}, Variant{"narrow-band", 8, 0.5}})
+        for (const renderer::Mode mode : kModes) {
+            INFO(toString(mode) << ", " << v.tf << ", bricks of " << v.brickSize << ", render scale " << v.renderScale);
+            const core::Scene scene = renderer::buildScene(data, mode, settingsFor(core::Compositing::Dvr, true, v.tf, {}, {}), {});
+            renderer::Sampling sampling;
+            sampling.brickSize = v.brickSize;
+            sampling.earlyExit = 0.95;
+            sampling.renderScale.fixed = v.renderScale;
+            const renderer::FrameFacts whole = renderer.draw(mode, scene, camera, sampling, target);
+            REQUIRE(whole.bricks.done());
+            const core::Image oneCall = target.read();
+            REQUIRE(test::maxValue(oneCall) > 0.1);
+            std::size_t calls = 0;
+            core::BrickSpan span{0, 0.0};  // no time: one brick a call
+            renderer::FrameFacts facts;
+            do {
+                facts = renderer.draw(mode, scene, camera, sampling, target, span);
+                ++calls;
+                CHECK(facts.bricks.next == std::min(span.first + 1, facts.bricks.drawn));
+                span.first = facts.bricks.next;
+            } while (!facts.bricks.done() && calls < 1000);
+            CHECK(facts.bricks.drawn == whole.bricks.drawn);
+            CHECK(calls == whole.bricks.drawn);
+            CHECK(calls > 1);
+            CHECK(core::rmse(target.read(), oneCall, core::Channels::Rgba) == 0.0);
+        }
 }
