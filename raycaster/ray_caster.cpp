@@ -236,7 +236,7 @@ void RayCaster::drawBricks(const core::Scene& scene, const core::Camera& camera,
     const bool ortho = camera.projection == core::Projection::Ortho;
     const std::vector<core::BrickPart> drawn =
         core::visibleParts(layout, planes, clip, visible, ortho, ortho ? camera.forward : camera.eye);
-    const auto started = std::chrono::steady_clock::now();
+    core::gl::SpanClock spanClock(s.span);
     const std::size_t first = std::min(s.span.first, drawn.size());
     bricks_ = {drawn.size(), layout.count(), drawn.size()};
     std::vector<glm::vec3> triangles;
@@ -326,7 +326,7 @@ void RayCaster::drawBricks(const core::Scene& scene, const core::Camera& camera,
         caster.set("uBrickOrigin", glm::vec3(layout.textureOrigin(b)));
         caster.set("uBrickDims", glm::vec3(layout.textureDims(b)));
         glDrawArrays(GL_TRIANGLES, static_cast<GLint>(36 * i), 36);
-        if (core::gl::spanSpent(s.span, started)) {
+        if (spanClock.spent()) {
             bricks_.next = i + 1;
             break;
         }

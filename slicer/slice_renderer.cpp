@@ -599,7 +599,7 @@ void SliceRenderer::drawBricks(const core::Scene& scene, const core::Camera& cam
     const bool gradientTextures = scene.needsGradients() && !scene.gradientsOnTheFly;
     const float earlyExit = static_cast<float>(settings.earlyExit);
     constexpr float kFar = std::numeric_limits<float>::max();
-    const auto started = std::chrono::steady_clock::now();
+    core::gl::SpanClock spanClock(settings.span);
     for (std::size_t i = first; i < passes.size(); ++i) {
         const Pass& pass = passes[i];
         const glm::ivec4 scissor = core::gl::screenRectangle({pass.part.min - margin, pass.part.max + margin}, camera, target.size());
@@ -646,7 +646,7 @@ void SliceRenderer::drawBricks(const core::Scene& scene, const core::Camera& cam
         for (const Run& run : pass.runs)
             draw(run);
         glDisable(GL_SCISSOR_TEST);
-        if (core::gl::spanSpent(settings.span, started)) {
+        if (spanClock.spent()) {
             bricks_.next = i + 1;
             break;
         }

@@ -58,12 +58,26 @@ FrameTimes timeFrames(int frames, bool useGpuTimer, const std::function<void()>&
     return times;
 }
 
-bool spanSpent(const BrickSpan& span, std::chrono::steady_clock::time_point started)
+SpanClock::SpanClock(const BrickSpan& span) : budgetMs_(span.budgetMs) {}
+
+SpanClock::~SpanClock()
 {
-    if (!std::isfinite(span.budgetMs))
+    if (previous_)
+        glDeleteSync(previous_);
+}
+
+bool SpanClock::spent()
+{
+    if (!std::isfinite(budgetMs_))
         return false;
-    glFinish();
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count() >= span.budgetMs;
+    if (previous_) {
+        constexpr GLuint64 kSecond = 1'000'000'000;
+        while (glClientWaitSync(previous_, GL_SYNC_FLUSH_COMMANDS_BIT, kSecond) == GL_TIMEOUT_EXPIRED) {
+        }
+        glDeleteSync(previous_);
+    }
+    previous_ = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started_).count() >= budgetMs_;
 }
 
 }  // namespace cornrow::core::gl

@@ -4,6 +4,7 @@
 // (GlInfo::timerQueriesTrusted), otherwise absent.
 
 #include "core/brick_order.h"
+#include "core/gl/objects.h"
 
 #include <chrono>
 #include <functional>
@@ -29,9 +30,24 @@ enum class WarmUp { Once, None };
 FrameTimes timeFrames(int frames, bool useGpuTimer, const std::function<void()>& drawFrame,
                       WarmUp warmUp = WarmUp::Once);
 
-// Whether a bricked frame drawn in parts has spent its span's time since `started`. With a
-// budget the GL's queued work is finished first: the time is that of the bricks drawn, not of
-// their draws queued. Without one, never (and no wait).
-bool spanSpent(const BrickSpan& span, std::chrono::steady_clock::time_point started);
+// The clock of a bricked frame drawn in parts (BrickSpan): asked after each brick whether the
+// span's time is spent. With a budget it first waits for the GL to finish the brick before
+// (a fence), so the time counts the bricks drawn, not their draws queued, less at most the last
+// one's, while the GL's work on a brick still overlaps the next one's upload. Without a budget,
+// never spent, and no wait.
+class SpanClock {
+public:
+    explicit SpanClock(const BrickSpan& span);
+    ~SpanClock();
+    SpanClock(const SpanClock&) = delete;
+    SpanClock& operator=(const SpanClock&) = delete;
+
+    bool spent();
+
+private:
+    double budgetMs_;
+    std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
+    GLsync previous_ = nullptr;
+};
 
 }  // namespace cornrow::core::gl

@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <chrono>
 #include <iostream>
+#include <limits>
 #include <cmath>
 #include <fstream>
 
@@ -462,7 +463,7 @@ TEST_CASE("measure: the viewer's turns while the bricks of 2304 x 2304 x 96 stre
     // The first frame uploads its bricks as it goes; the next ones find them resident.
     for (const auto& [what, budget] : {std::pair{"first frame, streaming", Viewer::kStreamBudgetMs},
                                        {"next frame, in turns", Viewer::kStreamBudgetMs},
-                                       {"next frame, at once", 1e9}}) {
+                                       {"next frame, at once", std::numeric_limits<double>::infinity()}}) {
         v.setStreamBudgetMs(budget);
         ViewState s = v.state();
         s.frame.camera.azimuth += 5.0;
