@@ -901,12 +901,7 @@ void Viewer::render(glm::ivec2 paneSize)
         // A bricked frame draws its bricks for streamBudgetMs_ a turn (the rest in the turns
         // after: continueFrame), so the window keeps answering while they stream. The split
         // view's difference needs both panes whole.
-        const core::BrickSpan span = s.split ? core::BrickSpan{} : core::BrickSpan{0, streamBudgetMs_};
-        renderer::FrameFacts facts;
-        ms = core::gl::timeFrames(1, false, [&] { facts = l.renderer.draw(first.mode, scene, g.camera, first.sampling, *g.first, span); },
-                                  core::gl::WarmUp::None)
-                 .medianMs;
-        streaming_ = facts.bricks.done() ? std::nullopt : std::optional(facts.bricks);
+        ms = drawFirstPane(first, scene, s.split ? core::BrickSpan{} : core::BrickSpan{0, streamBudgetMs_});
         if (s.split && splitRefusal(s).empty()) {
             const FrameOptions other = renderedFrame(s, secondMode(s), renderSize_);
             const core::Scene secondScene = renderer::buildScene(l.data, other.mode, other.scene, other.sampling);
@@ -922,11 +917,7 @@ void Viewer::render(glm::ivec2 paneSize)
             g.difference->clear(glm::vec4(0.12f, 0.12f, 0.14f, 1.0f));  // not black: a black map would read as "equal"
         }
     } catch (const core::SceneError& e) {
-        // What this frame cannot be drawn with (too many planes): said in the panel, and the
-        // window stays open for the next change.
-        refusal_ = e.what();
-        streaming_.reset();
-        g.first->clear(glm::vec4(0.0f));
+        refuseFrame(e);
     }
     streamedMs_ = ms;
     finishTurn(first);
@@ -934,26 +925,35 @@ void Viewer::render(glm::ivec2 paneSize)
 
 void Viewer::continueFrame()
 {
-    Loaded& l = *loaded_;
-    Gpu& g = *gpu_;
     const FrameOptions first = renderedFrame(state_, state_.frame.mode, renderSize_);
     try {
-        const core::Scene scene = renderer::buildScene(l.data, first.mode, first.scene, first.sampling);
-        renderer::FrameFacts facts;
-        streamedMs_ += core::gl::timeFrames(1, false,
-                                            [&] {
-                                                facts = l.renderer.draw(first.mode, scene, g.camera, first.sampling, *g.first,
-                                                                        {streaming_->next, streamBudgetMs_});
-                                            },
-                                            core::gl::WarmUp::None)
-                           .medianMs;
-        streaming_ = facts.bricks.done() ? std::nullopt : std::optional(facts.bricks);
+        const core::Scene scene = renderer::buildScene(loaded_->data, first.mode, first.scene, first.sampling);
+        streamedMs_ += drawFirstPane(first, scene, {streaming_->next, streamBudgetMs_});
     } catch (const core::SceneError& e) {
-        refusal_ = e.what();
-        streaming_.reset();
-        g.first->clear(glm::vec4(0.0f));
+        refuseFrame(e);
     }
     finishTurn(first);
+}
+
+double Viewer::drawFirstPane(const FrameOptions& first, const core::Scene& scene, core::BrickSpan span)
+{
+    Gpu& g = *gpu_;
+    renderer::FrameFacts facts;
+    const double ms =
+        core::gl::timeFrames(1, false, [&] { facts = loaded_->renderer.draw(first.mode, scene, g.camera, first.sampling, *g.first, span); },
+                             core::gl::WarmUp::None)
+            .medianMs;
+    streaming_ = facts.bricks.done() ? std::nullopt : std::optional(facts.bricks);
+    return ms;
+}
+
+void Viewer::refuseFrame(const core::SceneError& e)
+{
+    // What this frame cannot be drawn with (too many planes): said in the panel, and the window
+    // stays open for the next change.
+    refusal_ = e.what();
+    streaming_.reset();
+    gpu_->first->clear(glm::vec4(0.0f));
 }
 
 void Viewer::finishTurn(const FrameOptions& first)

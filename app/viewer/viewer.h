@@ -22,7 +22,9 @@
 #include "app/viewer/view_layout.h"
 #include "app/viewer/view_state.h"
 #include "core/brick_order.h"
+#include "core/error.h"
 #include "core/image.h"
+#include "core/scene.h"
 #include "core/volume.h"
 
 #include <filesystem>
@@ -135,6 +137,10 @@ private:
     void pictureLabels(const ViewLayout& layout);
     void render(glm::ivec2 paneSize);
     void continueFrame();                          // the next bricks of the frame streaming_
+    // The first pane's frame, or the part of it `span` names (streaming_ then says how far it
+    // is): its time.
+    double drawFirstPane(const FrameOptions& first, const core::Scene& scene, core::BrickSpan span);
+    void refuseFrame(const core::SceneError& e);  // said in the panel, the pane cleared
     void finishTurn(const FrameOptions& first);    // the frame time and the title
     void show(const ViewLayout& layout, glm::ivec2 framebuffer);
     void writeRequestedScreenshots(glm::ivec2 framebuffer);
