@@ -56,6 +56,7 @@ if(CORNROW_FUZZ)
   target_compile_options(cornrow_defaults INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
+include(cmake/EmbedShaders.cmake)
 add_subdirectory(shaders)
 add_subdirectory(core)
 add_subdirectory(datasets)

@@ -3,7 +3,11 @@
 add_library(cornrow_app STATIC
   options.cpp number_text.cpp render_command_line.cpp
   render_command.cpp compare_command.cpp info_command.cpp
-  bench/bench_command.cpp bench/bench_report.cpp bench/reference_cache.cpp)
+  bench/bench_command.cpp bench/bench_report.cpp bench/reference_cache.cpp bench/sampling_roofline.cpp)
+cornrow_embed_shaders(cornrow_app cornrow::app::bench::embedded app/bench/shaders/bench_shaders.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/bench/shaders/bench_roofline.frag
+  ${CMAKE_CURRENT_SOURCE_DIR}/bench/shaders/bench_roofline_slices.frag
+  ${CMAKE_CURRENT_SOURCE_DIR}/bench/shaders/bench_roofline_slices.vert)
 target_link_libraries(cornrow_app PUBLIC cornrow_datasets cornrow_renderer cornrow_gl
   PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(cornrow_app PRIVATE CORNROW_VERSION="${PROJECT_VERSION}")

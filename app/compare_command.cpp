@@ -4,8 +4,8 @@
 #include "app/commands.h"
 
 #include "core/error.h"
-#include "core/image_io.h"
-#include "core/image_metrics.h"
+#include "core/image/image_io.h"
+#include "core/image/image_metrics.h"
 
 #include <nlohmann/json.hpp>
 

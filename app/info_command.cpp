@@ -4,8 +4,8 @@
 #include "app/commands.h"
 
 #include "core/error.h"
-#include "core/texture_data.h"
-#include "core/volume_statistics.h"
+#include "core/volume/texture_data.h"
+#include "core/volume/volume_statistics.h"
 #include "datasets/volume_spec.h"
 
 #include <nlohmann/json.hpp>

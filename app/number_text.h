@@ -2,7 +2,7 @@
 // Numbers on the command line, shared by the flags of every command: each malformed value throws
 // InputError naming the flag, as "FLAG: expected ..., got 'TEXT'".
 
-#include "core/render_scale.h"
+#include "core/scene/render_scale.h"
 
 #include <string>
 

@@ -4,7 +4,7 @@
 #include "app/options.h"
 
 #include "app/number_text.h"
-#include "core/transfer_function.h"
+#include "core/scene/transfer_function.h"
 
 #include <algorithm>
 #include <cmath>

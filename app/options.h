@@ -5,7 +5,7 @@
 // `bench` takes each of them as a list (a comma list, or the flag repeated; a value that holds
 // commas itself, as --window and --clip do, is one item, so repeat the flag for several).
 
-#include "core/camera.h"
+#include "core/scene/camera.h"
 #include "core/error.h"
 #include "core/gl/framebuffer.h"
 #include "datasets/volume_spec.h"

@@ -4,7 +4,7 @@
 #include "app/render_command_line.h"
 
 #include "core/error.h"
-#include "core/transfer_function.h"
+#include "core/scene/transfer_function.h"
 
 #include <algorithm>
 #include <cctype>

@@ -10,7 +10,7 @@
 // the higher-contrast variant), and the stiff cases constant, step, slab, ramp. The extreme
 // shapes (1x1x1, 512x512x1, 100:1 spacing) come from the `dims` and `spacing` keys.
 
-#include "core/volume.h"
+#include "core/volume/volume.h"
 
 #include <map>
 #include <string>

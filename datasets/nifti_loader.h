@@ -20,7 +20,7 @@
 //
 // Every problem is a core::InputError with one line naming the file.
 
-#include "core/volume.h"
+#include "core/volume/volume.h"
 
 #include <filesystem>
 

@@ -5,7 +5,7 @@
 // whose column lengths are the spacing) or, without one, from the name pattern `name_WxHxD_TYPE.raw` used by
 // public volume collections (spacing 1, little-endian). The file's size must match exactly.
 
-#include "core/volume.h"
+#include "core/volume/volume.h"
 
 #include <filesystem>
 

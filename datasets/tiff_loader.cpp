@@ -2,7 +2,7 @@
 
 #include "core/error.h"
 #include "core/input_limits.h"
-#include "core/tiff_errors.h"
+#include "core/image/tiff_errors.h"
 
 #include <tiffio.h>
 

@@ -19,7 +19,7 @@
 //
 // Every problem is a core::InputError with one line naming the file (and page).
 
-#include "core/volume.h"
+#include "core/volume/volume.h"
 
 #include <filesystem>
 

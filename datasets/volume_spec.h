@@ -2,7 +2,7 @@
 // The volume spec of CLI.md: a path (.raw with sidecar or name pattern, .tif/.tiff, a folder of
 // TIFFs, .nii/.nii.gz) or `synthetic:NAME[:key=value,...]`. Dispatches to the loader or generator.
 
-#include "core/volume.h"
+#include "core/volume/volume.h"
 
 #include <string>
 

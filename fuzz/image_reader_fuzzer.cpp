@@ -1,6 +1,6 @@
 // compare's image readers: PNG (any bit depth and colour type) and TIFF (float or integer). The
 // input is the file; a PNG signature names it .png, anything else .tif.
-#include "core/image_io.h"
+#include "core/image/image_io.h"
 #include "fuzz/fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)

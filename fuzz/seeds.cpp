@@ -4,8 +4,8 @@
 // the repository keeps no binary seeds and the seeds follow the formats as they change.
 
 #include "app/options.h"
-#include "core/image_io.h"
-#include "core/transfer_function.h"
+#include "core/image/image_io.h"
+#include "core/scene/transfer_function.h"
 #include "datasets/generators.h"
 #include "support/volume_writers.h"
 

@@ -1,6 +1,6 @@
 // A transfer-function JSON file (--tf): the input is the file. What parses must also build the
 // lookup table the renderers upload, and write back to a file that reads to the same points.
-#include "core/transfer_function.h"
+#include "core/scene/transfer_function.h"
 #include "fuzz/fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)

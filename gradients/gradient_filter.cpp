@@ -3,7 +3,7 @@
 #include "core/input_limits.h"
 
 #include "core/parallel.h"
-#include "core/volume_statistics.h"
+#include "core/volume/volume_statistics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,7 @@ namespace cornrow::gradients {
 
 namespace {
 
-// Data values as floats, non-finite ones replaced as core/texture_data.h replaces them (by the
+// Data values as floats, non-finite ones replaced as core/volume/texture_data.h replaces them (by the
 // volume's finite minimum `lo` and maximum `hi`).
 struct Finite {
     double lo, hi;

@@ -7,8 +7,8 @@
 // gradient is NaN.
 // Packing for the GPU is core::packGradients.
 
-#include "core/gradient_volume.h"
-#include "core/volume.h"
+#include "core/volume/gradient_volume.h"
+#include "core/volume/volume.h"
 
 #include <cstdint>
 #include <optional>

@@ -1,13 +1,13 @@
 #pragma once
 // Empty-space skipping by proxy geometry: the outer faces of the bricks the classifier can make
-// visible (core/brick_ranges.h), clipped to the clip box. Drawn in place of the box for the entry
+// visible (core/bricks/brick_ranges.h), clipped to the clip box. Drawn in place of the box for the entry
 // (nearest front face) and exit (farthest back face) points, rays start at the first visible
 // brick and end after the last one; rays that meet none are never cast. Gaps between visible
 // bricks along a ray are still sampled, so the image is the box's, sample for sample along each
 // ray's own grid. GL-free.
 
 #include "core/box.h"
-#include "core/brick_ranges.h"
+#include "core/bricks/brick_ranges.h"
 
 #include <glm/glm.hpp>
 

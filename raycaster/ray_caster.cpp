@@ -1,6 +1,6 @@
 #include "raycaster/ray_caster.h"
 
-#include "core/brick_order.h"
+#include "core/bricks/brick_order.h"
 #include "core/error.h"
 #include "core/gl/chunk_binders.h"
 #include "core/gl/frame_timer.h"
@@ -59,12 +59,12 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     const core::gl::ClassificationBinder classification(scene, textures_, {.preclassifiedRatio = s.step, .segmentLength = s.step});
     const bool bricked = s.brickSize > 0;
     const core::gl::ShadingBinder shading(scene, textures_, std::nullopt, bricked);
-    core::ShaderFeatures features;
-    features.enable(iso ? "COMPOSITE_ISO" : mip ? "COMPOSITE_MIP" : "COMPOSITE_DVR");
+    shaders::Features features;
+    features.enable(iso ? shaders::Feature::CompositeIso : mip ? shaders::Feature::CompositeMip : shaders::Feature::CompositeDvr);
     classification.enable(features);
     shading.enable(features);
     if (s.jitter)
-        features.enable("JITTER");
+        features.enable(shaders::Feature::Jitter);
     // Where rays sample: the clip box; skipping empty space (DVR: the bricks the classifier can
     // show; MIP: those the window leaves above 0), the visible bricks' bounds, or
     // their outer faces where those hug the visible part more tightly than the bounds do and the
@@ -89,11 +89,11 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
         }
     }
     if (useProxy)
-        features.enable("ENTRY_FROM_PROXY");
+        features.enable(shaders::Feature::EntryFromProxy);
     if (countSamples_)
-        features.enable("COUNT_SAMPLES");
+        features.enable(shaders::Feature::CountSamples);
     if (bricked)
-        features.enable("BRICKED");
+        features.enable(shaders::Feature::Bricked);
     const core::gl::Program& caster = programs_.get(
         {.vertexStage = bricked ? "raycast_proxy.vert" : "common_fullscreen.vert",
          .fragmentStage = "raycast.frag",

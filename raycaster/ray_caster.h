@@ -11,14 +11,14 @@
 // precomputed (RGB8, RGB16F) or on-the-fly gradients, post-classification or pre-integration (DVR:
 // segments between the samples, shaders/common_preintegrate.glsl).
 
-#include "core/brick_order.h"
-#include "core/camera.h"
+#include "core/bricks/brick_order.h"
+#include "core/scene/camera.h"
 #include "core/gl/framebuffer.h"
 #include "core/gl/program_cache.h"
 #include "core/gl/saturation_stencil.h"
 #include "core/gl/scene_textures.h"
 #include "core/gl/stage_clock.h"
-#include "core/scene.h"
+#include "core/scene/scene.h"
 
 #include <memory>
 
@@ -30,9 +30,9 @@ struct RayCastSettings {
     double earlyExit = core::kDefaultEarlyExit;  // 1 disables early termination
     // DVR and MIP: rays sample only from the first to the last brick that can show along each
     // ray (DVR: the classifier can make it visible; MIP: the window leaves it above 0;
-    // core/brick_ranges.h, raycaster/brick_proxy.h).
+    // core/bricks/brick_ranges.h, raycaster/brick_proxy.h).
     bool skipEmptySpace = true;
-    // Bricked (core/brick_layout.h): voxels a brick owns along each edge, or 0 for the volume in
+    // Bricked (core/bricks/brick_layout.h): voxels a brick owns along each edge, or 0 for the volume in
     // one texture. Each visible brick is one pass, front to back, with the same samples.
     int brickSize = 0;
     core::BrickSpan span = {};  // bricked: which bricks this call draws (all, by default)

@@ -2,7 +2,7 @@
 // What the ray caster can draw, GL-free: RayCaster::draw asks it, and the scene builder before any
 // GL work.
 
-#include "core/scene.h"
+#include "core/scene/scene.h"
 
 namespace cornrow::raycaster {
 

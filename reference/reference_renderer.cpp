@@ -1,10 +1,10 @@
 #include "reference/reference_renderer.h"
 
 #include "core/error.h"
-#include "core/image_metrics.h"
+#include "core/image/image_metrics.h"
 #include "core/parallel.h"
-#include "core/preintegration.h"
-#include "core/volume_statistics.h"
+#include "core/scene/preintegration.h"
+#include "core/volume/volume_statistics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -231,7 +231,7 @@ core::Image renderReference(const core::Scene& scene, const core::Camera& camera
                 // crosses a plane of voxel centres (on the grid: there trilinear reconstruction has
                 // its kinks, smooth cubics between them); the scalar is taken as linear over each
                 // and the transfer function, the window and the opacity integrated exactly across
-                // it (core/preintegration.h). So the error is the scalar's linearisation and the
+                // it (core/scene/preintegration.h). So the error is the scalar's linearisation and the
                 // lighting's, O(ds^2), however steep the transfer function.
                 CellCrossings crossings(analytic ? glm::ivec3(0) : volume.dims(), toBox(at(0.0)),
                                         ray.direction / boxSize);

@@ -7,7 +7,7 @@
 // analytic function itself where it has one.
 // DVR takes the scalar as linear over each sub-interval and integrates the emission-absorption
 // model across it exactly: the window's clamp, the transfer function's breakpoints and the
-// opacity (core/preintegration.h), with Blinn-Phong (same headlight and threshold as the GPU
+// opacity (core/scene/preintegration.h), with Blinn-Phong (same headlight and threshold as the GPU
 // modes) from the gradient at the sub-interval's ends, linear between them. So its error is the linearisation of the
 // scalar and of the shading, second order in the step, whatever the steepness of the transfer
 // function; no early termination. With opacity correction off the model is the samples
@@ -15,9 +15,9 @@
 // isosurfaces sample each sub-interval at its middle; isosurfaces are refined by bisection.
 // Rows run in parallel; the result does not depend on the number of threads.
 
-#include "core/camera.h"
-#include "core/image.h"
-#include "core/scene.h"
+#include "core/scene/camera.h"
+#include "core/image/image.h"
+#include "core/scene/scene.h"
 
 namespace cornrow::reference {
 

@@ -4,13 +4,13 @@
 // scale's reduced target), so switching modes uploads nothing again. The GPU modes need a current
 // GL context, made before their first frame; the reference runs on the CPU without one.
 
-#include "core/camera.h"
+#include "core/scene/camera.h"
 #include "core/gl/framebuffer.h"
 #include "core/gl/program_cache.h"
 #include "core/gl/reduced_resolution.h"
 #include "core/gl/scene_textures.h"
-#include "core/image.h"
-#include "core/scene.h"
+#include "core/image/image.h"
+#include "core/scene/scene.h"
 #include "raycaster/ray_caster.h"
 #include "renderer/mode.h"
 #include "renderer/sampling.h"

@@ -3,9 +3,9 @@
 // ray caster's levers, the render scale, the reference's source, and the single slice's plane.
 // A lever a mode does not use is ignored by it (app/ warns). GL-free.
 
-#include "core/orientation.h"
-#include "core/render_scale.h"
-#include "core/scene.h"
+#include "core/volume/orientation.h"
+#include "core/scene/render_scale.h"
+#include "core/scene/scene.h"
 #include "reference/reference_renderer.h"
 #include "renderer/mode.h"
 

@@ -3,7 +3,7 @@
 #include "core/input_limits.h"
 
 #include "core/error.h"
-#include "core/volume_statistics.h"
+#include "core/volume/volume_statistics.h"
 #include "gradients/gradient_filter.h"
 #include "raycaster/ray_scene_check.h"
 #include "slicer/slice_plan.h"

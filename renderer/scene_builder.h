@@ -7,12 +7,12 @@
 // check, so each refusal is written once.
 
 #include "core/box.h"
-#include "core/gradient_volume.h"
-#include "core/intensity_window.h"
-#include "core/lighting.h"
-#include "core/scene.h"
-#include "core/transfer_function.h"
-#include "core/volume.h"
+#include "core/volume/gradient_volume.h"
+#include "core/scene/intensity_window.h"
+#include "core/scene/lighting.h"
+#include "core/scene/scene.h"
+#include "core/scene/transfer_function.h"
+#include "core/volume/volume.h"
 #include "gradients/gradient_filter.h"
 #include "renderer/mode.h"
 #include "renderer/sampling.h"

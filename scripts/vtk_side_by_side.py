@@ -156,7 +156,7 @@ def import_vtk():
 
 def write_float_tiff(path, rgba):
     """Uncompressed little-endian TIFF, one strip, 4 x float32 per pixel, associated alpha: what
-    core/image_io.cpp reads. rgba: (H, W, 4), first row the top of the image."""
+    core/image/image_io.cpp reads. rgba: (H, W, 4), first row the top of the image."""
     h, w, _ = rgba.shape
     data = np.ascontiguousarray(rgba, dtype="<f4").tobytes()
     entries = 12

@@ -1,13 +1,7 @@
-# Embeds every shader file into cornrow_shaders as C++ raw strings (see README.md).
+# cornrow_shaders: every GLSL file of this folder embedded as C++ raw strings (see README.md), and
+# the composer that assembles a program's stages from them. GL-free.
 file(GLOB shader_files CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.glsl ${CMAKE_CURRENT_SOURCE_DIR}/*.vert ${CMAKE_CURRENT_SOURCE_DIR}/*.frag)
-set(generated ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp)
-add_custom_command(
-  OUTPUT ${generated}
-  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${generated} "-DSOURCES=${shader_files}"
-          -P ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
-  DEPENDS ${shader_files} ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
-  COMMENT "Embedding shaders"
-  VERBATIM)
-add_library(cornrow_shaders STATIC ${generated} shader_sources.h)
+add_library(cornrow_shaders STATIC shader_composer.cpp shader_sources.h)
+cornrow_embed_shaders(cornrow_shaders cornrow::shaders shaders/shader_sources.h ${shader_files})
 target_link_libraries(cornrow_shaders PUBLIC cornrow_defaults)

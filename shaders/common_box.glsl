@@ -10,7 +10,7 @@ vec2 slab(vec3 origin, vec3 direction, vec3 lo, vec3 hi)
     return vec2(max(max(near.x, near.y), near.z), min(min(far.x, far.y), far.z));
 }
 
-// Whole-volume texture coordinates p -> those of a brick's texture (core/brick_layout.h) holding
+// Whole-volume texture coordinates p -> those of a brick's texture (core/bricks/brick_layout.h) holding
 // `dims` voxels from voxel `origin` of a volume of `volumeDims`. The texture unit filters at
 // u = q dims, to a fraction of a texel (8 bits for 8-bit textures on llvmpipe): q is chosen so
 // that u is the whole texture's p volumeDims less the origin exactly (the subtraction of a whole

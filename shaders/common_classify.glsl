@@ -1,5 +1,5 @@
 // Classification shared by every GPU renderer (CLI.md): value -> window (common_window.glsl) ->
-// t -> transfer function -> opacity correction. The C++ twin is core/classifier.h.
+// t -> transfer function -> opacity correction. The C++ twin is core/scene/classifier.h.
 // Features: OPACITY_CORRECTION, PRECLASSIFIED.
 uniform sampler1D uTransferFunction;
 uniform float uTransferSize;  // entries of the lookup table, sampled at t = i / (size - 1)

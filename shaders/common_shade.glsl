@@ -8,10 +8,12 @@ uniform vec4 uLightTerms;          // ambient, diffuse, specular, shininess
 
 vec3 decodeGradient(vec3 texel)
 {
-#ifdef GRADIENT_RGB8
+#if defined(GRADIENT_RGB8)
     return (texel * 2.0 - 1.0) * uGradientScale;
-#else
+#elif defined(GRADIENT_RGB16F)
     return texel * uGradientScale;
+#else
+    return vec3(0.0);  // no gradient texture (none needed, or differences on the fly): not called
 #endif
 }
 

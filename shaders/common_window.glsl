@@ -1,5 +1,5 @@
 // Intensity window (CLI.md), in texture units: t = clamp((v - (c - w/2)) / w, 0, 1). Width 0 is
-// a step at c, never a division by zero. Twin of core/intensity_window.h.
+// a step at c, never a division by zero. Twin of core/scene/intensity_window.h.
 uniform vec2 uWindow;  // (centre, width) in normalised texture units
 
 float applyWindow(float value)

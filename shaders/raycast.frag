@@ -12,7 +12,7 @@
 //                    visible bricks' faces, raycaster/brick_proxy.h) instead of the box uRayBox;
 //                    with BRICKED it bounds each brick's part
 //   COUNT_SAMPLES: the samples each ray takes, into a second target
-//   BRICKED: one pass a brick (core/brick_layout.h), drawn as its owned box's back faces in
+//   BRICKED: one pass a brick (core/bricks/brick_layout.h), drawn as its owned box's back faces in
 //            visibility order and blended under what is in front (MIP: the maximum): the ray
 //            takes only the samples of its steps that lie in the brick's part [uBrickMin,
 //            uBrickMax) of the ray, half-open, reading the brick's texture (its apron holds what
@@ -389,7 +389,7 @@ void castRay()
     }
     fragColor = vec4(maximum);
     fragSamples = float(end - k);
-#else
+#elif defined(COMPOSITE_ISO)
     // The first crossing of uIso, refined by bisection between the two samples around it.
     vec3 start = origin + direction * span.x;
     float rayLength = span.y - span.x;

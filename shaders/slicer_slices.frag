@@ -11,7 +11,7 @@
 //                                     (SlicePlan::interiorCounts): no slab test
 //   PRECLASSIFIED (with KNOWN_LENGTH, ortho): every fragment stands for one distance, so the
 //                                     premultiplied table for it (common_classify.glsl) classifies
-//   BRICKED                           one brick's texture (core/brick_layout.h): samples keep
+//   BRICKED                           one brick's texture (core/bricks/brick_layout.h): samples keep
 //                                     their whole-volume coordinates, and read the brick's texels
 //                                     as the whole texture would weigh them
 //   LIGHTING, SHOW_GRADIENTS, GRADIENT_RGB8 | GRADIENT_RGB16F, OPACITY_CORRECTION, ORTHO
@@ -124,7 +124,7 @@ vec4 sampleStack(sampler2DArray stack, vec3 p)
 }
 float sampleScalar(vec3 p) { return sampleStack(uScalar, p).r; }
 vec3 sampleGradient(vec3 p) { return decodeGradient(sampleStack(uGradient, p).rgb); }
-#else
+#elif defined(SOURCE_3D)
 uniform sampler3D uScalar;
 uniform sampler3D uGradient;
 float sampleScalar(vec3 p) { return texture(uScalar, TEXEL(p)).r; }

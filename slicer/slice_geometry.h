@@ -5,7 +5,7 @@
 // in which they must be composited: front to back.
 
 #include "core/box.h"
-#include "core/brick_ranges.h"
+#include "core/bricks/brick_ranges.h"
 
 #include <glm/glm.hpp>
 

@@ -8,10 +8,10 @@
 // the smallest spacing) sets the spacing. Planes are centred on the clip box, so axis3d and view
 // cut the same planes at azimuth 0.
 
-#include "core/brick_order.h"
-#include "core/brick_ranges.h"
-#include "core/camera.h"
-#include "core/scene.h"
+#include "core/bricks/brick_order.h"
+#include "core/bricks/brick_ranges.h"
+#include "core/scene/camera.h"
+#include "core/scene/scene.h"
 #include "slicer/slice_geometry.h"
 
 #include <optional>
@@ -29,7 +29,7 @@ struct SlicingSettings {
     bool skipEmptySpace = true;
     // DVR: a pixel whose opacity has reached this takes no more planes (1: every plane is drawn).
     double earlyExit = core::kDefaultEarlyExit;
-    // Bricked (core/brick_layout.h): voxels a brick owns along each edge, or 0 for the volume in
+    // Bricked (core/bricks/brick_layout.h): voxels a brick owns along each edge, or 0 for the volume in
     // one texture. Each visible brick draws its part of the same planes, in visibility order.
     int brickSize = 0;
     core::BrickSpan span = {};  // bricked: which bricks this call draws (all, by default)

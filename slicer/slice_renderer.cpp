@@ -1,6 +1,6 @@
 #include "slicer/slice_renderer.h"
 
-#include "core/brick_order.h"
+#include "core/bricks/brick_order.h"
 #include "core/error.h"
 #include "core/gl/chunk_binders.h"
 #include "core/gl/frame_timer.h"
@@ -207,26 +207,26 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     const core::gl::ShadingBinder shading(scene, textures_, stacks ? std::optional<int>(plan.stackAxis) : std::nullopt,
                                           bricked);
 
-    core::ShaderFeatures features;
+    shaders::Features features;
     if (stacks) {
-        features.enable("SOURCE_STACKS").enable("STACK_AXIS", std::to_string(plan.stackAxis));
+        features.enable(shaders::Feature::SourceStacks).enable(shaders::Feature::StackAxis, plan.stackAxis);
         // A pre-integrated segment may end between layers (where a ray enters or leaves the box).
         if (plan.intermediate || preintegrated)
-            features.enable("INTERMEDIATE");
+            features.enable(shaders::Feature::Intermediate);
     } else {
-        features.enable("SOURCE_3D");
+        features.enable(shaders::Feature::Source3D);
     }
     if (mip)
-        features.enable("COMPOSITE_MIP");
+        features.enable(shaders::Feature::CompositeMip);
     shading.enable(features);
     if (scene.showsGradients())
-        features.enable("SHOW_GRADIENTS");
+        features.enable(shaders::Feature::ShowGradients);
     if (ortho)
-        features.enable("ORTHO");
+        features.enable(shaders::Feature::Ortho);
     if (bricked)
-        features.enable("BRICKED");
-    core::ShaderFeatures interiorFeatures = features;
-    interiorFeatures.enable("KNOWN_LENGTH");
+        features.enable(shaders::Feature::Bricked);
+    shaders::Features interiorFeatures = features;
+    interiorFeatures.enable(shaders::Feature::KnownLength);
     interiorClassification.enable(interiorFeatures);
     classification.enable(features);
     const core::gl::Program& program = programs_.get(
@@ -399,7 +399,7 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
         checks ? &programs_.get({.vertexStage = "common_fullscreen.vert",
                                  .fragmentStage = "slicer_saturated.frag",
                                  .chunks = {},
-                                 .features = depthSkip ? core::ShaderFeatures{}.enable("FARTHEST") : core::ShaderFeatures{}})
+                                 .features = depthSkip ? shaders::Features{}.enable(shaders::Feature::Farthest) : shaders::Features{}})
                : nullptr;
     for (std::size_t i = 0; i < planes; i += batch) {
         if (i > 0) {

@@ -17,14 +17,14 @@
 // image is the unbricked one). Leaves out: isosurfaces (the ray caster's),
 // on-the-fly gradients.
 
-#include "core/brick_order.h"
-#include "core/camera.h"
+#include "core/bricks/brick_order.h"
+#include "core/scene/camera.h"
 #include "core/gl/framebuffer.h"
 #include "core/gl/program_cache.h"
 #include "core/gl/saturation_stencil.h"
 #include "core/gl/scene_textures.h"
 #include "core/gl/stage_clock.h"
-#include "core/scene.h"
+#include "core/scene/scene.h"
 #include "slicer/slice_plan.h"
 
 #include <optional>

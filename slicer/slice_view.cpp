@@ -28,7 +28,7 @@ void SliceView::draw(core::gl::SceneTextures& textures, const SliceViewSettings&
                                                       .features = {}});
     // The window in texture units; the texture's own position along the axis is texel-centred,
     // so a normalised box position maps to the same texture coordinate.
-    const glm::vec2 window = textures.textureMapping().window(settings.window);
+    const glm::vec2 window = textures.textureMapping().window(settings.window.centre, settings.window.width);
     // The plane's axis: the one neither image direction moves along. Its texture coordinate w
     // lies between voxel layers `first` and `first + 1` at `weight`, as trilinear filtering
     // clamped to the edge takes them.

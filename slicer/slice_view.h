@@ -11,8 +11,8 @@
 #include "core/gl/objects.h"
 #include "core/gl/program_cache.h"
 #include "core/gl/scene_textures.h"
-#include "core/intensity_window.h"
-#include "core/orientation.h"
+#include "core/scene/intensity_window.h"
+#include "core/volume/orientation.h"
 
 namespace cornrow::slicer {
 

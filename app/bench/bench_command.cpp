@@ -12,9 +12,9 @@
 
 #include "core/error.h"
 #include "core/gl/headless_context.h"
-#include "core/gl/sampling_roofline.h"
-#include "core/image_io.h"
-#include "core/image_metrics.h"
+#include "app/bench/sampling_roofline.h"
+#include "core/image/image_io.h"
+#include "core/image/image_metrics.h"
 #include "datasets/volume_spec.h"
 #include "renderer/renderer.h"
 #include "renderer/scene_builder.h"
@@ -230,7 +230,7 @@ int runBench(const std::vector<std::string>& args)
     for (const core::Volume& volume : volumes) {
         renderer::SceneData data(volume);
         renderer::Renderer renderer(volume);
-        std::map<std::pair<int, int>, std::pair<core::gl::Roofline, core::gl::Roofline>> rooflines;  // per image size
+        std::map<std::pair<int, int>, std::pair<bench::Roofline, bench::Roofline>> rooflines;  // per image size
         std::unique_ptr<core::gl::Framebuffer> target;
         forEachCombination(plan.picture, [&](const std::vector<const Value*>& pictureValues) {
             Options picture = plan.base;
@@ -248,9 +248,9 @@ int runBench(const std::vector<std::string>& args)
             }
             const auto sizeKey = std::pair(frame.size.x, frame.size.y);
             if (!rooflines.contains(sizeKey))
-                rooflines[sizeKey] = {core::gl::measureSamplingRoofline(renderer.programs(), renderer.textures().scalar3D(), frame.size,
+                rooflines[sizeKey] = {bench::measureSamplingRoofline(renderer.programs(), renderer.textures().scalar3D(), frame.size,
                                                                         128, plan.base.frame.frames, gl.timerQueriesTrusted),
-                                      core::gl::measureSlicingRoofline(renderer.programs(), renderer.textures().scalar3D(), frame.size,
+                                      bench::measureSlicingRoofline(renderer.programs(), renderer.textures().scalar3D(), frame.size,
                                                                        128, plan.base.frame.frames, gl.timerQueriesTrusted)};
             facts->ray = rooflines[sizeKey].first;
             facts->slicing = rooflines[sizeKey].second;

@@ -3,13 +3,13 @@
 // REPORT.md (the reference's own error, the Pareto front, the fastest configuration of each mode,
 // every row) and error_vs_time.png (gnuplot).
 
-#include "core/brick_order.h"
+#include "core/bricks/brick_order.h"
 #include "core/gl/frame_timer.h"
 #include "core/gl/gl_info.h"
-#include "core/gl/sampling_roofline.h"
+#include "app/bench/sampling_roofline.h"
 #include "core/gl/stage_clock.h"
-#include "core/image_metrics.h"
-#include "core/scene.h"
+#include "core/image/image_metrics.h"
+#include "core/scene/scene.h"
 #include "reference/reference_renderer.h"
 
 #include <array>
@@ -70,7 +70,7 @@ struct Row {
 // One scene of the report: its rooflines and its reference's own error per view.
 struct SceneFacts {
     std::string name;
-    core::gl::Roofline ray, slicing;
+    Roofline ray, slicing;
     std::vector<std::pair<double, reference::ReferenceError>> referenceErrors;  // per azimuth
 };
 

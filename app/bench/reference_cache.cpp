@@ -1,7 +1,7 @@
 #include "app/bench/reference_cache.h"
 
 #include "app/bench/bench_rows.h"
-#include "core/image_io.h"
+#include "core/image/image_io.h"
 
 #include <nlohmann/json.hpp>
 

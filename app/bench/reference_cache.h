@@ -3,9 +3,9 @@
 // everything the picture depends on, with their own error (reference::renderReferenceWithError)
 // in a JSON file beside each.
 
-#include "core/camera.h"
-#include "core/image.h"
-#include "core/scene.h"
+#include "core/scene/camera.h"
+#include "core/image/image.h"
+#include "core/scene/scene.h"
 #include "reference/reference_renderer.h"
 
 #include <filesystem>

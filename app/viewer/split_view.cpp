@@ -2,7 +2,7 @@
 
 #include "app/viewer/split_view.h"
 
-#include "core/image_metrics.h"
+#include "core/image/image_metrics.h"
 
 #include <algorithm>
 

@@ -2,7 +2,7 @@
 // The split view's third pane, GL-free: |luminance difference| x kDifferenceGain of two frames
 // as a black-red-yellow-white heat map, the colour scale its bar shows, and the PSNR of the pair.
 
-#include "core/image.h"
+#include "core/image/image.h"
 
 #include <glm/glm.hpp>
 

@@ -7,7 +7,7 @@
 // right-click on a point deletes it (the last one stays). The viewer's panel draws the canvas
 // and feeds it the mouse; the tests drive it directly.
 
-#include "core/transfer_function.h"
+#include "core/scene/transfer_function.h"
 
 #include <glm/glm.hpp>
 

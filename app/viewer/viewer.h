@@ -21,11 +21,11 @@
 #include "app/viewer/transfer_editor.h"
 #include "app/viewer/view_layout.h"
 #include "app/viewer/view_state.h"
-#include "core/brick_order.h"
+#include "core/bricks/brick_order.h"
 #include "core/error.h"
-#include "core/image.h"
-#include "core/scene.h"
-#include "core/volume.h"
+#include "core/image/image.h"
+#include "core/scene/scene.h"
+#include "core/volume/volume.h"
 
 #include <filesystem>
 #include <functional>

@@ -1,5 +1,5 @@
 #pragma once
-// The bricks' textures (core/brick_layout.h), uploaded on first use and kept, least recently used
+// The bricks' textures (core/bricks/brick_layout.h), uploaded on first use and kept, least recently used
 // first out, within a byte budget: a frame whose visible bricks exceed the budget streams them
 // (each is uploaded, drawn, and may be evicted before the next frame needs it again). The
 // textures of the brick being drawn are never evicted for one another.

@@ -1,13 +1,13 @@
 #include "core/gl/chunk_binders.h"
 
 #include "core/error.h"
-#include "core/preintegration.h"
+#include "core/scene/preintegration.h"
 
 namespace cornrow::core::gl {
 
 void bindWindow(const Program& program, SceneTextures& textures, const Classifier& classifier)
 {
-    program.set("uWindow", textures.textureMapping().window(classifier.window));
+    program.set("uWindow", textures.textureMapping().window(classifier.window.centre, classifier.window.width));
 }
 
 ClassificationBinder::ClassificationBinder(const Scene& scene, SceneTextures& textures, const Options& options)
@@ -17,18 +17,18 @@ ClassificationBinder::ClassificationBinder(const Scene& scene, SceneTextures& te
     preintegrated_ = scene.classifier.classification == Classification::Preintegrated;
     correction_ = dvr && scene.classifier.opacityCorrection && !preintegrated_;
     // A zero-width window is a step, which no interpolated table reproduces: classified per sample.
-    preclassified_ = dvr && !preintegrated_ && options.preclassifiedRatio && textures.textureMapping().window(scene.classifier.window).y > 0.0f;
+    preclassified_ = dvr && !preintegrated_ && options.preclassifiedRatio && textures.textureMapping().window(scene.classifier.window.centre, scene.classifier.window.width).y > 0.0f;
     transferFunction_ = scene.compositing != Compositing::Mip && !preintegrated_;
 }
 
-void ClassificationBinder::enable(ShaderFeatures& features) const
+void ClassificationBinder::enable(shaders::Features& features) const
 {
     if (correction_)
-        features.enable("OPACITY_CORRECTION");
+        features.enable(shaders::Feature::OpacityCorrection);
     if (preintegrated_)
-        features.enable("PREINTEGRATED");
+        features.enable(shaders::Feature::Preintegrated);
     if (preclassified_)
-        features.enable("PRECLASSIFIED");
+        features.enable(shaders::Feature::Preclassified);
 }
 
 void ClassificationBinder::bind(const Program& program) const
@@ -45,7 +45,7 @@ void ClassificationBinder::bind(const Program& program) const
         glBindTexture(GL_TEXTURE_1D, textures_.classifiedTransferFunction(tf, *options_.preclassifiedRatio,
                                                                           scene_.classifier.opacityCorrection));
         program.set("uClassified", kClassifiedUnit);
-        program.set("uClassifiedMap", SceneTextures::classifiedTableMap(textures_.textureMapping().window(scene_.classifier.window)));
+        program.set("uClassifiedMap", SceneTextures::classifiedTableMap(textures_.textureMapping().window(scene_.classifier.window.centre, scene_.classifier.window.width)));
     }
     if (preintegrated_) {
         glActiveTexture(GL_TEXTURE0 + kPreintegrationUnit);
@@ -64,14 +64,14 @@ ShadingBinder::ShadingBinder(const Scene& scene, SceneTextures& textures, std::o
         throw InternalError("the scene needs gradients but has none");
 }
 
-void ShadingBinder::enable(ShaderFeatures& features) const
+void ShadingBinder::enable(shaders::Features& features) const
 {
     if (scene_.lit())
-        features.enable("LIGHTING");
+        features.enable(shaders::Feature::Lighting);
     if (scene_.needsGradients())
-        features.enable(scene_.gradientsOnTheFly                                 ? "GRADIENT_ONTHEFLY"
-                        : scene_.gradientPacking == GradientPacking::Rgb8 ? "GRADIENT_RGB8"
-                                                                          : "GRADIENT_RGB16F");
+        features.enable(scene_.gradientsOnTheFly                           ? shaders::Feature::GradientOnTheFly
+                        : scene_.gradientPacking == GradientPacking::Rgb8 ? shaders::Feature::GradientRgb8
+                                                                          : shaders::Feature::GradientRgb16F);
 }
 
 void ShadingBinder::bind(const Program& program) const

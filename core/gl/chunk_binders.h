@@ -8,8 +8,8 @@
 
 #include "core/gl/program.h"
 #include "core/gl/scene_textures.h"
-#include "core/scene.h"
-#include "core/shader_composer.h"
+#include "core/scene/scene.h"
+#include "shaders/shader_composer.h"
 
 #include <optional>
 
@@ -33,14 +33,14 @@ inline const std::vector<std::string>& sharedChunks()
 }
 
 // common_window.glsl: uWindow, the window in texture units. CPU twin: IntensityWindow::t
-// (core/intensity_window.h), on data values (core::TextureMapping turns one into the other).
+// (core/scene/intensity_window.h), on data values (core::TextureMapping turns one into the other).
 void bindWindow(const Program& program, SceneTextures& textures, const Classifier& classifier);
 
 // common_classify.glsl and common_preintegrate.glsl: post-classification (OPACITY_CORRECTION for
 // DVR with correction on; PRECLASSIFIED, a table for one fixed sample distance, where the renderer
 // allows it and the window has width) or pre-integration (PREINTEGRATED, the table for segments of
-// `segmentLength` ds0). CPU twins: core::Classifier and classifiedLookupTable (core/classifier.h),
-// core::SegmentIntegrator and preintegrationTable (core/preintegration.h).
+// `segmentLength` ds0). CPU twins: core::Classifier and classifiedLookupTable (core/scene/classifier.h),
+// core::SegmentIntegrator and preintegrationTable (core/scene/preintegration.h).
 class ClassificationBinder {
 public:
     struct Options {
@@ -48,7 +48,7 @@ public:
         double segmentLength = 1.0;                // pre-integration: the table's length, ds0
     };
     ClassificationBinder(const Scene& scene, SceneTextures& textures, const Options& options);
-    void enable(ShaderFeatures& features) const;
+    void enable(shaders::Features& features) const;
     void bind(const Program& program) const;
     bool preintegrated() const { return preintegrated_; }
 
@@ -63,12 +63,12 @@ private:
 // _ONTHEFLY) wherever the scene needs gradients; uGradient, uGradientScale, uGradientThreshold,
 // uLightTerms. The gradient texture is the 3D one, or with `stackAxis` the slicer's stack along
 // that axis; `bricked`, none (the renderer binds each brick's, SceneTextures::gradientBrick).
-// CPU twin: core::blinnPhong (core/lighting.h).
+// CPU twin: core::blinnPhong (core/scene/lighting.h).
 class ShadingBinder {
 public:
     ShadingBinder(const Scene& scene, SceneTextures& textures, std::optional<int> stackAxis = std::nullopt,
                   bool bricked = false);
-    void enable(ShaderFeatures& features) const;
+    void enable(shaders::Features& features) const;
     void bind(const Program& program) const;
 
 private:

@@ -3,7 +3,7 @@
 // after one warm-up frame; GL_TIME_ELAPSED only where the driver's queries are truthful
 // (GlInfo::timerQueriesTrusted), otherwise absent.
 
-#include "core/brick_order.h"
+#include "core/bricks/brick_order.h"
 #include "core/gl/objects.h"
 
 #include <chrono>

@@ -4,7 +4,7 @@
 // that show what an 8-bit target loses.
 
 #include "core/gl/objects.h"
-#include "core/image.h"
+#include "core/image/image.h"
 
 #include <glm/glm.hpp>
 

@@ -10,7 +10,7 @@ namespace cornrow::core::gl {
 
 namespace {
 
-ShaderName compile(GLenum stage, const ComposedShader& source, const std::string& label)
+ShaderName compile(GLenum stage, const shaders::ComposedShader& source, const std::string& label)
 {
     ShaderName shader(glCreateShader(stage));
     const char* text = source.text.c_str();
@@ -31,7 +31,7 @@ ShaderName compile(GLenum stage, const ComposedShader& source, const std::string
 
 }  // namespace
 
-Program::Program(const ComposedShader& vertex, const ComposedShader& fragment, std::string label)
+Program::Program(const shaders::ComposedShader& vertex, const shaders::ComposedShader& fragment, std::string label)
     : program_(glCreateProgram()), label_(std::move(label))
 {
     const ShaderName vs = compile(GL_VERTEX_SHADER, vertex, label_);

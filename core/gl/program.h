@@ -3,7 +3,7 @@
 // bugs (the shaders ship with the binary): they throw InternalError with the annotated log.
 
 #include "core/gl/objects.h"
-#include "core/shader_composer.h"
+#include "shaders/shader_composer.h"
 
 #include <glm/glm.hpp>
 
@@ -14,7 +14,7 @@ namespace cornrow::core::gl {
 
 class Program {
 public:
-    Program(const ComposedShader& vertex, const ComposedShader& fragment, std::string label);
+    Program(const shaders::ComposedShader& vertex, const shaders::ComposedShader& fragment, std::string label);
 
     void use() const { glUseProgram(program_.name()); }
     GLuint name() const { return program_.name(); }

@@ -15,11 +15,12 @@ const Program& ProgramCache::get(const ProgramDescription& d)
     const std::string key = d.key();
     auto it = programs_.find(key);
     if (it == programs_.end()) {
-        const auto vertex = composeShader(d.vertexStage, d.chunks, d.features);
-        const auto fragment = composeShader(d.fragmentStage, d.chunks, d.features);
-        it = programs_.emplace(key, std::make_unique<Program>(vertex, fragment, d.fragmentStage + " [" + d.features.key() + "]")).first;
+        Entry entry{d, shaders::compose(d.vertexStage, d.chunks, d.features, d.sources),
+                    shaders::compose(d.fragmentStage, d.chunks, d.features, d.sources), nullptr};
+        entry.program = std::make_unique<Program>(entry.vertex, entry.fragment, d.fragmentStage + " [" + d.features.key() + "]");
+        it = programs_.emplace(key, std::move(entry)).first;
     }
-    return *it->second;
+    return *it->second.program;
 }
 
 }  // namespace cornrow::core::gl

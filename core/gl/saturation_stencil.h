@@ -7,7 +7,7 @@
 // bound; draws with the stencil test EQUAL 0 then skip those pixels before their fragment shader.
 
 #include "core/box.h"
-#include "core/camera.h"
+#include "core/scene/camera.h"
 #include "core/gl/framebuffer.h"
 #include "core/gl/objects.h"
 #include "core/gl/program.h"

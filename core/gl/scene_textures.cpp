@@ -1,9 +1,9 @@
 #include "core/gl/scene_textures.h"
 
-#include "core/classifier.h"
+#include "core/scene/classifier.h"
 #include "core/error.h"
 #include "core/gl/texture_upload.h"
-#include "core/texture_data.h"
+#include "core/volume/texture_data.h"
 
 #include <algorithm>
 #include <chrono>

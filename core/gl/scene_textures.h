@@ -5,16 +5,16 @@
 // asked for, and the transfer function's lookup table. Nothing a scene does not use is uploaded.
 
 #include "core/box.h"
-#include "core/brick_layout.h"
+#include "core/bricks/brick_layout.h"
 #include "core/gl/brick_cache.h"
-#include "core/brick_ranges.h"
-#include "core/classifier.h"
+#include "core/bricks/brick_ranges.h"
+#include "core/scene/classifier.h"
 #include "core/gl/objects.h"
 #include "core/gl/volume_texture.h"
-#include "core/gradient_volume.h"
-#include "core/preintegration.h"
-#include "core/transfer_function.h"
-#include "core/volume.h"
+#include "core/volume/gradient_volume.h"
+#include "core/scene/preintegration.h"
+#include "core/scene/transfer_function.h"
+#include "core/volume/volume.h"
 
 #include <array>
 #include <map>
@@ -67,7 +67,7 @@ public:
 
     std::size_t bytesUploaded() const { return bytesUploaded_; }
 
-    // Bricked rendering (core/brick_layout.h): per brick a texture of the scalar and one of the
+    // Bricked rendering (core/bricks/brick_layout.h): per brick a texture of the scalar and one of the
     // gradients, cut from the volume (and the packed gradients) on first use and kept within the
     // GPU budget, least recently used out first; a 3D texture, or with `stackAxis` (axis2d) a
     // stack of 2D layers along that axis. A new layout drops the old one's bricks.

@@ -1,11 +1,11 @@
 #pragma once
-// The volume as a 3D texture of normalised values (core/texture_data.h), trilinear, clamped to
+// The volume as a 3D texture of normalised values (core/volume/texture_data.h), trilinear, clamped to
 // edge. Keeps the mapping back to data units so windows in data units can be converted.
 
 #include "core/gl/objects.h"
 #include "core/gl/texture_upload.h"
-#include "core/texture_data.h"
-#include "core/volume.h"
+#include "core/volume/texture_data.h"
+#include "core/volume/volume.h"
 
 namespace cornrow::core::gl {
 

@@ -1,7 +1,7 @@
 // The command line as a user meets it: exit codes, one-line messages naming the input, output
 // files that are complete or absent. Runs the built executables.
-#include "core/image_io.h"
-#include "core/image_metrics.h"
+#include "core/image/image_io.h"
+#include "core/image/image_metrics.h"
 #include "support/run_command.h"
 #include "support/temp_dir.h"
 #include "support/volume_writers.h"

@@ -6,8 +6,8 @@
 #include "app/render_command_line.h"
 #include "app/viewer/viewer.h"
 
-#include "core/image_io.h"
-#include "core/image_metrics.h"
+#include "core/image/image_io.h"
+#include "core/image/image_metrics.h"
 #include "support/run_command.h"
 #include "support/temp_dir.h"
 

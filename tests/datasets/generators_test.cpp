@@ -1,7 +1,7 @@
 #include "datasets/generators.h"
 
 #include "core/error.h"
-#include "core/volume_statistics.h"
+#include "core/volume/volume_statistics.h"
 
 #include <catch2/catch.hpp>
 

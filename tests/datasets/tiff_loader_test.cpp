@@ -5,7 +5,7 @@
 #include "datasets/tiff_loader.h"
 
 #include "core/error.h"
-#include "core/tiff_errors.h"
+#include "core/image/tiff_errors.h"
 #include "support/bad_files.h"
 #include "support/temp_dir.h"
 #include "support/input_error.h"

@@ -2,7 +2,7 @@
 // views, convergence under refinement, the ray caster and the view-aligned slicer against the
 // reference, and the lighting error of each gradient source. The numbers are printed (WARN).
 #include "core/gl/headless_context.h"
-#include "core/image_metrics.h"
+#include "core/image/image_metrics.h"
 #include "datasets/volume_spec.h"
 #include "gradients/gradient_filter.h"
 #include "support/scenes.h"

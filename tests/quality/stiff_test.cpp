@@ -6,8 +6,8 @@
 // numbers are printed (WARN).
 #include "core/gl/frame_timer.h"
 #include "core/gl/headless_context.h"
-#include "core/image_metrics.h"
-#include "core/volume_statistics.h"
+#include "core/image/image_metrics.h"
+#include "core/volume/volume_statistics.h"
 #include "datasets/volume_spec.h"
 #include "gradients/gradient_filter.h"
 #include "support/scenes.h"

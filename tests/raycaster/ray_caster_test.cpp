@@ -1,6 +1,6 @@
 #include "raycaster/ray_caster.h"
 
-#include "core/image_metrics.h"
+#include "core/image/image_metrics.h"
 #include "core/error.h"
 #include "core/gl/headless_context.h"
 #include "core/gl/reduced_resolution.h"

@@ -1,4 +1,4 @@
-// Bricked rendering (core/brick_layout.h) gives the unbricked image: the ray caster and the three
+// Bricked rendering (core/bricks/brick_layout.h) gives the unbricked image: the ray caster and the three
 // slicers, at brick sizes that divide the volume's range bricks (16, 64) and one that does not
 // (17), on Marschner-Lobb and on the MRI, DVR, MIP and iso (the ray caster's), lit and unlit,
 // ortho, perspective and with the camera inside. Early termination is off, so both sides take
@@ -7,7 +7,7 @@
 
 #include "core/error.h"
 #include "core/gl/headless_context.h"
-#include "core/image_metrics.h"
+#include "core/image/image_metrics.h"
 #include "datasets/volume_spec.h"
 #include "renderer/scene_builder.h"
 #include "support/image_stats.h"

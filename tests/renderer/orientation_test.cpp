@@ -5,7 +5,7 @@
 // where the convention says.
 
 #include "core/gl/headless_context.h"
-#include "core/image_metrics.h"
+#include "core/image/image_metrics.h"
 #include "datasets/volume_spec.h"
 #include "gradients/gradient_filter.h"
 #include "renderer/renderer.h"

@@ -1,6 +1,6 @@
 #include "slicer/slice_renderer.h"
 
-#include "core/image_metrics.h"
+#include "core/image/image_metrics.h"
 #include "core/gl/headless_context.h"
 #include "datasets/volume_spec.h"
 #include "gradients/gradient_filter.h"

@@ -2,9 +2,9 @@
 // every mode (the three slicers, the GPU ray caster, the CPU reference) and checks what it states;
 // all of them check that no output holds NaN or Inf, that alpha stays in [0,1], and that each GPU
 // mode stays within a stated RMSE of the reference.
-#include "core/classifier.h"
+#include "core/scene/classifier.h"
 #include "core/gl/headless_context.h"
-#include "core/image_metrics.h"
+#include "core/image/image_metrics.h"
 #include "reference/reference_renderer.h"
 #include "datasets/volume_spec.h"
 #include "gradients/gradient_filter.h"

@@ -1,7 +1,7 @@
 #pragma once
-// Small image facts for the renderer tests; the measures (RMSE, PSNR, SSIM) are core/image_metrics.h.
+// Small image facts for the renderer tests; the measures (RMSE, PSNR, SSIM) are core/image/image_metrics.h.
 
-#include "core/image.h"
+#include "core/image/image.h"
 
 #include <algorithm>
 #include <cmath>

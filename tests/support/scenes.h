@@ -3,7 +3,7 @@
 // builds them: unlit, so the scene holds nothing of the builder's data; a test that lights a
 // scene sets its gradient volume itself.
 
-#include "core/scene.h"
+#include "core/scene/scene.h"
 #include "renderer/scene_builder.h"
 
 #include <string>

@@ -2,7 +2,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "core/tiff_errors.h"
+#include "core/image/tiff_errors.h"
 #include "datasets/byte_order.h"
 
 #include <nlohmann/json.hpp>

@@ -7,7 +7,7 @@
 // Test code, not exporters: no NIfTI extensions, no TIFF codec but deflate. Each file goes through
 // core::writeAtomically; libtiff and zlib failures throw std::runtime_error.
 
-#include "core/volume.h"
+#include "core/volume/volume.h"
 
 #include <array>
 #include <cstddef>

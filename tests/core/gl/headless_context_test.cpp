@@ -55,10 +55,10 @@ TEST_CASE("a float framebuffer keeps values outside [0,1] and its rows top first
     const auto context = gl::HeadlessContext::create();
     const gl::Framebuffer fb({4, 4}, gl::ColorFormat::RGBA32F);
     // Writes gl_FragCoord.y (bottom row 0.5) and a value far above 1.
-    ComposedShader vs{R"(#version 330 core
+    cornrow::shaders::ComposedShader vs{R"(#version 330 core
 void main() { vec2 c = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
               gl_Position = vec4(c * 2.0 - 1.0, 0.0, 1.0); })", {{"test.vert", 1}}};
-    ComposedShader fs{R"(#version 330 core
+    cornrow::shaders::ComposedShader fs{R"(#version 330 core
 out vec4 color; void main() { color = vec4(gl_FragCoord.y, 123.25, -2.0, 1.0); })", {{"test.frag", 1}}};
     const gl::Program program(vs, fs, "test");
     GLuint vao = 0;
@@ -78,8 +78,8 @@ out vec4 color; void main() { color = vec4(gl_FragCoord.y, 123.25, -2.0, 1.0); }
 TEST_CASE("shader compile errors name the file and line", "[gl]")
 {
     const auto context = gl::HeadlessContext::create();
-    ComposedShader vs{"#version 330 core\nvoid main() { gl_Position = vec4(0); }", {{"ok.vert", 1}}};
-    ComposedShader fs{"#version 330 core\nfloat f() { return 1.0; }\nvoid main() { oops; }",
+    cornrow::shaders::ComposedShader vs{"#version 330 core\nvoid main() { gl_Position = vec4(0); }", {{"ok.vert", 1}}};
+    cornrow::shaders::ComposedShader fs{"#version 330 core\nfloat f() { return 1.0; }\nvoid main() { oops; }",
                       {{"<defines>", 1}, {"broken.frag", 2}}};
     CHECK_THROWS_WITH(gl::Program(vs, fs, "test"), Catch::Contains("broken.frag:2"));
     // The program cache labels each program with its stage and feature set (program_cache.cpp).

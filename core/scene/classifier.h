@@ -1,0 +1,55 @@
+#pragma once
+// Classification, CLI.md: value -> window -> t -> transfer function -> opacity correction. The
+// GLSL twin is shaders/common_classify.glsl; the CPU reference uses this one.
+
+#include "core/scene/intensity_window.h"
+#include "core/scene/transfer_function.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace cornrow::core {
+
+// Opacity correction (Engel et al., Real-Time Volume Graphics, section 9.1):
+// a' = 1 - (1 - a)^(ds / ds0). Exact at a = 0 and a = 1 for any positive ratio.
+inline double correctOpacity(double alpha, double distanceRatio)
+{
+    if (!(alpha > 0.0))
+        return 0.0;
+    if (alpha >= 1.0)
+        return 1.0;
+    return 1.0 - std::pow(1.0 - alpha, distanceRatio);
+}
+
+// Post-classification classifies each sample; pre-integration classifies each segment between two
+// samples from its front and back value (core/scene/preintegration.h, shaders/common_preintegrate.glsl).
+enum class Classification { Post, Preintegrated };
+
+struct Classifier {
+    IntensityWindow window;
+    Classification classification = Classification::Post;
+    TransferFunction transferFunction = TransferFunction::preset("ramp");
+    bool opacityCorrection = true;
+    // ds0, the distance at which the transfer function's opacities hold: one voxel of the
+    // smallest spacing, in world units (mm).
+    double referenceDistance = 1.0;
+};
+
+// The transfer function classified for one fixed sample distance: `size` entries at
+// t = i / (size - 1), premultiplied colour and opacity corrected for `distanceRatio` (when
+// `correct`). A renderer whose samples all stand for the same distance looks this up instead of
+// classifying each sample (one fetch, no pow); the table is smooth wherever the function is, so
+// interpolating it differs from classifying the interpolated t by O(1/size^2).
+inline std::vector<glm::vec4> classifiedLookupTable(const TransferFunction& tf, int size, double distanceRatio,
+                                                    bool correct)
+{
+    std::vector<glm::vec4> table = tf.lookupTable(size);
+    for (glm::vec4& entry : table) {
+        const double a = correct ? correctOpacity(entry.a, distanceRatio) : std::clamp<double>(entry.a, 0.0, 1.0);
+        entry = glm::vec4(glm::dvec3(entry) * a, a);
+    }
+    return table;
+}
+
+}  // namespace cornrow::core

@@ -1,0 +1,65 @@
+#pragma once
+// What one frame shows, shared by every renderer: the volume (and its gradients when lighting
+// needs them), the classifier, the lighting, the clip box and the compositing. Plain data;
+// renderers hold the GPU copies.
+
+#include "core/box.h"
+#include "core/scene/classifier.h"
+#include "core/error.h"
+#include "core/volume/gradient_volume.h"
+#include "core/scene/lighting.h"
+#include "core/volume/volume.h"
+
+namespace cornrow::core {
+
+enum class Compositing { Dvr, Mip, Iso };
+
+// Early ray termination once the opacity reaches this: what the rest of the ray could still add
+// is below half an 8-bit level, so no PNG pixel changes (0.99 costs ~44 dB on issue 8's P1).
+inline constexpr double kDefaultEarlyExit = 1.0 - 1.0 / 510.0;
+
+struct Scene {
+    const Volume* volume = nullptr;
+    // The gradient volume, set when the scene shades or shows gradients from textures
+    // (needsGradientVolume); the ray caster can instead differentiate the scalar texture.
+    const GradientVolume* gradients = nullptr;
+    GradientPacking gradientPacking = GradientPacking::Rgb16F;
+    bool gradientsOnTheFly = false;
+    Classifier classifier;
+    Lighting lighting;
+    Compositing compositing = Compositing::Dvr;
+    double iso = 0.5;  // data units, for Compositing::Iso
+    bool showGradients = false;  // colour = normalised gradient direction (as mgrView shows it)
+    // In normalised box coordinates [0,1]^3; the whole box by default.
+    Box clip{glm::dvec3(0.0), glm::dvec3(1.0)};
+
+    // The one definition of what a scene uses. MIP takes the largest windowed value: it is
+    // neither lit nor coloured by gradients, whatever the lighting says.
+    bool lit() const { return lighting.enabled && compositing != Compositing::Mip; }
+    bool showsGradients() const { return showGradients && compositing != Compositing::Mip; }
+    bool needsGradients() const { return lit() || showsGradients(); }
+    bool needsGradientVolume() const { return needsGradients() && !gradientsOnTheFly; }
+    // Pre-integration classifies the segments of DVR over their real length: MIP and isosurfaces
+    // take samples, and opacity correction cannot be off. Throws SceneError otherwise.
+    void checkClassification() const
+    {
+        if (classifier.classification != Classification::Preintegrated)
+            return;
+        if (compositing != Compositing::Dvr)
+            throw SceneError({Setting::Classification, Setting::Compositing},
+                             "pre-integration classifies the segments of DVR; MIP and isosurfaces take samples "
+                             "(post-classification)");
+        if (!classifier.opacityCorrection)
+            throw SceneError({Setting::Classification, Setting::OpacityCorrection},
+                             "pre-integration integrates each segment over its real length, so its opacity is "
+                             "always corrected");
+    }
+    Box worldBox() const { return Box::centred(volume->extent()); }
+    Box worldClipBox() const
+    {
+        const Box box = worldBox();
+        return {box.min + clip.min * box.size(), box.min + clip.max * box.size()};
+    }
+};
+
+}  // namespace cornrow::core
