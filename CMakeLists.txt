@@ -65,6 +65,7 @@ add_subdirectory(slicer)
 add_subdirectory(raycaster)
 add_subdirectory(reference)
 add_subdirectory(renderer)
+add_subdirectory(levers)
 add_subdirectory(app)
 
 if(CORNROW_BUILD_TESTS)

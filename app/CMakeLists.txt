@@ -1,14 +1,14 @@
 # The command-line program, built twice from the same sources: `cornrow` on OSMesa and
 # `cornrow-egl` on EGL. One process holds one GL provider, so the choice is made at link time.
 add_library(cornrow_app STATIC
-  options.cpp number_text.cpp render_command_line.cpp
+  options.cpp
   render_command.cpp compare_command.cpp info_command.cpp
   bench/bench_command.cpp bench/bench_report.cpp bench/reference_cache.cpp bench/sampling_roofline.cpp)
 cornrow_embed_shaders(cornrow_app cornrow::app::bench::embedded app/bench/shaders/bench_shaders.h
   ${CMAKE_CURRENT_SOURCE_DIR}/bench/shaders/bench_roofline.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/bench/shaders/bench_roofline_slices.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/bench/shaders/bench_roofline_slices.vert)
-target_link_libraries(cornrow_app PUBLIC cornrow_datasets cornrow_renderer cornrow_gl
+target_link_libraries(cornrow_app PUBLIC cornrow_levers cornrow_datasets cornrow_renderer cornrow_gl
   PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(cornrow_app PRIVATE CORNROW_VERSION="${PROJECT_VERSION}")
 
@@ -33,7 +33,8 @@ if(IMGUI_FOUND AND EXISTS ${imgui_backends}/imgui_impl_glfw.cpp)
   # The viewer's logic as a library, so that tests drive it without an event loop; the GL-free
   # parts (view_state, view_layout, transfer_editor, split_view) are tested without a display.
   add_library(cornrow_viewer STATIC
-    viewer/viewer.cpp viewer/view_state.cpp viewer/view_layout.cpp viewer/transfer_editor.cpp viewer/split_view.cpp)
+    viewer/viewer.cpp viewer/viewer_input.cpp viewer/viewer_panel.cpp viewer/transfer_canvas.cpp viewer/viewer_frames.cpp
+    viewer/picture_labels.cpp viewer/view_state.cpp viewer/view_layout.cpp viewer/transfer_editor.cpp viewer/split_view.cpp)
   target_link_libraries(cornrow_viewer PUBLIC cornrow_app cornrow_imgui_backends PRIVATE nlohmann_json::nlohmann_json)
   add_executable(cornrow-view viewer/viewer_main.cpp)
   target_link_libraries(cornrow-view PRIVATE cornrow_viewer)

@@ -21,7 +21,7 @@ std::string usage()
            "  bench --out DIR [FLAGS]  frame time and error against the reference for every combination of levers\n"
            "  help, --help, --version  this text, or the version\n\n"
            "`cornrow render --help` and `cornrow bench --help` list their flags and defaults.\n\n" +
-           cornrow::app::helpText(cornrow::app::Command::Render);
+           cornrow::levers::helpText(cornrow::app::Command::Render);
 }
 
 }  // namespace
@@ -37,7 +37,7 @@ int main(int argc, char** argv)
     const std::vector<std::string> args(all.begin() + 1, all.end());
     try {
         if (command == "help" && args.size() == 1 && args[0] == "--markdown") {
-            std::cout << cornrow::app::flagTableMarkdown();  // the README's table of flags
+            std::cout << cornrow::levers::flagTableMarkdown();  // the README's table of flags
             return 0;
         }
         if (command == "help" || command == "--help" || command == "-h") {

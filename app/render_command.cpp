@@ -61,10 +61,10 @@ nlohmann::json statsJson(const FrameOptions& o, const core::Volume& volume, cons
 {
     nlohmann::json j;
     j["mode"] = renderer::toString(o.mode);
-    j["compositing"] = o.mode == Mode::Slice ? nlohmann::json(nullptr) : nlohmann::json(toString(o.scene.compositing));
+    j["compositing"] = o.mode == Mode::Slice ? nlohmann::json(nullptr) : nlohmann::json(levers::nameOf(o.scene.compositing));
     j["classification"] = o.mode == Mode::Slice || o.mode == Mode::Reference
                               ? nlohmann::json(nullptr)
-                              : nlohmann::json(toString(o.scene.classification));
+                              : nlohmann::json(levers::nameOf(o.scene.classification));
     if (r.referenceError) {
         const auto& e = *r.referenceError;
         j["reference_error"] = {{"rmse", e.rmse},
@@ -165,13 +165,13 @@ void writeJson(const std::string& path, const nlohmann::json& json)
 
 int runRender(const std::vector<std::string>& args)
 {
-    const ParsedArgs parsed = parseArgs(Command::Render, args);
+    const ParsedArgs parsed = levers::parseArgs(Command::Render, args);
     if (answeredHelp(parsed, Command::Render))
         return 0;
     const Options& options = parsed.options;
     const FrameOptions& o = options.frame;
     // Check the output folders before the work, not after it.
-    for (const auto& path : {options.out, options.outFloat, options.stats})
+    for (const auto& path : {options.render.out, options.render.outFloat, options.render.stats})
         if (path) {
             const std::filesystem::path folder = std::filesystem::path(*path).parent_path();
             std::error_code ec;
@@ -192,7 +192,7 @@ int runRender(const std::vector<std::string>& args)
         // Refused combinations end here, before any GL work.
         const core::Scene scene = renderer::buildScene(data, o.mode, o.scene, o.sampling);
         window = scene.classifier.window;
-        if (const auto unused = flagsWithoutEffect(parsed, o.mode); !unused.empty()) {
+        if (const auto unused = levers::flagsWithoutEffect(parsed, o.mode); !unused.empty()) {
             std::string list;
             for (const auto& flag : unused)
                 list += (list.empty() ? "" : ", ") + flag;
@@ -225,7 +225,7 @@ int runRender(const std::vector<std::string>& args)
         summary.brickPeakBytes = renderer.textures().brickCache().peakResidentBytes();
         summary.brickUploads = renderer.textures().brickCache().uploads();
     } catch (const core::SceneError& e) {
-        throw core::InputError(describeRefusal(e, parsed));
+        throw core::InputError(levers::describeRefusal(e, parsed));
     }
 
     if (const double shown = shownFraction(image); shown < kNearlyEmpty) {
@@ -248,17 +248,17 @@ int runRender(const std::vector<std::string>& args)
             core::drawEdgeLabels(image, core::edgeLabels(camera.worldRight(), camera.worldUp()));
         }
     }
-    if (options.out)
-        core::writePng(*options.out, image);
-    if (options.outFloat)
-        core::writeFloatTiff(*options.outFloat, image);
-    if (options.stats)
-        writeJson(*options.stats, statsJson(o, volume, summary, context->info(), context->backend(), window));
+    if (options.render.out)
+        core::writePng(*options.render.out, image);
+    if (options.render.outFloat)
+        core::writeFloatTiff(*options.render.outFloat, image);
+    if (options.render.stats)
+        writeJson(*options.render.stats, statsJson(o, volume, summary, context->info(), context->backend(), window));
     std::cout << "rendered " << renderer::toString(o.mode) << " of " << volume.name() << " at " << o.size.x << "x"
               << o.size.y << ": " << summary.times.medianMs << " ms median of " << o.frames << " frame"
               << (o.frames == 1 ? "" : "s") << " on " << context->info().renderer;
-    if (options.out)
-        std::cout << " -> " << *options.out;
+    if (options.render.out)
+        std::cout << " -> " << *options.render.out;
     if (summary.referenceError)
         std::cout << "; own error (against step " << summary.referenceError->comparedStep << "): RMSE "
                   << summary.referenceError->rmse << ", PSNR " << summary.referenceError->psnr() << " dB";

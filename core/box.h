@@ -11,6 +11,7 @@ namespace cornrow::core {
 
 struct Box {
     glm::dvec3 min{0.0}, max{0.0};
+    bool operator==(const Box&) const = default;
 
     glm::dvec3 size() const { return max - min; }
     glm::dvec3 centre() const { return 0.5 * (min + max); }

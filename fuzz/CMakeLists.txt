@@ -2,7 +2,7 @@
 # each checks), the seed writer, and a short run of each as a ctest test (label "fuzz"). Long runs:
 # scripts/fuzz.sh. Seeds, corpora and findings live in the build folder, under fuzz/.
 add_executable(cornrow-fuzz-seeds seeds.cpp)
-target_link_libraries(cornrow-fuzz-seeds PRIVATE cornrow_app cornrow_test_support)
+target_link_libraries(cornrow-fuzz-seeds PRIVATE cornrow_levers cornrow_test_support)
 add_dependencies(cornrow_sanitized_suite cornrow-fuzz-seeds)
 
 set(fuzz_dir ${CMAKE_BINARY_DIR}/fuzz)
@@ -32,5 +32,5 @@ cornrow_add_fuzzer(raw_sidecar LIBS cornrow_datasets DICT ${dicts}/json.dict)
 cornrow_add_fuzzer(raw_name LIBS cornrow_datasets)
 cornrow_add_fuzzer(transfer_function LIBS cornrow_core DICT ${dicts}/json.dict)
 cornrow_add_fuzzer(volume_spec LIBS cornrow_datasets DICT ${dicts}/volume_spec.dict)
-cornrow_add_fuzzer(options LIBS cornrow_app DICT ${fuzz_dir}/seeds/options.dict)
+cornrow_add_fuzzer(options LIBS cornrow_levers DICT ${fuzz_dir}/seeds/options.dict)
 cornrow_add_fuzzer(image_reader LIBS cornrow_core DICT ${dicts}/png.dict)

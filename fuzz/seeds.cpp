@@ -3,7 +3,8 @@
 // then bends), and the options dictionary from the flag table, OUTDIR/options.dict. Generated, so
 // the repository keeps no binary seeds and the seeds follow the formats as they change.
 
-#include "app/options.h"
+#include "levers/registry.h"
+#include "levers/state_json.h"
 #include "core/image/image_io.h"
 #include "core/scene/transfer_function.h"
 #include "datasets/generators.h"
@@ -87,28 +88,32 @@ void specSeeds(const fs::path& out)
     write(out / "volume_spec" / std::to_string(n++), "synthetic:sphere:n=8,radius=0.3");
 }
 
-// One seed per flag of each command, with its default value (or a switch alone), and the
-// dictionary of every flag name and syntax word.
+// One seed per lever of each command, with its example value (or a switch alone), a view state
+// file of all the viewer's levers, and the dictionary of every flag name and syntax word.
 void optionSeeds(const fs::path& out)
 {
-    const std::pair<app::Command, char> commands[] = {{app::Command::Render, 0}, {app::Command::Bench, 1}, {app::Command::View, 2}};
+    const std::pair<levers::Command, char> commands[] = {
+        {levers::Command::Render, 0}, {levers::Command::Bench, 1}, {levers::Command::View, 2}};
     std::ofstream dict(out / "options.dict");
     int n = 0;
-    for (const auto& flag : app::flagTable()) {
-        dict << "\"" << flag.name << "\"\n";
-        if (!flag.benchName.empty())
-            dict << "\"" << flag.benchName << "\"\n";
+    for (const levers::Lever& lever : levers::registry()) {
+        const levers::Declaration& d = lever.declaration();
+        dict << "\"" << d.name << "\"\n";
+        if (!d.benchName.empty())
+            dict << "\"" << d.benchName << "\"\n";
         for (const auto& [command, byte] : commands) {
-            if (!flag.takes(command))
+            if (!lever.takes(command))
                 continue;
             std::string args(1, byte);
-            args += flag.name;
-            if (!flag.isSwitch() && !flag.defaultText.empty())
-                args += std::string(1, '\0') + flag.defaultText;
+            args += d.name;
+            if (!lever.isSwitch())
+                args += std::string(1, '\0') + d.example;
             write(out / "options" / std::to_string(n++), args);
         }
     }
-    for (const char* word : {"on", "off", "1/16", "512x512", "ct-bone", "superior", "1e308", "-0", "nan"})
+    write(out / "options" / std::to_string(n++), std::string(1, 3) + levers::leversJson({}, levers::Command::View).dump());
+    for (const char* word : {"on", "off", "1/16", "512x512", "ct-bone", "superior", "1e308", "-0", "nan", "\\\"version\\\"",
+                             "\\\"frame\\\"", "\\\"viewer\\\"", "null", "true"})
         dict << "\"" << word << "\"\n";
 }
 

@@ -33,6 +33,7 @@ struct Sampling {
     core::SlicePlane slicePlane = core::SlicePlane::Axial;
     double slicePosition = 0.5;
     core::Convention convention = core::Convention::Radiological;
+    bool operator==(const Sampling&) const = default;
 
     static constexpr double kDefaultStep = 1.0;
     static constexpr int kDefaultBrickSize = 128;

@@ -40,6 +40,7 @@ struct SceneSettings {
     core::Compositing compositing = core::Compositing::Dvr;
     std::optional<double> iso;  // data units; default: the window's centre
     core::Box clip{glm::dvec3(0.0), glm::dvec3(1.0)};  // normalised box coordinates
+    bool operator==(const SceneSettings&) const = default;
 };
 
 // The default window's percentiles of the finite values, as fractions.

@@ -1,18 +1,18 @@
 // `cornrow bench`: frame time and error against the reference for every combination of the
-// levers given (app/options.h: each render lever as a list), per volume and view, written as CSV,
-// JSON, a Markdown report with the Pareto front and a plot of PSNR against frame time. The scene
-// of each row comes from the scene builder and renders through the Renderer facade, exactly as
-// `cornrow render` renders it; references are rendered once per picture and cached on disk.
-// Progress goes to stderr; the Pareto tables to stdout.
+// levers given (each render lever as a list), per volume and view, written as CSV, JSON, a
+// Markdown report with the Pareto front and a plot of PSNR against frame time. The scene of each
+// row comes from the scene builder and renders through the Renderer facade, exactly as `cornrow
+// render` renders it; references are rendered once per picture (the levers the registry marks as
+// changing the picture) and cached on disk. Progress goes to stderr; the Pareto tables to stdout.
 
 #include "app/bench/bench_rows.h"
 #include "app/bench/reference_cache.h"
+#include "app/bench/sampling_roofline.h"
 #include "app/commands.h"
 #include "app/options.h"
 
 #include "core/error.h"
 #include "core/gl/headless_context.h"
-#include "app/bench/sampling_roofline.h"
 #include "core/image/image_io.h"
 #include "core/image/image_metrics.h"
 #include "datasets/volume_spec.h"
@@ -31,11 +31,13 @@ namespace cornrow::app {
 namespace {
 
 using core::InputError;
+using levers::Lever;
 using Value = ParsedArgs::Value;
 namespace fs = std::filesystem;
 
-struct Lever {
-    const Flag* flag;
+// One lever's values in the sweep.
+struct Sweep {
+    const Lever* lever;
     std::vector<Value> values;
 };
 
@@ -44,20 +46,20 @@ struct Lever {
 struct BenchPlan {
     Options base;
     std::vector<std::string> volumes;
-    std::vector<Lever> picture, rows;
+    std::vector<Sweep> picture, rows;
     std::vector<Value> modes, slices, steps;
     std::vector<Value> brickSizes;  // each after an unbricked baseline
 };
 
-std::vector<Value> valuesOf(const ParsedArgs& parsed, const Flag& flag)
+std::vector<Value> valuesOf(const ParsedArgs& parsed, const Lever& lever)
 {
-    for (const auto& [f, values] : parsed.lists)
-        if (f == &flag)
+    for (const auto& [l, values] : parsed.lists)
+        if (l == &lever)
             return values;
     std::vector<Value> values;
-    std::stringstream s(flag.benchDefault);
+    std::stringstream s(lever.declaration().benchDefault);
     for (std::string item; std::getline(s, item, ',');)
-        values.push_back({item, flag.parse(flag.name, item)});
+        values.push_back({item, lever.parse(Command::Bench, lever.name(), item)});
     return values;
 }
 
@@ -65,73 +67,83 @@ BenchPlan planBench(const ParsedArgs& parsed)
 {
     BenchPlan plan;
     plan.base = parsed.options;
-    if (plan.base.benchOut.empty())
+    if (plan.base.bench.out.empty())
         throw InputError("--out DIR: bench needs an output folder");
-    for (const Flag& f : flagTable()) {
-        if (!f.takes(Command::Bench) || f.single)
+    for (const Lever& l : levers::registry()) {
+        if (!l.takes(Command::Bench) || levers::takesOneValue(l, Command::Bench))
             continue;
-        std::vector<Value> values = valuesOf(parsed, f);
-        if (f.name == "--volume") {
+        std::vector<Value> values = valuesOf(parsed, l);
+        if (l.name() == "--volume") {
             for (const auto& v : values)
                 plan.volumes.push_back(v.text);
             if (plan.volumes.empty())
                 plan.volumes.push_back(datasets::kDefaultVolumeSpec);
-        } else if (f.name == "--mode") {
-            for (const auto& v : values) {
-                Options o;
-                v.set(o);
-                if (!renderer::onGpu(o.frame.mode) || !renderer::composites(o.frame.mode))
-                    throw InputError("--modes: bench measures the GPU modes (axis2d, axis3d, view, ray) against the "
-                                     "reference, got '" + v.text + "'");
-            }
+        } else if (l.name() == "--mode") {
             plan.modes = values;
-        } else if (f.name == "--slices") {
+        } else if (l.name() == "--slices") {
             plan.slices = values;
-        } else if (f.name == "--step") {
+        } else if (l.name() == "--step") {
             plan.steps = values;
-        } else if (f.name == "--brick-size") {
+        } else if (l.name() == "--brick-size") {
             plan.brickSizes = values;
         } else if (!values.empty()) {
-            (f.picture ? plan.picture : plan.rows).push_back({&f, values});
+            (l.declaration().picture ? plan.picture : plan.rows).push_back({&l, values});
         }
     }
     return plan;
 }
 
 // Calls `visit` with one value of each lever, for every combination (the last lever fastest).
-void forEachCombination(const std::vector<Lever>& levers, const std::function<void(const std::vector<const Value*>&)>& visit)
+void forEachCombination(const std::vector<Sweep>& sweeps, const std::function<void(const std::vector<const Value*>&)>& visit)
 {
-    std::vector<std::size_t> at(levers.size(), 0);
+    std::vector<std::size_t> at(sweeps.size(), 0);
     while (true) {
         std::vector<const Value*> combination;
-        for (std::size_t i = 0; i < levers.size(); ++i)
-            combination.push_back(&levers[i].values[at[i]]);
+        for (std::size_t i = 0; i < sweeps.size(); ++i)
+            combination.push_back(&sweeps[i].values[at[i]]);
         visit(combination);
-        std::size_t i = levers.size();
-        while (i > 0 && ++at[i - 1] == levers[i - 1].values.size())
+        std::size_t i = sweeps.size();
+        while (i > 0 && ++at[i - 1] == sweeps[i - 1].values.size())
             at[--i] = 0;
         if (i == 0)
             return;
     }
 }
 
-std::size_t combinations(const std::vector<Lever>& levers)
+std::size_t combinations(const std::vector<Sweep>& sweeps)
 {
     std::size_t n = 1;
-    for (const auto& l : levers)
-        n *= l.values.size();
+    for (const auto& s : sweeps)
+        n *= s.values.size();
     return n;
 }
 
 // The levers that vary, as flags: what tells scenes (or rows) apart in the tables.
-std::string varying(const std::vector<Lever>& levers, const std::vector<const Value*>& values,
+std::string varying(const std::vector<Sweep>& sweeps, const std::vector<const Value*>& values,
                     const std::set<std::string>& leaveOut = {})
 {
     std::string text;
-    for (std::size_t i = 0; i < levers.size(); ++i)
-        if (levers[i].values.size() > 1 && !leaveOut.contains(levers[i].flag->name))
-            text += (text.empty() ? "" : " ") + levers[i].flag->name + " " + values[i]->text;
+    for (std::size_t i = 0; i < sweeps.size(); ++i)
+        if (sweeps[i].values.size() > 1 && !leaveOut.contains(sweeps[i].lever->name()))
+            text += (text.empty() ? "" : " ") + sweeps[i].lever->name() + " " + values[i]->text;
     return text;
+}
+
+// Everything the reference's picture depends on: the value of every lever the registry marks as
+// changing the picture, what the volume's file held (its size, range and default window), and
+// the reference's step.
+std::string pictureKey(const Options& picture, const core::Volume& volume, renderer::SceneData& data, double referenceStep)
+{
+    levers::Json key{{"key", 5}, {"reference-step", referenceStep}};
+    const core::IntensityWindow& range = data.dataRange();
+    const core::IntensityWindow& window = data.defaultWindow();
+    key["volume"] = {volume.name(),       volume.dims().x, volume.dims().y, volume.dims().z, volume.spacing().x,
+                     volume.spacing().y, volume.spacing().z, range.centre,  range.width,     window.centre,
+                     window.width};
+    for (const Lever& l : levers::registry())
+        if (l.declaration().picture)
+            key["levers"][l.key()] = l.toJson(picture);
+    return key.dump();
 }
 
 // The stages of `frames` profiled frames (after the timed ones, so their waits time nothing
@@ -155,28 +167,6 @@ void profileStages(bench::Row& row, int frames, const std::function<void()>& dra
     row.fixedMs = core::gl::percentile(fixed, 0.5);
 }
 
-// Everything the reference's picture depends on, from the resolved scene and camera.
-std::string pictureKey(const core::Scene& scene, const core::Camera& camera, const FrameOptions& o, double referenceStep)
-{
-    std::ostringstream key;
-    key.precision(17);
-    const core::Volume& v = *scene.volume;
-    key << "v4|" << v.name() << "|" << v.dims().x << "x" << v.dims().y << "x" << v.dims().z << "|" << scene.classifier.window.centre
-        << "," << scene.classifier.window.width << "|" << scene.classifier.opacityCorrection << "|" << scene.lit() << ","
-        << scene.lighting.ambient << "," << scene.lighting.diffuse << "," << scene.lighting.specular << ","
-        << scene.lighting.shininess << "|" << static_cast<int>(scene.compositing) << "," << scene.iso << "|"
-        << scene.clip.min.x << "," << scene.clip.min.y << "," << scene.clip.min.z << "," << scene.clip.max.x << ","
-        << scene.clip.max.y << "," << scene.clip.max.z << "|" << static_cast<int>(o.scene.gradientFilter) << "|" << o.size.x << "x"
-        << o.size.y << "|" << referenceStep;
-    for (const auto& p : scene.classifier.transferFunction.points())
-        key << "|" << p.t << "," << p.rgba.r << "," << p.rgba.g << "," << p.rgba.b << "," << p.rgba.a;
-    for (const glm::dmat4& m : {camera.view, camera.projectionMatrix})
-        for (int c = 0; c < 4; ++c)
-            for (int r = 0; r < 4; ++r)
-                key << "," << m[c][r];
-    return key.str();
-}
-
 struct Progress {
     std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
     std::size_t total = 0, done = 0;
@@ -191,15 +181,223 @@ struct Progress {
     }
 };
 
+// One volume's part of the run: its pictures, each with its reference, and their rows.
+class VolumeBench {
+public:
+    VolumeBench(const BenchPlan& plan, const core::Volume& volume, const core::gl::GlInfo& gl, Progress& progress,
+                std::vector<bench::Row>& rows, std::vector<bench::SceneFacts>& scenes,
+                std::map<std::string, std::size_t>& refusals)
+        : plan_(plan), volume_(volume), gl_(gl), progress_(progress), rows_(rows), scenes_(scenes), refusals_(refusals),
+          data_(volume), renderer_(volume), dir_(plan.base.bench.out)
+    {
+    }
+
+    void run()
+    {
+        forEachCombination(plan_.picture, [&](const std::vector<const Value*>& pictureValues) { picture(pictureValues); });
+    }
+
+private:
+    struct Picture {
+        Options options;
+        std::string sceneName;
+        bench::SceneFacts* facts;
+        core::Camera camera;
+        bench::CachedReference reference;
+    };
+
+    void picture(const std::vector<const Value*>& pictureValues);
+    bench::SceneFacts& factsOf(const std::string& sceneName, glm::ivec2 size);
+    // One row: `brick` the brick size (null: none given, or the baseline), `unbricked` the
+    // baseline's image where this row is compared with one. Returns the image, none where the
+    // combination is refused.
+    std::optional<core::Image> measureRow(const Picture& picture, const Options& withMode, const Value& samplingValue,
+                                          const std::vector<const Value*>& rowValues, const Value* brick,
+                                          const core::Image* unbricked);
+    void fillRow(bench::Row& r, const Picture& picture, const FrameOptions& o, const core::Scene& scene,
+                 renderer::FrameFacts& frameFacts, const core::Image* unbricked);
+
+    const BenchPlan& plan_;
+    const core::Volume& volume_;
+    const core::gl::GlInfo& gl_;
+    Progress& progress_;
+    std::vector<bench::Row>& rows_;
+    std::vector<bench::SceneFacts>& scenes_;
+    std::map<std::string, std::size_t>& refusals_;  // one line per kind of combination refused
+    renderer::SceneData data_;
+    renderer::Renderer renderer_;
+    fs::path dir_;
+    std::map<std::pair<int, int>, std::pair<bench::Roofline, bench::Roofline>> rooflines_;  // per image size
+    std::unique_ptr<core::gl::Framebuffer> target_;
+};
+
+bench::SceneFacts& VolumeBench::factsOf(const std::string& sceneName, glm::ivec2 size)
+{
+    auto facts = std::find_if(scenes_.begin(), scenes_.end(), [&](const auto& s) { return s.name == sceneName; });
+    if (facts == scenes_.end()) {
+        scenes_.push_back({sceneName, {}, {}, {}});
+        facts = scenes_.end() - 1;
+    }
+    const auto sizeKey = std::pair(size.x, size.y);
+    if (!rooflines_.contains(sizeKey)) {
+        const int frames = plan_.base.frame.frames;
+        const auto& texture = renderer_.textures().scalar3D();
+        rooflines_[sizeKey] = {
+            bench::measureSamplingRoofline(renderer_.programs(), texture, size, 128, frames, gl_.timerQueriesTrusted),
+            bench::measureSlicingRoofline(renderer_.programs(), texture, size, 128, frames, gl_.timerQueriesTrusted)};
+    }
+    facts->ray = rooflines_[sizeKey].first;
+    facts->slicing = rooflines_[sizeKey].second;
+    return *facts;
+}
+
+void VolumeBench::picture(const std::vector<const Value*>& pictureValues)
+{
+    Picture p{plan_.base, "", nullptr, {}, {}};
+    for (const Value* v : pictureValues)
+        v->set(p.options);
+    const FrameOptions& frame = p.options.frame;
+    const std::string v = varying(plan_.picture, pictureValues, {"--azimuth"});
+    p.sceneName = volume_.name() + (v.empty() ? v : " " + v);
+    p.facts = &factsOf(p.sceneName, frame.size);
+
+    // The reference of this picture, from the cache when it was rendered before.
+    const double referenceStep = plan_.base.bench.referenceStep;
+    renderer::Sampling referenceSampling;
+    referenceSampling.step = referenceStep;
+    const core::Scene referenceScene = renderer::buildScene(data_, renderer::Mode::Reference, frame.scene, referenceSampling);
+    p.camera = frame.makeCamera(volume_);
+    p.reference = bench::cachedReference(dir_ / "cache", pictureKey(p.options, volume_, data_, referenceStep), referenceScene,
+                                         p.camera, frame.size, {referenceStep, reference::ReferenceSource::Grid});
+    p.facts->referenceErrors.push_back({frame.camera.azimuth, p.reference.error});
+    progress_.report(p.sceneName + " azimuth " + bench::fixed(frame.camera.azimuth, 1) + ": reference " +
+                     (p.reference.fromCache ? "from the cache"
+                                            : "rendered, own PSNR " + bench::psnrText(p.reference.error.psnr()) + " dB"));
+
+    for (const Value& modeValue : plan_.modes) {
+        Options withMode = p.options;
+        modeValue.set(withMode);
+        const bool bySlices = renderer::isSlicer(withMode.frame.mode) && !plan_.slices.empty();
+        for (const Value& samplingValue : bySlices ? plan_.slices : plan_.steps)
+            forEachCombination(plan_.rows, [&](const std::vector<const Value*>& rowValues) {
+                const std::optional<core::Image> baseline = measureRow(p, withMode, samplingValue, rowValues, nullptr, nullptr);
+                for (const Value& size : plan_.brickSizes)
+                    measureRow(p, withMode, samplingValue, rowValues, &size, baseline ? &*baseline : nullptr);
+            });
+    }
+}
+
+std::optional<core::Image> VolumeBench::measureRow(const Picture& picture, const Options& withMode, const Value& samplingValue,
+                                                   const std::vector<const Value*>& rowValues, const Value* brick,
+                                                   const core::Image* unbricked)
+{
+    Options row = withMode;
+    samplingValue.set(row);
+    for (const Value* v : rowValues)
+        v->set(row);
+    if (brick)
+        brick->set(row);
+    const FrameOptions& o = row.frame;
+    const Mode mode = o.mode;
+    const bool bySlices = renderer::isSlicer(mode) && !plan_.slices.empty();
+    bench::Row r;
+    r.volume = volume_.name();
+    r.scene = picture.sceneName;
+    r.mode = std::string(renderer::toString(mode));
+    r.compositing = levers::nameOf(o.scene.compositing);
+    r.classification = o.scene.classification;
+    r.settings = varying(plan_.rows, rowValues, {"--classification", "--render-scale"});
+    if (brick)
+        r.settings += (r.settings.empty() ? "" : " ") + std::string("--brick-size ") + brick->text;
+    r.brickBaseline = !brick && !plan_.brickSizes.empty();
+    r.azimuth = o.camera.azimuth;
+    r.referenceRmse = picture.reference.error.rmse;
+    r.sampling = (bySlices ? samplingValue.text + " slices" : "step " + bench::fixed(o.sampling.stepFor(mode), 3)) +
+                 (o.sampling.renderScale.automatic || o.sampling.renderScale.fixed != 1.0 ? ", scale " + o.sampling.renderScale.label()
+                                                                                          : "");
+    const std::string what = picture.sceneName + " " + r.variant() + " " + r.sampling + " azimuth " + bench::fixed(r.azimuth, 1);
+    // The row's own target: its size is the picture's, its format a row lever.
+    if (!target_ || target_->size() != o.size || target_->format() != o.target)
+        target_ = std::make_unique<core::gl::Framebuffer>(o.size, o.target);
+    core::Scene scene;
+    renderer::FrameFacts frameFacts;
+    try {
+        // Refused here (the combination) or by the first frame (too many planes).
+        scene = renderer::buildScene(data_, mode, o.scene, o.sampling);
+        frameFacts = renderer_.draw(mode, scene, picture.camera, o.sampling, *target_);
+    } catch (const core::SceneError& e) {
+        ++refusals_[r.mode + ": " + e.what()];  // one line per mode and reason
+        progress_.report(what + ": refused");
+        return std::nullopt;
+    }
+    fillRow(r, picture, o, scene, frameFacts, unbricked);
+    const core::Image image = target_->read();
+    if (plan_.base.bench.images) {
+        r.image = "images/" + std::to_string(rows_.size()) + ".tif";
+        core::writeFloatTiff(dir_ / r.image, image);
+    }
+    progress_.report(what + (r.renderScale != 1.0 ? " (scale " + bench::fixed(r.renderScale, 3) + ")" : "") + ": " +
+                     bench::fixed(r.times.medianMs, 1) + " ms, PSNR " + bench::psnrText(r.claimedPsnr(), r.backed()) + " dB" +
+                     (r.unbrickedRmse ? ", RMSE against unbricked " + bench::scientific(*r.unbrickedRmse) : ""));
+    rows_.push_back(r);
+    return image;
+}
+
+// The row's measurements, after the first frame (the warm-up): the timed frames, the profiled
+// ones, a counted one, and the image's error.
+void VolumeBench::fillRow(bench::Row& r, const Picture& picture, const FrameOptions& o, const core::Scene& scene,
+                          renderer::FrameFacts& frameFacts, const core::Image* unbricked)
+{
+    const Mode mode = o.mode;
+    const auto draw = [&] { return renderer_.draw(mode, scene, picture.camera, o.sampling, *target_); };
+    r.times = core::gl::timeFrames(o.frames, gl_.timerQueriesTrusted, [&] { frameFacts = draw(); }, core::gl::WarmUp::None);
+    profileStages(r, o.frames, [&] { draw(); }, renderer_);
+    renderer_.setCountSamples(true);
+    draw();
+    renderer_.setCountSamples(false);
+    const double samples = renderer_.lastSampleCount();
+    r.slices = renderer::isSlicer(mode) ? frameFacts.slices : std::nullopt;
+    r.step = frameFacts.step.value_or(0.0);
+    r.renderScale = frameFacts.renderScale.value_or(1.0);
+    const core::Image image = target_->read();
+    r.error = core::compareImages(image, picture.reference.image);
+    r.brickSize = frameFacts.brickSize;
+    r.bricks = frameFacts.bricks;
+    if (unbricked)
+        r.unbrickedRmse = core::compareImages(image, *unbricked).rmse;
+    r.earlyExit = o.sampling.earlyExit;
+    r.cornrow = core::cornrowMeasure(image, picture.reference.image);
+    r.samplesPerPixel = samples / (static_cast<double>(o.size.x) * o.size.y);
+    r.samplesPerSecond = samples / (r.times.medianMs * 1e-3);
+    r.rooflineFraction = r.samplesPerSecond / (mode == Mode::Ray ? picture.facts->ray : picture.facts->slicing).samplesPerSecond;
+    r.textureBytes = renderer_.textures().bytesUploaded();
+}
+
+// Every lever's value or values, for the report.
+std::vector<std::pair<std::string, std::vector<std::string>>> leverValues(const ParsedArgs& parsed)
+{
+    std::vector<std::pair<std::string, std::vector<std::string>>> levers;
+    for (const Lever& l : levers::registry())
+        if (l.takes(Command::Bench) && !levers::takesOneValue(l, Command::Bench) && l.name() != "--volume") {
+            std::vector<std::string> values;
+            for (const auto& v : valuesOf(parsed, l))
+                values.push_back(v.text);
+            if (values.empty())
+                values.push_back(l.declaration().defaultText);
+            levers.emplace_back(l.declaration().benchName.empty() ? l.name() : l.declaration().benchName, values);
+        }
+    return levers;
+}
+
 }  // namespace
 
 int runBench(const std::vector<std::string>& args)
 {
-    const ParsedArgs parsed = parseArgs(Command::Bench, args);
+    const ParsedArgs parsed = levers::parseArgs(Command::Bench, args);
     if (answeredHelp(parsed, Command::Bench))
         return 0;
     const BenchPlan plan = planBench(parsed);
-    const fs::path dir(plan.base.benchOut);
+    const fs::path dir(plan.base.bench.out);
 
     // Everything is loaded first so that progress can count the work, and so that a volume
     // that does not load leaves no output folder behind.
@@ -208,10 +406,10 @@ int runBench(const std::vector<std::string>& args)
         volumes.push_back(datasets::loadVolume(spec));
     std::error_code ec;
     fs::create_directories(dir / "cache", ec);
-    if (plan.base.benchImages)
+    if (plan.base.bench.images)
         fs::create_directories(dir / "images", ec);
-    if (!fs::is_directory(dir / "cache", ec) || (plan.base.benchImages && !fs::is_directory(dir / "images", ec)))
-        throw InputError(plan.base.benchOut + ": cannot create the output folder");
+    if (!fs::is_directory(dir / "cache", ec) || (plan.base.bench.images && !fs::is_directory(dir / "images", ec)))
+        throw InputError(plan.base.bench.out + ": cannot create the output folder");
     std::size_t samplings = 0;
     for (const auto& mode : plan.modes) {
         Options o;
@@ -226,155 +424,16 @@ int runBench(const std::vector<std::string>& args)
     const core::gl::GlInfo& gl = context->info();
     std::vector<bench::Row> rows;
     std::vector<bench::SceneFacts> scenes;
-    std::map<std::string, std::size_t> refusals;  // one line per kind of combination refused
-    for (const core::Volume& volume : volumes) {
-        renderer::SceneData data(volume);
-        renderer::Renderer renderer(volume);
-        std::map<std::pair<int, int>, std::pair<bench::Roofline, bench::Roofline>> rooflines;  // per image size
-        std::unique_ptr<core::gl::Framebuffer> target;
-        forEachCombination(plan.picture, [&](const std::vector<const Value*>& pictureValues) {
-            Options picture = plan.base;
-            for (const Value* v : pictureValues)
-                v->set(picture);
-            FrameOptions& frame = picture.frame;
-            const std::string sceneName = volume.name() + [&] {
-                const std::string v = varying(plan.picture, pictureValues, {"--azimuth"});
-                return v.empty() ? v : " " + v;
-            }();
-            auto facts = std::find_if(scenes.begin(), scenes.end(), [&](const auto& s) { return s.name == sceneName; });
-            if (facts == scenes.end()) {
-                scenes.push_back({sceneName, {}, {}, {}});
-                facts = scenes.end() - 1;
-            }
-            const auto sizeKey = std::pair(frame.size.x, frame.size.y);
-            if (!rooflines.contains(sizeKey))
-                rooflines[sizeKey] = {bench::measureSamplingRoofline(renderer.programs(), renderer.textures().scalar3D(), frame.size,
-                                                                        128, plan.base.frame.frames, gl.timerQueriesTrusted),
-                                      bench::measureSlicingRoofline(renderer.programs(), renderer.textures().scalar3D(), frame.size,
-                                                                       128, plan.base.frame.frames, gl.timerQueriesTrusted)};
-            facts->ray = rooflines[sizeKey].first;
-            facts->slicing = rooflines[sizeKey].second;
-
-            // The reference of this picture, from the cache when it was rendered before.
-            renderer::Sampling referenceSampling;
-            referenceSampling.step = plan.base.referenceStep;
-            const core::Scene referenceScene = renderer::buildScene(data, renderer::Mode::Reference, frame.scene, referenceSampling);
-            const core::Camera camera = frame.makeCamera(volume);
-            const auto reference =
-                bench::cachedReference(dir / "cache", pictureKey(referenceScene, camera, frame, plan.base.referenceStep),
-                                       referenceScene, camera, frame.size, {plan.base.referenceStep, reference::ReferenceSource::Grid});
-            facts->referenceErrors.push_back({frame.camera.azimuth, reference.error});
-            progress.report(sceneName + " azimuth " + bench::fixed(frame.camera.azimuth, 1) + ": reference " +
-                            (reference.fromCache ? "from the cache"
-                                                 : "rendered, own PSNR " + bench::psnrText(reference.error.psnr()) + " dB"));
-
-            for (const Value& modeValue : plan.modes) {
-                Options withMode = picture;
-                modeValue.set(withMode);
-                const Mode mode = withMode.frame.mode;
-                const bool bySlices = renderer::isSlicer(mode) && !plan.slices.empty();
-                // One row: `brick` the brick size (null: none given, or the baseline), `unbricked`
-                // the baseline's image where this row is compared with one. Returns the image,
-                // none where the combination is refused.
-                const auto measureRow = [&](const Value& samplingValue, const std::vector<const Value*>& rowValues,
-                                            const Value* brick, const core::Image* unbricked) -> std::optional<core::Image> {
-                        Options row = withMode;
-                        samplingValue.set(row);
-                        for (const Value* v : rowValues)
-                            v->set(row);
-                        if (brick)
-                            brick->set(row);
-                        const FrameOptions& o = row.frame;
-                        bench::Row r;
-                        r.volume = volume.name();
-                        r.scene = sceneName;
-                        r.mode = std::string(renderer::toString(mode));
-                        r.compositing = toString(o.scene.compositing);
-                        r.classification = o.scene.classification;
-                        r.settings = varying(plan.rows, rowValues, {"--classification", "--render-scale"});
-                        if (brick)
-                            r.settings += (r.settings.empty() ? "" : " ") + std::string("--brick-size ") + brick->text;
-                        r.brickBaseline = !brick && !plan.brickSizes.empty();
-                        r.azimuth = o.camera.azimuth;
-                        r.referenceRmse = reference.error.rmse;
-                        r.sampling = (bySlices ? samplingValue.text + " slices" : "step " + bench::fixed(o.sampling.stepFor(mode), 3)) +
-                                     (o.sampling.renderScale.automatic || o.sampling.renderScale.fixed != 1.0
-                                          ? ", scale " + o.sampling.renderScale.label()
-                                          : "");
-                        const std::string what = sceneName + " " + r.variant() + " " + r.sampling + " azimuth " + bench::fixed(r.azimuth, 1);
-                        // The row's own target: its size is the picture's, its format a row lever.
-                        if (!target || target->size() != o.size || target->format() != o.target)
-                            target = std::make_unique<core::gl::Framebuffer>(o.size, o.target);
-                        core::Scene scene;
-                        renderer::FrameFacts frameFacts;
-                        try {
-                            // Refused here (the combination) or by the first frame (too many planes).
-                            scene = renderer::buildScene(data, mode, o.scene, o.sampling);
-                            frameFacts = renderer.draw(mode, scene, camera, o.sampling, *target);
-                        } catch (const core::SceneError& e) {
-                            ++refusals[r.mode + ": " + e.what()];  // one line per mode and reason
-                            progress.report(what + ": refused");
-                            return std::nullopt;
-                        }
-                        // That first frame was the warm-up.
-                        r.times = core::gl::timeFrames(o.frames, gl.timerQueriesTrusted,
-                                                       [&] { frameFacts = renderer.draw(mode, scene, camera, o.sampling, *target); },
-                                                       core::gl::WarmUp::None);
-                        profileStages(r, o.frames, [&] { renderer.draw(mode, scene, camera, o.sampling, *target); }, renderer);
-                        renderer.setCountSamples(true);
-                        renderer.draw(mode, scene, camera, o.sampling, *target);
-                        renderer.setCountSamples(false);
-                        const double samples = renderer.lastSampleCount();
-                        r.slices = renderer::isSlicer(mode) ? frameFacts.slices : std::nullopt;
-                        r.step = frameFacts.step.value_or(0.0);
-                        r.renderScale = frameFacts.renderScale.value_or(1.0);
-                        const core::Image image = target->read();
-                        r.error = core::compareImages(image, reference.image);
-                        r.brickSize = frameFacts.brickSize;
-                        r.bricks = frameFacts.bricks;
-                        if (unbricked)
-                            r.unbrickedRmse = core::compareImages(image, *unbricked).rmse;
-                        r.earlyExit = o.sampling.earlyExit;
-                        r.cornrow = core::cornrowMeasure(image, reference.image);
-                        r.samplesPerPixel = samples / (static_cast<double>(o.size.x) * o.size.y);
-                        r.samplesPerSecond = samples / (r.times.medianMs * 1e-3);
-                        r.rooflineFraction = r.samplesPerSecond / (mode == Mode::Ray ? facts->ray : facts->slicing).samplesPerSecond;
-                        r.textureBytes = renderer.textures().bytesUploaded();
-                        if (plan.base.benchImages) {
-                            r.image = "images/" + std::to_string(rows.size()) + ".tif";
-                            core::writeFloatTiff(dir / r.image, image);
-                        }
-                        progress.report(what + (r.renderScale != 1.0 ? " (scale " + bench::fixed(r.renderScale, 3) + ")" : "") +
-                                        ": " + bench::fixed(r.times.medianMs, 1) + " ms, PSNR " +
-                                        bench::psnrText(r.claimedPsnr(), r.backed()) + " dB" +
-                                        (r.unbrickedRmse ? ", RMSE against unbricked " + bench::scientific(*r.unbrickedRmse) : ""));
-                        rows.push_back(r);
-                        return image;
-                };
-                for (const Value& samplingValue : bySlices ? plan.slices : plan.steps)
-                    forEachCombination(plan.rows, [&](const std::vector<const Value*>& rowValues) {
-                        const std::optional<core::Image> baseline = measureRow(samplingValue, rowValues, nullptr, nullptr);
-                        for (const Value& size : plan.brickSizes)
-                            measureRow(samplingValue, rowValues, &size, baseline ? &*baseline : nullptr);
-                    });
-            }
-        });
-    }
+    std::map<std::string, std::size_t> refusals;
+    for (const core::Volume& volume : volumes)
+        VolumeBench(plan, volume, gl, progress, rows, scenes, refusals).run();
     for (const auto& [why, count] : refusals)
         std::cerr << "bench: refused " << count << " row" << (count == 1 ? "" : "s") << ", " << why << "\n";
     if (rows.empty())
         throw InputError("no combination of the levers given can be rendered (see the refusals above)");
 
-    bench::RunFacts run{bench::machine(), gl, std::string(context->backend()), plan.base.frame.frames, plan.base.referenceStep, {}};
-    for (const Flag& f : flagTable())
-        if (f.takes(Command::Bench) && !f.single && f.name != "--volume") {
-            std::vector<std::string> values;
-            for (const auto& v : valuesOf(parsed, f))
-                values.push_back(v.text);
-            if (values.empty())
-                values.push_back(f.defaultText);
-            run.levers.emplace_back(f.benchName.empty() ? f.name : f.benchName, values);
-        }
+    const bench::RunFacts run{bench::machine(), gl, std::string(context->backend()), plan.base.frame.frames,
+                              plan.base.bench.referenceStep, leverValues(parsed)};
     bench::writeResults(dir, rows, scenes, run, progress.elapsed());
     std::cerr << "bench: total " << bench::fixed(progress.elapsed(), 1) << " s\n";
     return 0;

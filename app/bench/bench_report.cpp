@@ -319,7 +319,7 @@ void writeResults(const fs::path& dir, const std::vector<Row>& rows, const std::
             << r.step << "," << r.azimuth << "," << r.times.medianMs << "," << r.times.p90Ms << "," << r.times.minMs << ","
             << gpu << "," << r.error.rmse << "," << (std::isinf(r.error.psnr) ? "inf" : std::to_string(r.error.psnr)) << ","
             << r.error.ssim << "," << r.cornrow << "," << r.samplesPerPixel << "," << r.samplesPerSecond << ","
-            << r.rooflineFraction << "," << r.textureBytes << "," << r.renderScale << "," << toString(r.classification) << ","
+            << r.rooflineFraction << "," << r.textureBytes << "," << r.renderScale << "," << levers::nameOf(r.classification) << ","
             << r.referenceRmse << "," << (r.backed() ? "true" : "false") << ","
             << (std::isinf(r.claimedPsnr()) ? "inf" : std::to_string(r.claimedPsnr())) << "," << csvField(r.scene) << ","
             << csvField(r.settings) << "," << r.image << "," << r.fixedMs << "," << (r.brickSize ? std::to_string(*r.brickSize) : "")
@@ -353,7 +353,7 @@ void writeResults(const fs::path& dir, const std::vector<Row>& rows, const std::
                             {"roofline_fraction", r.rooflineFraction},
                             {"texture_bytes", r.textureBytes},
                             {"render_scale", r.renderScale},
-                            {"classification", toString(r.classification)},
+                            {"classification", levers::nameOf(r.classification)},
                             {"reference_rmse", r.referenceRmse},
                             {"psnr_backed", r.backed()},
                             {"psnr_claimed", nullIfInfinite(r.claimedPsnr())},
@@ -452,7 +452,7 @@ void writeResults(const fs::path& dir, const std::vector<Row>& rows, const std::
                   "--- | --- | --- | --- | --- | --- | --- | --- |\n";
         for (const Row& r : rows)
             if (r.scene == scene.name)
-                report << "| " << r.mode << " | " << toString(r.classification) << " | " << (r.settings.empty() ? "-" : r.settings)
+                report << "| " << r.mode << " | " << levers::nameOf(r.classification) << " | " << (r.settings.empty() ? "-" : r.settings)
                        << " | " << (r.slices ? std::to_string(*r.slices) : "-") << " | " << fixed(r.step, 3) << " | "
                        << fixed(r.renderScale, 3) << " | " << r.azimuth << " | " << fixed(r.times.medianMs, 1) << " | "
                        << fixed(r.times.p90Ms, 1) << " | " << fixed(r.fixedMs, 1) << " | " << psnrText(r.claimedPsnr(), r.backed()) << " | " << fixed(r.error.ssim, 4)

@@ -1,33 +1,27 @@
 #pragma once
-// What the viewer shows, in one struct: the frame in the vocabulary of `cornrow render` and the
-// viewer's own settings (the split view, the second mode, the panel). GL-free: how a state becomes the
-// frame each mode draws, the split view's second mode, the camera reset, and the state as JSON
-// (what "save view" writes and "load view" reads).
+// What the viewer shows, in one struct: the levers of `cornrow-view` (levers/options.h), the
+// frame in the vocabulary of `cornrow render` and the viewer's own settings (the split view, the
+// second mode, the panel). GL-free: how a state becomes the frame each mode draws, the split
+// view's second mode, the camera reset, and the state as JSON (what "save view" writes and "load
+// view" reads: every lever the viewer takes, from the registry).
 
 #include "app/options.h"
 
 #include <glm/glm.hpp>
 
-#include <array>
 #include <filesystem>
-#include <optional>
 #include <string>
+#include <vector>
 
 namespace cornrow::app::viewer {
 
-// The modes the viewer shows (keys 1-4), in the order of renderer::Mode.
-inline constexpr std::array kViewerModes{Mode::Axis2D, Mode::Axis3D, Mode::View, Mode::Ray};
+// The frame, as `cornrow render` takes it: the step and the window always set; the transfer
+// function is the one shown and edited; the classification as asked for (pre-integration is
+// used where it applies: renderedFrame). Beside it the viewer's own levers.
+using ViewState = levers::Options;
 
-struct ViewState {
-    // The frame, as `cornrow render` takes it: the step and the window always set; the transfer
-    // function is the one shown and edited; the classification as asked for (pre-integration is
-    // used where it applies: renderedFrame).
-    FrameOptions frame;
-    bool split = false;
-    std::optional<Mode> second;  // the split view's other mode, when chosen (else secondMode's default)
-    bool panelCollapsed = false;
-    bool help = false;
-};
+// The modes the viewer shows (keys 1-4), as the registry's --mode gives them to cornrow-view.
+const std::vector<Mode>& viewerModes();
 
 // The split view's other mode: the one chosen, else the ray caster, or axis2d when the first is
 // the ray caster (a difference against itself would be black).

@@ -38,16 +38,12 @@ struct GLFWwindow;
 
 namespace cornrow::app::viewer {
 
-struct ViewerOptions {
-    FrameOptions frame;  // as given: the window and the step may be unset (the defaults then)
-    std::filesystem::path screenshotDir = ".";
-};
-
 class Viewer {
 public:
-    // Loads the volume and opens the window. Throws InputError for a volume that does not load,
-    // a mode the viewer does not show, no display or no OpenGL 3.3.
-    explicit Viewer(const ViewerOptions& options);
+    // Loads the volume and opens the window on the levers given (the window and the step may be
+    // unset: the defaults then). Throws InputError for a volume that does not load, a mode the
+    // viewer does not show, no display or no OpenGL 3.3.
+    explicit Viewer(const ViewState& options);
     ~Viewer();
     Viewer(const Viewer&) = delete;
     Viewer& operator=(const Viewer&) = delete;
@@ -87,8 +83,6 @@ public:
     // written to a file in the screenshot folder where no preset names it, and an --out beside
     // it), printed on stdout as one shell line and put on the clipboard.
     std::vector<std::string> copyRenderCommand();
-    // What that line cannot reproduce (the pan, lighting terms without a flag), in words.
-    std::vector<std::string> renderCommandNotes() const;
 
     // The first pane as last rendered, read back from the GPU; and its size.
     core::Image frameImage() const;
@@ -129,7 +123,23 @@ private:
     static void onDrop(GLFWwindow* window, int count, const char** paths);
 
     void turn();
+    // The sidebar (viewer_panel.cpp), a section a function; those that change the frame say so.
     void panel();
+    void panelVolume();
+    bool panelSampling();
+    void panelTransferFunction();
+    bool panelShading();
+    bool panelSplit();
+    bool panelCamera();
+    void panelFiles();
+    void panelMeasurements();
+    // Widgets of levers, from the registry: a combo of a choice's names (`unset`: what an unset
+    // optional lever shows), the sliders of a lever's numbers.
+    bool leverCombo(const char* label, const std::string& flag, const std::string& unset = "");
+    bool leverSliders(const std::string& flag, float indent);
+    bool checkbox(const char* label, bool* value);
+    bool button(const char* label);
+    void line(const std::string& text);
     void transferCanvas();
     void fileRow(const char* label, char* path, std::size_t size, const char* save, const char* load,
                  const std::function<void(const std::filesystem::path&)>& onSave,
@@ -144,6 +154,7 @@ private:
     void finishTurn(const FrameOptions& first);    // the frame time and the title
     void show(const ViewLayout& layout, glm::ivec2 framebuffer);
     void writeRequestedScreenshots(glm::ivec2 framebuffer);
+    void updatePsnr();  // starts a requested PSNR job, collects a finished one
     void changed() { dirty_ = true; }
     void attempt(const std::function<void()>& action);  // an InputError goes to error_
     void measureLabel(const char* label, float extra);  // the sidebar's widest item label

@@ -15,16 +15,14 @@ using namespace cornrow;
 
 int run(int argc, char** argv)
 {
-    const app::ParsedArgs parsed = app::parseArgs(app::Command::View, {argv + 1, argv + argc});
+    const app::ParsedArgs parsed = levers::parseArgs(app::Command::View, {argv + 1, argv + argc});
     if (app::answeredHelp(parsed, app::Command::View))
         return 0;
     if (parsed.positional.size() > 1 || (parsed.positional.size() == 1 && parsed.given.contains("--volume")))
         throw core::InputError("'" + parsed.positional.back() + "': one volume only (SPEC or --volume SPEC)");
-    app::viewer::ViewerOptions options;
-    options.frame = parsed.options.frame;
+    app::viewer::ViewState options = parsed.options;
     if (!parsed.positional.empty())
         options.frame.volume = parsed.positional.front();
-    options.screenshotDir = parsed.options.screenshotDir;
     app::viewer::Viewer viewer(options);
     return viewer.run();
 }

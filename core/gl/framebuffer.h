@@ -4,6 +4,7 @@
 // that show what an 8-bit target loses.
 
 #include "core/gl/objects.h"
+#include "core/image/color_format.h"
 #include "core/image/image.h"
 
 #include <glm/glm.hpp>
@@ -12,7 +13,7 @@
 
 namespace cornrow::core::gl {
 
-enum class ColorFormat { RGBA8, RGBA16F, RGBA32F };
+using core::ColorFormat;
 enum class DepthBuffer { None, Depth24 };  // a depth attachment for passes that keep the nearest or farthest surface
 
 // "GL_FRAMEBUFFER_UNSUPPORTED (...)", or the status in hex: for the message of an incomplete one.

@@ -26,6 +26,7 @@ struct CameraSettings {
     double zoom = 1.0;
     View view = View::Anterior;
     glm::dvec2 pan{0.0};  // image widths right, image heights up
+    bool operator==(const CameraSettings&) const = default;
 };
 
 // Every vector and matrix here is in box space.

@@ -10,6 +10,7 @@ namespace cornrow::core {
 struct IntensityWindow {
     double centre = 0.5;
     double width = 1.0;
+    bool operator==(const IntensityWindow&) const = default;
 
     double lower() const { return centre - 0.5 * width; }
     double upper() const { return centre + 0.5 * width; }

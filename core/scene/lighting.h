@@ -20,6 +20,7 @@ struct Lighting {
     // Fraction of the volume's largest gradient magnitude below which a sample is unlit. Above
     // RGB8 packing's quantisation (0.4% of the largest magnitude).
     double gradientThreshold = 0.02;
+    bool operator==(const Lighting&) const = default;
 };
 
 // A point's lighting: the straight colour c becomes c * diffuse + specular.

@@ -18,6 +18,7 @@ double voxelMatchedScale(const Camera& camera, const Box& box, double voxel, glm
 struct RenderScale {
     bool automatic = false;
     double fixed = 1.0;  // in (0, 1] when not automatic
+    bool operator==(const RenderScale&) const = default;
 
     double resolve(const Camera& camera, const Box& box, double voxel, glm::ivec2 imageSize) const
     {

@@ -190,51 +190,67 @@ TransferFunction TransferFunction::inDataUnits(std::vector<TransferPoint> points
 
 TransferFunction TransferFunction::fromJsonFile(const std::filesystem::path& path)
 {
-    const std::string text = readTextFile(path, "transfer function file");
+    // Named by its path, whatever name the file holds: a --tf that names it is its path.
+    TransferFunction tf = fromJson(readTextFile(path, "transfer function file"), path.string());
+    tf.name_ = path.string();
+    return tf;
+}
+
+TransferFunction TransferFunction::fromJson(const std::string& text, const std::string& source)
+{
     nlohmann::json json;
     try {
-        // The whole file is one JSON value: text after it is an error, not ignored.
+        // The whole text is one JSON value: text after it is an error, not ignored.
         json = nlohmann::json::parse(text);
     } catch (const nlohmann::json::exception& e) {
-        throw InputError(path.string() + ": not valid JSON (" + std::string(e.what()) + ")");
+        throw InputError(source + ": not valid JSON (" + std::string(e.what()) + ")");
     }
     if (!json.is_object() || !json.contains("points") || !json["points"].is_array())
-        throw InputError(path.string() + ": expected {\"points\": [[t, r, g, b, a], ...]}");
+        throw InputError(source + ": expected {\"points\": [[t, r, g, b, a], ...]}");
     const std::string units = json.contains("units") && json["units"].is_string() ? json["units"].get<std::string>() : "window";
     if (units != "window" && units != "data")
-        throw InputError(path.string() + ": \"units\" must be \"window\" (t in [0, 1] over the window) or \"data\" (t in data units)");
+        throw InputError(source + ": \"units\" must be \"window\" (t in [0, 1] over the window) or \"data\" (t in data units)");
     if (json["points"].size() > kMaxTransferPoints)
-        throw InputError(path.string() + ": a transfer function of " + std::to_string(json["points"].size()) +
+        throw InputError(source + ": a transfer function of " + std::to_string(json["points"].size()) +
                          " points, more than the " + std::to_string(kMaxTransferPoints) + " cornrow takes");
     std::vector<TransferPoint> points;
     for (const auto& p : json["points"]) {
         if (!p.is_array() || p.size() != 5)
-            throw InputError(path.string() + ": each point must be [t, r, g, b, a]");
+            throw InputError(source + ": each point must be [t, r, g, b, a]");
         for (const auto& v : p)
             if (!v.is_number())
-                throw InputError(path.string() + ": point components must be numbers");
+                throw InputError(source + ": point components must be numbers");
         points.push_back({p[0].get<double>(),
                           {p[1].get<double>(), p[2].get<double>(), p[3].get<double>(),
                            p[4].get<double>()}});
     }
-    return units == "data" ? inDataUnits(std::move(points), path.string()) : TransferFunction(std::move(points), path.string());
+    TransferFunction tf = units == "data" ? inDataUnits(std::move(points), source) : TransferFunction(std::move(points), source);
+    if (json.contains("name") && json["name"].is_string())
+        tf.name_ = json["name"].get<std::string>();
+    return tf;
 }
 
-void TransferFunction::writeJsonFile(const std::filesystem::path& path) const
+std::string TransferFunction::toJson() const
 {
-    // In data units where the function is (its t as they were given), so the file brings the window.
+    // In data units where the function is (its t as they were given), so the text brings the window.
     nlohmann::json points = nlohmann::json::array();
     for (std::size_t i = 0; i < points_.size(); ++i) {
         const TransferPoint& p = points_[i];
         const double t = dataWindow_ ? dataValues_[i] : p.t;
         points.push_back({t, p.rgba.r, p.rgba.g, p.rgba.b, p.rgba.a});
     }
-    nlohmann::json file{{"points", points}};
+    nlohmann::json json{{"name", name_}, {"points", points}};
     if (dataWindow_)
-        file["units"] = "data";
+        json["units"] = "data";
+    return json.dump();
+}
+
+void TransferFunction::writeJsonFile(const std::filesystem::path& path) const
+{
+    const std::string text = toJson();
     writeAtomically(path, [&](const std::filesystem::path& temp) {
         std::ofstream out(temp);
-        out << file.dump() << "\n";
+        out << text << "\n";
         if (!out.flush())
             throw InputError(path.string() + ": cannot write the transfer function");
     });

@@ -21,6 +21,7 @@ namespace cornrow::core {
 struct TransferPoint {
     double t;
     glm::dvec4 rgba;  // straight (not premultiplied) colour, opacity
+    bool operator==(const TransferPoint&) const = default;
 };
 
 // Whether two lists of points are the same, exactly (what a cache of tables keys on).
@@ -38,10 +39,15 @@ public:
 
     // A preset name (see presetNames()) or a JSON file {"points": [[t, r, g, b, a], ...]}.
     static TransferFunction fromSpec(const std::string& spec);
+    // Named by the path (a --tf that names the file is its path).
     static TransferFunction fromJsonFile(const std::filesystem::path& path);
     // The file fromJsonFile reads back to the same points (doubles in full precision), written
     // atomically. Throws InputError naming `path` if it cannot be written.
     void writeJsonFile(const std::filesystem::path& path) const;
+    // The same text, {"name", "points", "units" where in data units}, and back (named by its
+    // "name", else `source`); errors name `source`.
+    std::string toJson() const;
+    static TransferFunction fromJson(const std::string& text, const std::string& source);
     static TransferFunction preset(std::string_view name);
     static std::vector<std::string> presetNames();
     // Whether a preset's points are in data units (Hounsfield units, for the CT presets).
@@ -63,6 +69,8 @@ public:
 
     const std::vector<TransferPoint>& points() const { return points_; }
     const std::string& name() const { return name_; }
+    // Everything it holds: points, name, own window (what a round trip of the settings must keep).
+    bool operator==(const TransferFunction&) const = default;
 
 private:
     std::vector<TransferPoint> points_;

@@ -6,7 +6,6 @@
 #include "app/viewer/view_layout.h"
 #include "app/viewer/view_state.h"
 
-#include "app/render_command_line.h"
 #include "support/input_error.h"
 #include "support/temp_dir.h"
 
@@ -94,9 +93,9 @@ TEST_CASE("view state: the split view's second mode differs from the first by de
     s.frame.mode = Mode::Ray;
     CHECK(secondMode(s) == Mode::Axis2D);
     CHECK(splitRefusal(s).empty());
-    s.second = Mode::Ray;
+    s.viewer.second = Mode::Ray;
     CHECK(splitRefusal(s).find("second mode is the first") != std::string::npos);
-    s.second.reset();
+    s.viewer.second.reset();
     s.frame.scene.compositing = core::Compositing::Iso;
     CHECK(splitRefusal(s).find("isosurfaces") != std::string::npos);
 }
@@ -138,7 +137,7 @@ TEST_CASE("view state: R's reset restores the camera and the pan only", "[viewer
     CHECK(s.frame.scene.window->centre == 3.0);
 }
 
-TEST_CASE("view state: the JSON file reads back to the same state", "[viewer]")
+TEST_CASE("view state: the JSON file reads back to the same state, every field", "[viewer]")
 {
     ViewState s;
     s.frame.volume = "synthetic:sphere:n=20";
@@ -159,44 +158,53 @@ TEST_CASE("view state: the JSON file reads back to the same state", "[viewer]")
     s.frame.sampling.earlyExit = 0.9;
     s.frame.sampling.skipEmptySpace = false;
     s.frame.sampling.renderScale = {true, 1.0};
+    s.frame.sampling.brickSize = 40;
+    s.frame.sampling.gpuBudgetMiB = 96;
     s.frame.camera = {core::Projection::Ortho, -12.5, 33.0, 1.75};
     s.frame.size = {300, 200};
     s.frame.camera.pan = {0.125, -0.5};
     s.frame.camera.view = core::View::Posterior;
-    s.split = true;
-    s.second = Mode::Axis2D;
-    s.panelCollapsed = true;
-    s.help = true;
+    s.viewer.split = true;
+    s.viewer.second = Mode::Axis2D;
+    s.viewer.panelCollapsed = true;
+    s.viewer.help = true;
     test::TempDir dir;
     writeViewState(dir / "view.json", s);
+    // Read onto a default state: every field set above must come from the file (the structs'
+    // defaulted ==, which sees every field); the screenshot folder is not the file's.
     const ViewState r = readViewState(dir / "view.json", ViewState{});
-    CHECK(viewStateJson(r) == viewStateJson(s));  // every key, in full precision
+    CHECK(r == s);
     CHECK(r.frame.scene.window->centre == -1.0 / 3);
     CHECK(r.frame.scene.transferFunction.points()[1].rgba.b == 1.0 / 3);
-    CHECK(r.second == Mode::Axis2D);
-    CHECK(r.frame.camera.pan == s.frame.camera.pan);
-    CHECK(r.frame.camera.view == core::View::Posterior);
-    CHECK(r.panelCollapsed);
-    CHECK(r.frame.scene.lighting.shininess == 7.0);
+    CHECK(r.frame.sampling.brickSize == 40);
+    CHECK(r.frame.sampling.gpuBudgetMiB == 96.0);
+    CHECK(r.frame.scene.lighting.gradientThreshold == 0.05);
+    ViewState elsewhere;
+    elsewhere.viewer.screenshotDir = "/tmp";
+    CHECK(readViewState(dir / "view.json", elsewhere).viewer.screenshotDir == "/tmp");
 }
 
 TEST_CASE("view state: a missing key keeps the base's value, a wrong one is named with the file", "[viewer]")
 {
     ViewState base;
     base.frame.mode = Mode::Ray;
-    base.split = true;
-    const ViewState r = parseViewState(R"({"frame": {"camera": {"zoom": 3}}})", "v.json", base);
+    base.viewer.split = true;
+    const ViewState r = parseViewState(R"({"version": 2, "frame": {"zoom": 3}})", "v.json", base);
     CHECK(r.frame.mode == Mode::Ray);
-    CHECK(r.split);
+    CHECK(r.viewer.split);
     CHECK(r.frame.camera.zoom == 3.0);
     const auto error = [&](const std::string& json) { return test::inputErrorText([&] { parseViewState(json, "v.json", base); }); };
-    CHECK(error(R"({"frame": {"mode": "sideways"}})") == "v.json: view state key 'frame.mode': expected axis2d|axis3d|view|ray|reference|slice");
-    CHECK(error(R"({"frame": {"mode": "slice"}})").find("the viewer's modes") != std::string::npos);
-    CHECK(error(R"({"frame": {"camera": {"zoom": "near"}}})") == "v.json: view state key 'frame.camera.zoom': expected a number");
-    CHECK(error(R"({"frame": {"camera": {"pan": [1]}}})") == "v.json: view state key 'frame.camera.pan': expected 2 numbers");
-    CHECK(error(R"({"frame": {"transfer_function": {"points": [[0.5, 1, 1, 1, 1], [0.2, 1, 1, 1, 1]]}}})")
-              .find("frame.transfer_function") != std::string::npos);
+    CHECK(error(R"({"version": 2, "frame": {"mode": "sideways"}})") ==
+          "v.json: view state key 'frame.mode': expected axis2d|axis3d|view|ray|reference|slice, got 'sideways'");
+    CHECK(error(R"({"version": 2, "frame": {"mode": "slice"}})").find("axis2d|axis3d|view|ray (what cornrow-view takes)") !=
+          std::string::npos);
+    CHECK(error(R"({"version": 2, "frame": {"zoom": "near"}})") == "v.json: view state key 'frame.zoom': expected a number, got 'near'");
+    CHECK(error(R"({"version": 2, "frame": {"pan": [1]}})").starts_with("v.json: view state key 'frame.pan': expected X,Y"));
+    CHECK(error(R"({"version": 2, "frame": {"tf": {"points": [[0.5, 1, 1, 1, 1], [0.2, 1, 1, 1, 1]]}}})").find("frame.tf") !=
+          std::string::npos);
     CHECK(error("{").starts_with("v.json: not valid JSON"));
+    // A file of the older form, whose keys were not the flags' names, is said to be one.
+    CHECK(error(R"({"frame": {"camera": {"zoom": 3}}})").find("older cornrow-view") != std::string::npos);
     CHECK(test::inputErrorText([] { readViewState("/nonexistent/v.json", {}); }).find("/nonexistent/v.json") == 0);
 }
 

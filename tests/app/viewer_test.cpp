@@ -3,7 +3,6 @@
 // editor, the TF and view-state files, the split view and the sidebar, the window screenshot,
 // and the "copy render command" line run through `cornrow render` against the viewer's own frame.
 
-#include "app/render_command_line.h"
 #include "app/viewer/viewer.h"
 
 #include "core/image/image_io.h"
@@ -33,12 +32,12 @@ namespace {
 // the views differ), fast on llvmpipe.
 const char* kStartVolume = "synthetic:sphere:n=24";
 
-ViewerOptions options(const std::filesystem::path& screenshots)
+ViewState options(const std::filesystem::path& screenshots)
 {
-    ViewerOptions o;
+    ViewState o;
     o.frame.volume = kStartVolume;
     o.frame.size = {720, 360};
-    o.screenshotDir = screenshots;
+    o.viewer.screenshotDir = screenshots;
     return o;
 }
 
@@ -197,14 +196,16 @@ TEST_CASE("the transfer function and the view state are saved and loaded back", 
     s.frame.scene.window = core::IntensityWindow{0.3, 0.4};
     s.frame.camera = {core::Projection::Perspective, 31.5, -12.0, 1.4, core::View::Left, {0.1, -0.05}};
     s.frame.scene.lighting.specular = 0.6;
-    s.split = true;
-    s.second = Mode::View;
-    s.panelCollapsed = true;
+    s.viewer.split = true;
+    s.viewer.second = Mode::View;
+    s.viewer.panelCollapsed = true;
     v.setState(s);
     settle(v);
     const core::Image saved = v.frameImage();
     v.saveViewState(dir / "view.json");
-    ViewState back{v.state().frame, false, std::nullopt, false, false};  // pan, split, panel back
+    ViewState back = v.state();  // pan, split, panel back
+    back.viewer = {};
+    back.viewer.screenshotDir = dir.path();
     back.frame.camera.pan = glm::dvec2(0.0);
     v.setState(back);
     ViewState other = v.state();
@@ -223,9 +224,9 @@ TEST_CASE("the transfer function and the view state are saved and loaded back", 
     CHECK(r.frame.scene.lighting.specular == 0.6);
     CHECK(r.frame.camera.pan == glm::dvec2(0.1, -0.05));
     CHECK(r.frame.camera.view == core::View::Left);
-    CHECK(r.split);
-    CHECK(r.second == Mode::View);
-    CHECK(r.panelCollapsed);
+    CHECK(r.viewer.split);
+    CHECK(r.viewer.second == Mode::View);
+    CHECK(r.viewer.panelCollapsed);
     settle(v);
     CHECK(difference(v.frameImage(), saved) < 1e-6);
 
@@ -270,12 +271,11 @@ TEST_CASE("copy render command: cornrow render with that line draws the viewer's
         settle(v);
         CAPTURE(renderer::toString(c.mode));
         const auto args = v.copyRenderCommand();
-        const std::string line = shellLine(args);
+        const std::string line = levers::shellLine(args);
         CAPTURE(line);
         CHECK(std::string(glfwGetClipboardString(v.window())) == "cornrow render " + line);
         CHECK(line.find("--size " + std::to_string(v.renderSize().x) + "x" + std::to_string(v.renderSize().y)) != std::string::npos);
         CHECK(line.find("--tf ") != std::string::npos);
-        CHECK(v.renderCommandNotes().empty());
         const auto out = std::find(args.begin(), args.end(), "--out");
         REQUIRE(out + 1 < args.end());
         const auto result = test::runCommand(CORNROW_EXE, "render " + line);
@@ -293,15 +293,17 @@ TEST_CASE("copy render command: cornrow render with that line draws the viewer's
         INFO("rmse " << error);
         CHECK(error < 1e-3);
     }
-    // The pan and the lighting terms have their flags: nothing is left to say.
+    // The pan and the lighting terms have their flags.
     ViewState s = v.state();
     s.frame.camera.pan = {0.2, 0.0};
     s.frame.scene.compositing = core::Compositing::Dvr;  // MIP is not lit: its terms would not matter
     s.frame.scene.lighting.enabled = true;
     s.frame.scene.lighting.ambient = 0.5;
+    s.frame.scene.lighting.gradientThreshold = 0.04;
     v.setState(s);
-    CHECK(v.renderCommandNotes().empty());
-    CHECK(shellLine(v.copyRenderCommand()).find("--shading 0.5,") != std::string::npos);
+    const std::string line = levers::shellLine(v.copyRenderCommand());
+    CHECK(line.find("--shading 0.5,") != std::string::npos);
+    CHECK(line.find("--gradient-threshold 0.04") != std::string::npos);
 }
 
 TEST_CASE("the split view: three labelled panes, a PSNR between two different modes, and equal modes said", "[viewer][gl]")
@@ -311,7 +313,7 @@ TEST_CASE("the split view: three labelled panes, a PSNR between two different mo
     settle(v);
     press(v.window(), GLFW_KEY_D);
     settle(v);
-    REQUIRE(v.state().split);
+    REQUIRE(v.state().viewer.split);
     CHECK(v.title().find("(split)") != std::string::npos);
     CHECK(secondMode(v.state()) != v.state().frame.mode);
     REQUIRE(v.splitPsnr());
@@ -321,7 +323,7 @@ TEST_CASE("the split view: three labelled panes, a PSNR between two different mo
     REQUIRE(layout.panes.size() == 3);
     CHECK(v.renderSize().x == layout.panes[0].size.x);
     ViewState s = v.state();
-    s.second = s.frame.mode;
+    s.viewer.second = s.frame.mode;
     v.setState(s);
     settle(v);
     CHECK_FALSE(v.splitPsnr());
@@ -348,7 +350,7 @@ TEST_CASE("the sidebar fits its labels and the picture is beside it; Tab hides i
 {
     test::TempDir dir;
     for (const glm::ivec2 size : {glm::ivec2(400, 300), glm::ivec2(1000, 700)}) {
-        ViewerOptions o = options(dir.path());
+        ViewState o = options(dir.path());
         o.frame.size = size;
         Viewer v(o);
         settle(v);
@@ -363,7 +365,7 @@ TEST_CASE("the sidebar fits its labels and the picture is beside it; Tab hides i
 
         press(v.window(), GLFW_KEY_TAB);
         settle(v);
-        CHECK(v.state().panelCollapsed);
+        CHECK(v.state().viewer.panelCollapsed);
         CHECK(v.renderSize() == size);  // the whole window
         press(v.window(), GLFW_KEY_TAB);
         settle(v);
@@ -394,7 +396,7 @@ TEST_CASE("the sidebar fits its labels and the picture is beside it; Tab hides i
 TEST_CASE("a bricked frame streams over several turns, shown as it fills, and ends as the frame drawn at once", "[viewer][gl][bricks]")
 {
     test::TempDir dir;
-    ViewerOptions o = options(dir.path());
+    ViewState o = options(dir.path());
     o.frame.mode = renderer::Mode::Ray;
     o.frame.sampling.brickSize = 8;  // 27 bricks of the 24^3 ball
     Viewer v(o);
@@ -450,7 +452,7 @@ TEST_CASE("a bricked frame streams over several turns, shown as it fills, and en
 TEST_CASE("measure: the viewer's turns while the bricks of 2304 x 2304 x 96 stream", "[.][measure]")
 {
     test::TempDir dir;
-    ViewerOptions o = options(dir.path());
+    ViewState o = options(dir.path());
     o.frame.volume = "synthetic:marschner-lobb:dims=2304x2304x96,type=uint8";
     o.frame.mode = renderer::Mode::Ray;
     o.frame.size = {800, 512};

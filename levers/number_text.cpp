@@ -1,10 +1,10 @@
-#include "app/number_text.h"
+#include "levers/number_text.h"
 
 #include "core/error.h"
 
 #include <cmath>
 
-namespace cornrow::app {
+namespace cornrow::levers {
 
 namespace {
 
@@ -56,4 +56,4 @@ core::RenderScale parseRenderScale(const std::string& flag, const std::string& t
     return {false, v};
 }
 
-}  // namespace cornrow::app
+}  // namespace cornrow::levers

@@ -1,11 +1,11 @@
-#include "app/options.h"
+#include "levers/parse.h"
 
-#include "app/number_text.h"
+#include "levers/number_text.h"
 #include "support/input_error.h"
 
 #include <catch2/catch.hpp>
 
-using namespace cornrow::app;
+using namespace cornrow::levers;
 
 namespace {
 
@@ -26,7 +26,11 @@ TEST_CASE("defaults: the built-in scene, 512x512, one frame, opacity correction 
     CHECK(o.size == glm::ivec2(512, 512));
     CHECK(o.frames == 1);
     CHECK(o.scene.opacityCorrection);
-    CHECK(o.sampling.earlyExit == cornrow::core::kDefaultEarlyExit);
+    // By default a pixel stops once what the rest of its ray could add is below half an 8-bit
+    // level (so no PNG pixel changes), and not before.
+    CHECK(o.sampling.earlyExit < 1.0);
+    CHECK((1.0 - o.sampling.earlyExit) * 255.0 <= 0.5 * (1.0 + 1e-12));
+    CHECK((1.0 - o.sampling.earlyExit) * 255.0 >= 0.5 * (1.0 - 1e-12));
     CHECK_FALSE(o.scene.window);
 }
 
@@ -57,9 +61,9 @@ TEST_CASE("the whole flag set of CLI.md parses", "[app]")
     CHECK(o.size == glm::ivec2(640, 480));
     CHECK(o.frames == 10);
     const auto outputs = outputsOf({"--out", "a.png", "--out-float", "a.tif", "--stats", "a.json"});
-    CHECK(*outputs.out == "a.png");
-    CHECK(*outputs.outFloat == "a.tif");
-    CHECK(*outputs.stats == "a.json");
+    CHECK(*outputs.render.out == "a.png");
+    CHECK(*outputs.render.outFloat == "a.tif");
+    CHECK(*outputs.render.stats == "a.json");
     CHECK(parseRenderOptions({"--slices", "256"}).sampling.slices == 256);
     CHECK(parseRenderOptions({}).scene.classification == cornrow::core::Classification::Post);
     CHECK(parseRenderOptions({"--classification", "preintegrated"}).scene.classification ==
@@ -115,11 +119,11 @@ TEST_CASE("flags a mode does not use are reported", "[app]")
 
 TEST_CASE("the render scale parses auto, decimals and fractions above 0 up to 1", "[unit][render-scale]")
 {
-    CHECK(cornrow::app::parseRenderScale("--render-scale", "auto").automatic);
-    CHECK(cornrow::app::parseRenderScale("--render-scale", "0.5").fixed == 0.5);
-    CHECK(cornrow::app::parseRenderScale("--render-scale", "1/3").fixed == Approx(1.0 / 3));
+    CHECK(cornrow::levers::parseRenderScale("--render-scale", "auto").automatic);
+    CHECK(cornrow::levers::parseRenderScale("--render-scale", "0.5").fixed == 0.5);
+    CHECK(cornrow::levers::parseRenderScale("--render-scale", "1/3").fixed == Approx(1.0 / 3));
     for (const char* bad : {"0", "-1", "1.5", "x", "0.5x", "nan", "", "1/0"})
-        CHECK_THROWS_AS(cornrow::app::parseRenderScale("--render-scale", bad), cornrow::core::InputError);
+        CHECK_THROWS_AS(cornrow::levers::parseRenderScale("--render-scale", bad), cornrow::core::InputError);
     CHECK(parseRenderOptions({"--render-scale", "1/4"}).sampling.renderScale.fixed == 0.25);
     CHECK(errorOf({"--render-scale", "2"}).find("--render-scale") != std::string::npos);
 }

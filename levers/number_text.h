@@ -6,7 +6,7 @@
 
 #include <string>
 
-namespace cornrow::app {
+namespace cornrow::levers {
 
 // A finite number, the whole text.
 double parseNumber(const std::string& flag, const std::string& text);
@@ -15,4 +15,4 @@ double parseNumberOrFraction(const std::string& flag, const std::string& text);
 // "auto" or a scale in (0, 1], a number or a fraction.
 core::RenderScale parseRenderScale(const std::string& flag, const std::string& text);
 
-}  // namespace cornrow::app
+}  // namespace cornrow::levers

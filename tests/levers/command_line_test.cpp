@@ -1,4 +1,6 @@
-#include "app/render_command_line.h"
+#include "levers/codecs.h"
+#include "levers/command_line.h"
+#include "levers/parse.h"
 
 #include "support/input_error.h"
 #include "support/temp_dir.h"
@@ -8,60 +10,18 @@
 #include <algorithm>
 
 using namespace cornrow;
-using namespace cornrow::app;
+using namespace cornrow::levers;
 
 namespace {
 
 FrameOptions roundTrip(const FrameOptions& f) { return parseArgs(Command::Render, renderCommandLine(f)).options.frame; }
-
-void checkSameFrame(const FrameOptions& a, const FrameOptions& b)
-{
-    CHECK(a.volume == b.volume);
-    CHECK(a.mode == b.mode);
-    CHECK(a.size == b.size);
-    CHECK(a.scene.compositing == b.scene.compositing);
-    REQUIRE(a.scene.window.has_value() == b.scene.window.has_value());
-    if (a.scene.window) {
-        CHECK(a.scene.window->centre == b.scene.window->centre);
-        CHECK(a.scene.window->width == b.scene.window->width);
-    }
-    CHECK(a.scene.iso == b.scene.iso);
-    CHECK(a.scene.transferFunction.points().size() == b.scene.transferFunction.points().size());
-    for (std::size_t i = 0; i < a.scene.transferFunction.points().size(); ++i) {
-        CHECK(a.scene.transferFunction.points()[i].t == b.scene.transferFunction.points()[i].t);
-        CHECK(a.scene.transferFunction.points()[i].rgba == b.scene.transferFunction.points()[i].rgba);
-    }
-    CHECK(a.scene.classification == b.scene.classification);
-    CHECK(a.scene.opacityCorrection == b.scene.opacityCorrection);
-    CHECK(a.scene.lighting.enabled == b.scene.lighting.enabled);
-    CHECK(a.scene.gradientSource == b.scene.gradientSource);
-    CHECK(a.scene.gradientFilter == b.scene.gradientFilter);
-    CHECK(a.scene.showGradients == b.scene.showGradients);
-    CHECK(a.scene.clip.min == b.scene.clip.min);
-    CHECK(a.scene.clip.max == b.scene.clip.max);
-    CHECK(a.sampling.step == b.sampling.step);
-    CHECK(a.sampling.jitter == b.sampling.jitter);
-    CHECK(a.sampling.earlyExit == b.sampling.earlyExit);
-    CHECK(a.sampling.skipEmptySpace == b.sampling.skipEmptySpace);
-    CHECK(a.sampling.renderScale.automatic == b.sampling.renderScale.automatic);
-    CHECK(a.sampling.renderScale.fixed == b.sampling.renderScale.fixed);
-    CHECK(a.camera.projection == b.camera.projection);
-    CHECK(a.camera.azimuth == b.camera.azimuth);
-    CHECK(a.camera.elevation == b.camera.elevation);
-    CHECK(a.camera.zoom == b.camera.zoom);
-    CHECK(a.camera.view == b.camera.view);
-    CHECK(a.camera.pan == b.camera.pan);
-    CHECK(a.sampling.slicePlane == b.sampling.slicePlane);
-    CHECK(a.sampling.slicePosition == b.sampling.slicePosition);
-    CHECK(a.sampling.convention == b.sampling.convention);
-}
 
 }  // namespace
 
 TEST_CASE("the default frame's line parses back to the default frame", "[app]")
 {
     const FrameOptions f;
-    checkSameFrame(roundTrip(f), f);
+    CHECK(roundTrip(f) == f);
 }
 
 TEST_CASE("a ray frame with every lever away from its default parses back to itself", "[app]")
@@ -87,7 +47,7 @@ TEST_CASE("a ray frame with every lever away from its default parses back to its
     f.sampling.renderScale = {false, 0.5};
     f.camera = {core::Projection::Ortho, -37.25, 12.0 / 7, 1.8, core::View::Left, {0.125, -1.0 / 3}};
     f.size = {321, 123};
-    checkSameFrame(roundTrip(f), f);
+    CHECK(roundTrip(f) == f);
     CHECK(shellLine(renderCommandLine(f)).find("'" + tfPath + "'") != std::string::npos);
 }
 
@@ -102,16 +62,16 @@ TEST_CASE("an isosurface, MIP and a slicer frame parse back to themselves", "[ap
     iso.scene.lighting.enabled = true;
     iso.camera.azimuth = 200;
     iso.camera.view = core::View::Inferior;
-    checkSameFrame(roundTrip(iso), iso);
+    CHECK(roundTrip(iso) == iso);
 
     // A CT preset brings its window: the line names the preset and no --window.
     FrameOptions ct;
     ct.mode = Mode::Ray;
     ct.scene.transferFunction = core::TransferFunction::preset("ct-bone");
-    ct.scene.window = ct.scene.transferFunction.dataWindow();
     const auto ctLine = renderCommandLine(ct);
     CHECK(std::find(ctLine.begin(), ctLine.end(), "--window") == ctLine.end());
     CHECK(parseArgs(Command::Render, ctLine).options.frame.scene.transferFunction.dataWindow());
+    CHECK(roundTrip(ct) == ct);
 
     FrameOptions slice;
     slice.mode = Mode::Slice;
@@ -119,7 +79,7 @@ TEST_CASE("an isosurface, MIP and a slicer frame parse back to themselves", "[ap
     slice.sampling.slicePosition = 0.25;
     slice.sampling.convention = core::Convention::Neurological;
     slice.scene.window = core::IntensityWindow{40, 80};
-    checkSameFrame(roundTrip(slice), slice);
+    CHECK(roundTrip(slice) == slice);
 
     FrameOptions mip;
     mip.mode = Mode::Axis3D;
@@ -128,7 +88,7 @@ TEST_CASE("an isosurface, MIP and a slicer frame parse back to themselves", "[ap
     mip.sampling.step = 0.5;
     mip.sampling.renderScale = {true, 1.0};
     mip.camera.zoom = 0.25;
-    checkSameFrame(roundTrip(mip), mip);
+    CHECK(roundTrip(mip) == mip);
 
     FrameOptions slicer;
     slicer.mode = Mode::Axis2D;
@@ -136,7 +96,7 @@ TEST_CASE("an isosurface, MIP and a slicer frame parse back to themselves", "[ap
     slicer.scene.gradientSource = renderer::GradientSource::Rgb8;
     slicer.scene.window = core::IntensityWindow{1e-7, 3e9};
     slicer.camera.elevation = -89;
-    checkSameFrame(roundTrip(slicer), slicer);
+    CHECK(roundTrip(slicer) == slicer);
 }
 
 TEST_CASE("levers the mode ignores are left out, so render does not warn about them", "[app]")
@@ -160,23 +120,21 @@ TEST_CASE("a transfer function no --tf can name is refused, naming it", "[app]")
     CHECK_THROWS_AS(renderCommandLine(f), core::InputError);
 }
 
-TEST_CASE("the lighting terms travel as --shading; the gradient threshold, without a flag, is named", "[app]")
+TEST_CASE("the lighting terms travel as --shading, the gradient threshold as --gradient-threshold", "[app]")
 {
     FrameOptions f;
-    CHECK(unreproducedSettings(f).empty());
     f.scene.lighting.enabled = true;
     f.scene.lighting.specular = 0.5;
     f.scene.lighting.shininess = 7.5;
-    CHECK(unreproducedSettings(f).empty());
+    f.scene.lighting.gradientThreshold = 0.1;
+    CHECK(roundTrip(f) == f);
     const core::Lighting l = roundTrip(f).scene.lighting;
-    CHECK(l.ambient == f.scene.lighting.ambient);
     CHECK(l.specular == 0.5);
     CHECK(l.shininess == 7.5);
-    f.scene.lighting.gradientThreshold = 0.1;
-    REQUIRE(unreproducedSettings(f).size() == 1);
-    CHECK(unreproducedSettings(f)[0].starts_with("lighting gradient threshold 0.1"));
+    CHECK(l.gradientThreshold == 0.1);
     CHECK_THROWS_AS(parseArgs(Command::Render, {"--shading", "0.2,0.7,1.5,32"}), core::InputError);
     CHECK_THROWS_AS(parseArgs(Command::Render, {"--shading", "0.2,0.7,0.5"}), core::InputError);
+    CHECK_THROWS_AS(parseArgs(Command::Render, {"--gradient-threshold", "1.5"}), core::InputError);
 }
 
 TEST_CASE("numbers are written in the shortest text that reads back exactly", "[app]")

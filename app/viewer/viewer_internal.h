@@ -1,0 +1,64 @@
+#pragma once
+// What the parts of the Viewer share (viewer.cpp, viewer_input.cpp, viewer_panel.cpp,
+// transfer_canvas.cpp, viewer_frames.cpp, picture_labels.cpp): what one volume brings, the GL side
+// of the panes, and a few helpers. Not for use outside app/viewer/.
+
+#include "app/viewer/viewer.h"
+#include "core/gl/framebuffer.h"
+#include "core/scene/camera.h"
+#include "core/volume/volume_statistics.h"
+#include "renderer/renderer.h"
+#include "renderer/scene_builder.h"
+
+#include <imgui.h>
+
+#include <filesystem>
+#include <future>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace cornrow::app::viewer {
+
+inline constexpr std::size_t kFrameTimesKept = 30;
+
+// What one volume brings: everything a new volume replaces. The scene data and the renderer
+// refer to the volume, so the three live and die together.
+struct Viewer::Loaded {
+    Loaded(core::Volume v, std::string spec)
+        : volume(std::move(v)), data(volume), stats(core::computeStatistics(volume, 256)), spec(std::move(spec)), renderer(volume)
+    {
+        for (std::size_t count : stats.histogram)
+            histogram.push_back(std::log1p(static_cast<float>(count)));
+        histogramMax = histogram.empty() ? 1.0f : std::max(*std::max_element(histogram.begin(), histogram.end()), 1e-6f);
+    }
+    core::Volume volume;
+    renderer::SceneData data;
+    core::VolumeStatistics stats;
+    std::vector<float> histogram;  // log counts over [stats.min, stats.max], for the editor
+    float histogramMax = 1.0f;
+    std::string spec;
+    renderer::Renderer renderer;
+};
+
+// The GL side of the panes, and the background PSNR against the reference.
+struct Viewer::Gpu {
+    std::unique_ptr<core::gl::Framebuffer> first, second, difference;
+    std::future<double> psnr;
+    renderer::SceneSettings referenceSettings;  // of the first pane's frame, for the PSNR
+    core::Camera camera;
+};
+
+
+// The next free numbered file `prefix-NNNN.ext` in `dir`: nothing is ever overwritten.
+std::filesystem::path nextFree(const std::filesystem::path& dir, const char* prefix, const char* extension);
+// "ray DVR pre-integrated": the mode and its compositing as the title and the panes say them.
+std::string modeLabel(Mode mode, const FrameOptions& frame);
+void copyInto(char* buffer, std::size_t size, const std::string& text);
+ImU32 colour(glm::vec3 c, float alpha = 1.0f);
+
+// The viewer's levers, from the registry: a slider's range, the next of a choice's values.
+const levers::Slider& sliderOf(const std::string& flag, std::size_t component = 0);
+void nextChoice(ViewState& state, const std::string& flag);
+
+}  // namespace cornrow::app::viewer

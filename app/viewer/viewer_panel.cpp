@@ -1,0 +1,348 @@
+// cornrow-view's sidebar (app/viewer/viewer.h): the volume, the levers of the frame (their
+// choices and slider ranges from the registry, read and set through each lever's own codec, so a
+// widget holds what the flag would), the files, the measurements and the help. Each widget
+// measures what it needs, so that the next frame's sidebar fits its widest row.
+
+#include "app/viewer/viewer.h"
+
+#include "app/viewer/viewer_internal.h"
+#include "core/gl/frame_timer.h"
+#include "core/scene/preintegration.h"
+#include "levers/codecs.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+namespace cornrow::app::viewer {
+
+namespace {
+
+// A label's width is ImGui's own measure of it, so no label is ever cut off.
+float textWidth(const char* text) { return ImGui::CalcTextSize(text, nullptr, true).x; }
+float checkboxWidth(const char* label)
+{
+    return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + textWidth(label);
+}
+float buttonWidth(const char* label) { return textWidth(label) + 2.0f * ImGui::GetStyle().FramePadding.x; }
+
+std::vector<double> numbersOf(const std::string& text)
+{
+    std::vector<double> values;
+    std::stringstream s(text);
+    for (std::string item; std::getline(s, item, ',');)
+        values.push_back(std::stod(item));
+    return values;
+}
+
+}  // namespace
+
+void Viewer::measureLabel(const char* label, float extra)
+{
+    metrics_.widestItemLabel = std::max(metrics_.widestItemLabel, ImGui::CalcTextSize(label, nullptr, true).x + extra);
+}
+
+void Viewer::measureRow(float width) { metrics_.widestRow = std::max(metrics_.widestRow, width); }
+
+bool Viewer::checkbox(const char* label, bool* value)
+{
+    measureRow(checkboxWidth(label));
+    return ImGui::Checkbox(label, value);
+}
+
+bool Viewer::button(const char* label)
+{
+    measureRow(buttonWidth(label));
+    return ImGui::Button(label);
+}
+
+void Viewer::line(const std::string& text)
+{
+    measureRow(textWidth(text.c_str()));
+    ImGui::TextUnformatted(text.c_str());
+}
+
+bool Viewer::leverCombo(const char* label, const std::string& flag, const std::string& unset)
+{
+    const levers::Lever& l = levers::lever(Command::View, flag);
+    const std::vector<std::string> names = l.choicesFor(Command::View);
+    const std::string current = l.text(state_).value_or(unset);
+    measureLabel(label, 0.0f);
+    bool change = false;
+    if (ImGui::BeginCombo(label, current.c_str())) {
+        for (const std::string& name : names)
+            if (ImGui::Selectable(name.c_str(), name == current)) {
+                l.parse(Command::View, flag, name)(state_);
+                change = true;
+            }
+        ImGui::EndCombo();
+    }
+    return change;
+}
+
+bool Viewer::leverSliders(const std::string& flag, float indent)
+{
+    const levers::Lever& l = levers::lever(Command::View, flag);
+    std::vector<double> values = numbersOf(l.text(state_).value_or("0"));
+    bool change = false;
+    for (std::size_t i = 0; i < l.sliders().size() && i < values.size(); ++i) {
+        const levers::Slider& s = l.sliders()[i];
+        measureLabel(s.label, indent);
+        float v = static_cast<float>(values[i]);
+        if (ImGui::SliderFloat(s.label, &v, static_cast<float>(s.lo), static_cast<float>(s.hi), s.hi > 16.0 ? "%.0f" : "%.3f",
+                               s.logarithmic ? ImGuiSliderFlags_Logarithmic : 0)) {
+            values[i] = v;
+            change = true;
+        }
+    }
+    if (change) {
+        std::string text;
+        for (double v : values)
+            text += (text.empty() ? "" : ",") + levers::exactNumber(v);
+        attempt([&] { l.parse(Command::View, flag, text)(state_); });
+    }
+    return change;
+}
+
+void Viewer::fileRow(const char* label, char* path, std::size_t size, const char* save, const char* load,
+                     const std::function<void(const std::filesystem::path&)>& onSave,
+                     const std::function<void(const std::filesystem::path&)>& onLoad)
+{
+    measureLabel(label, 0.0f);
+    ImGui::InputText(label, path, size);
+    measureRow(buttonWidth(save) + ImGui::GetStyle().ItemSpacing.x + buttonWidth(load));
+    if (ImGui::Button(save))
+        attempt([&] {
+            onSave(path);
+            note_ = std::string("wrote ") + path;
+        });
+    ImGui::SameLine();
+    if (ImGui::Button(load))
+        attempt([&] {
+            onLoad(path);
+            note_ = std::string("read ") + path;
+        });
+}
+
+void Viewer::panel()
+{
+    const ImGuiStyle& style = ImGui::GetStyle();
+    metrics_.itemInnerSpacing = style.ItemInnerSpacing.x;
+    metrics_.windowPadding = style.WindowPadding.x;
+    metrics_.scrollbar = style.ScrollbarSize;
+    if (state_.viewer.panelCollapsed) {
+        // Only the button that brings it back, over the picture's corner.
+        ImGui::SetNextWindowPos(ImVec2(4, 4));
+        ImGui::Begin("##expand", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                              ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBackground);
+        if (ImGui::Button(">> panel (Tab)")) {
+            state_.viewer.panelCollapsed = false;
+            changed();
+        }
+        ImGui::End();
+        return;
+    }
+    ImGui::SetNextWindowPos(ImVec2(0, 0));
+    ImGui::SetNextWindowSize(ImVec2(sidebar_.width, ImGui::GetIO().DisplaySize.y));
+    ImGui::Begin("cornrow", nullptr, ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
+                                         ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
+                                         ImGuiWindowFlags_AlwaysVerticalScrollbar);
+    ImGui::PushItemWidth(sidebar_.itemWidth);
+    bool change = false;
+    if (button("<< hide (Tab)")) {
+        state_.viewer.panelCollapsed = true;
+        change = true;
+    }
+    panelVolume();
+    ImGui::Separator();
+    change |= panelSampling();
+    ImGui::Separator();
+    panelTransferFunction();
+    ImGui::Separator();
+    change |= panelShading();
+    change |= panelSplit();
+    if (refusal_)
+        ImGui::TextWrapped("cannot draw this frame: %s", refusal_->c_str());
+    ImGui::Separator();
+    change |= panelCamera();
+    ImGui::Separator();
+    panelFiles();
+    ImGui::Separator();
+    panelMeasurements();
+    ImGui::PopItemWidth();
+    ImGui::End();
+    if (change)
+        changed();
+}
+
+// The volume: its name and size, a spec typed here or a file dropped on the window.
+void Viewer::panelVolume()
+{
+    const core::Volume& volume = loaded_->volume;
+    char dims[160];
+    std::snprintf(dims, sizeof dims, "%dx%dx%d %s", volume.dims().x, volume.dims().y, volume.dims().z,
+                  std::string(core::toString(volume.type())).c_str());
+    ImGui::TextWrapped("%s", volume.name().c_str());  // wrapped, not measured: a long name must not widen the sidebar
+    ImGui::TextUnformatted(dims);
+    measureLabel("volume", 0.0f);
+    const bool entered = ImGui::InputText("volume", volumePath_, sizeof volumePath_, ImGuiInputTextFlags_EnterReturnsTrue);
+    if (button("open") || entered)
+        load(volumePath_);
+    if (!error_.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
+        ImGui::TextWrapped("%s", error_.c_str());
+        ImGui::PopStyleColor();
+    }
+}
+
+// The mode, the compositing, the step and the window (its sliders span the data's range).
+bool Viewer::panelSampling()
+{
+    FrameOptions& f = state_.frame;
+    bool change = leverCombo("mode", "--mode");
+    change |= leverCombo("compositing", "--compositing");
+    change |= leverSliders("--step", 0.0f);
+    const core::IntensityWindow range = dataRange();
+    core::IntensityWindow& window = *f.scene.window;
+    float centre = static_cast<float>(window.centre), width = static_cast<float>(window.width);
+    const float lo = static_cast<float>(range.lower()), hi = static_cast<float>(range.upper());
+    measureLabel("window centre", 0.0f);
+    if (ImGui::SliderFloat("window centre", &centre, lo, hi)) {
+        window.centre = centre;
+        change = true;
+    }
+    measureLabel("window width", 0.0f);
+    if (ImGui::SliderFloat("window width", &width, 0.0f, hi - lo)) {
+        window.width = width;
+        change = true;
+    }
+    if (f.scene.compositing == core::Compositing::Iso) {
+        float iso = static_cast<float>(f.scene.iso.value_or(window.centre));
+        measureLabel("iso value", 0.0f);
+        if (ImGui::SliderFloat("iso value", &iso, lo, hi)) {
+            f.scene.iso = iso;
+            change = true;
+        }
+    }
+    return change;
+}
+
+// The transfer function: a preset, or the points edited on the canvas over the histogram.
+void Viewer::panelTransferFunction()
+{
+    static const auto presets = core::TransferFunction::presetNames();
+    const std::string& tfName = state_.frame.scene.transferFunction.name();
+    line("transfer function");
+    measureLabel("preset", 0.0f);
+    if (ImGui::BeginCombo("preset", tfName.c_str())) {
+        for (const auto& name : presets)
+            if (ImGui::Selectable(name.c_str(), name == tfName))
+                setTransferFunction(core::TransferFunction::preset(name));
+        ImGui::EndCombo();
+    }
+    transferCanvas();
+    fileRow("tf file", tfPath_, sizeof tfPath_, "save tf", "load tf", [&](const auto& p) { saveTransferFunction(p); },
+            [&](const auto& p) { loadTransferFunction(p); });
+}
+
+// Lighting and its terms, gradient colours, opacity correction, pre-integration, jitter.
+bool Viewer::panelShading()
+{
+    FrameOptions& f = state_.frame;
+    core::Lighting& light = f.scene.lighting;
+    bool change = checkbox("lighting (L)", &light.enabled);
+    measureRow(ImGui::GetTreeNodeToLabelSpacing() + textWidth("lighting parameters"));
+    if (light.enabled && ImGui::TreeNode("lighting parameters")) {
+        change |= leverSliders("--shading", ImGui::GetStyle().IndentSpacing);
+        ImGui::TreePop();
+    }
+    change |= checkbox("gradient colour (G)", &f.scene.showGradients);
+    change |= checkbox("opacity correction (O)", &f.scene.opacityCorrection);
+    bool preintegrated = f.scene.classification == core::Classification::Preintegrated;
+    change |= checkbox("pre-integrated (P)", &preintegrated);
+    f.scene.classification = preintegrated ? core::Classification::Preintegrated : core::Classification::Post;
+    if (preintegrated && !preintegrationApplies(f))
+        ImGui::TextWrapped("(for DVR with opacity correction: post-classification now)");
+    else if (preintegrated && preintegrationMs_)
+        ImGui::TextWrapped("table %dx%d, built in %.1f ms", core::kPreintegrationTableSize, core::kPreintegrationTableSize,
+                           *preintegrationMs_);
+    change |= checkbox("jitter (J)", &f.sampling.jitter);
+    return change;
+}
+
+// The split view: its second mode, and why it has no difference to show, or the PSNR between.
+bool Viewer::panelSplit()
+{
+    bool change = checkbox("split view (D)", &state_.viewer.split);
+    if (!state_.viewer.split)
+        return change;
+    change |= leverCombo("second mode", "--second-mode", std::string(renderer::toString(secondMode(state_))));
+    if (const std::string refusal = splitRefusal(state_); !refusal.empty())
+        ImGui::TextWrapped("%s", refusal.c_str());
+    else if (splitPsnr_)
+        ImGui::Text("PSNR between the two: %.2f dB", *splitPsnr_);
+    return change;
+}
+
+// The camera, as the flags of `cornrow render` would set it.
+bool Viewer::panelCamera()
+{
+    core::CameraSettings& camera = state_.frame.camera;
+    bool change = false;
+    if (leverCombo("view", "--view")) {
+        camera.azimuth = camera.elevation = 0.0;  // the named view itself
+        change = true;
+    }
+    // Wrapped, not measured: a long number must not widen the sidebar.
+    ImGui::TextWrapped("azimuth %.1f  elevation %.1f", camera.azimuth, camera.elevation);
+    ImGui::TextWrapped("zoom %.3g  pan %.2f, %.2f", camera.zoom, camera.pan.x, camera.pan.y);
+    if (button("reset camera (R)")) {
+        resetCamera(state_, initial_);
+        change = true;
+    }
+    return change;
+}
+
+void Viewer::panelFiles()
+{
+    fileRow("view file", viewPath_, sizeof viewPath_, "save view", "load view", [&](const auto& p) { saveViewState(p); },
+            [&](const auto& p) { loadViewState(p); });
+    if (button("copy render command (C)"))
+        attempt([&] { copyRenderCommand(); });
+    if (button("screenshot (S)"))
+        screenshotRequested_ = true;
+    if (button("window screenshot (W)"))
+        windowScreenshotRequested_ = true;
+    if (!note_.empty())
+        ImGui::TextWrapped("%s", note_.c_str());
+}
+
+// The frame time, the bricks streaming, the PSNR against the reference, and the keys.
+void Viewer::panelMeasurements()
+{
+    if (frameMs_) {
+        const double median = core::gl::percentile(frameTimes_, 0.5);
+        ImGui::Text("frame %.1f ms (median of %zu)", median, frameTimes_.size());
+    }
+    if (streaming_)
+        ImGui::Text("streaming bricks: %zu of %zu drawn", streaming_->next, streaming_->drawn);
+    if (gpu_->psnr.valid()) {
+        ImGui::TextUnformatted("PSNR against the reference: computing...");
+    } else {
+        if (button("PSNR vs reference"))
+            psnrRequested_ = true;
+        if (referencePsnr_)
+            ImGui::Text("PSNR %.2f dB (for the view when asked)", *referencePsnr_);
+    }
+    if (state_.viewer.help)
+        ImGui::TextWrapped("1-4 mode  M compositing  L light  G gradients  +/- step  J jitter  O opacity correction  "
+                           "P pre-integration  D split  R reset camera  S screenshot  W window screenshot  C render "
+                           "command  Tab panel  H help  Esc quit. Mouse: left orbit, wheel zoom, right window, middle pan. "
+                           "Drop a volume file on the window to open it.");
+    else
+        line("H: help");
+}
+
+}  // namespace cornrow::app::viewer
