@@ -76,25 +76,25 @@ using Modes = bool (*)(Mode);
 
 // The declaration's words: what is said once about a lever, whatever its type.
 struct Declaration {
-    std::string name;          // "--step"
-    std::string benchName;     // bench's plural spelling where the contract has one ("--steps")
-    std::string help;
-    std::string defaultText;   // help's words for the default; empty where there is none
-    std::vector<Command> commands;
+    std::string name{};        // "--step"
+    std::string benchName{};   // bench's plural spelling where the contract has one ("--steps")
+    std::string help{};
+    std::string defaultText{}; // help's words for the default; empty where there is none
+    std::vector<Command> commands{};
     Modes usedBy = nullptr;
     Scope scope = Scope::Frame;
     // A lever of the picture: it changes the reference too, so bench renders one reference per
     // combination of these (the others, such as the mode and its sampling, share it).
     bool picture = false;
     Copy copy = Copy::WhenChanged;
-    std::optional<core::Setting> setting;  // the concept a refusal names
+    std::optional<core::Setting> setting{};  // the concept a refusal names
     bool single = false;       // bench takes one value, not a list (its folder, the reference step)
-    std::string benchDefault;  // the sweep bench makes when the flag is not given (else: the default)
+    std::string benchDefault{};  // the sweep bench makes when the flag is not given (else: the default)
     // A value other than the default that every command taking the lever accepts: the round-trip
     // test sets each lever to it.
-    std::string example;
+    std::string example{};
     // The names a command takes of a choice where it takes fewer than all ("the viewer's modes").
-    std::vector<std::pair<Command, std::vector<std::string>>> onlyChoices;
+    std::vector<std::pair<Command, std::vector<std::string>>> onlyChoices{};
     bool ownCommas = false;    // commas of its own in a value that is no list of numbers (a volume spec)
 };
 

@@ -18,7 +18,7 @@ bool all(Mode) { return true; }
 bool compositing(Mode m) { return renderer::composites(m); }
 bool slicers(Mode m) { return renderer::isSlicer(m); }
 bool ray(Mode m) { return m == Mode::Ray; }
-bool gpuCompositing(Mode m) { return renderer::composites(m) && renderer::onGpu(m); }
+bool gpuCompositing(Mode m) { return renderer::compositesOnGpu(m); }
 bool gpu(Mode m) { return renderer::onGpu(m); }
 bool classifying(Mode m) { return renderer::composites(m) && m != Mode::Reference; }  // the reference is exact either way
 bool reference(Mode m) { return m == Mode::Reference; }
@@ -28,19 +28,18 @@ constexpr auto R = Command::Render;
 constexpr auto B = Command::Bench;
 constexpr auto V = Command::View;
 
-std::vector<std::pair<std::string, Mode>> modeNames(bool composited = false)
+template <typename Modes> std::vector<std::pair<std::string, Mode>> modeNames(const Modes& modes)
 {
     std::vector<std::pair<std::string, Mode>> names;
-    for (Mode m : renderer::kAllModes)
-        if (!composited || (renderer::onGpu(m) && renderer::composites(m)))
-            names.emplace_back(renderer::toString(m), m);
+    for (Mode m : modes)
+        names.emplace_back(renderer::toString(m), m);
     return names;
 }
 
 std::vector<std::string> gpuModeNames()
 {
     std::vector<std::string> names;
-    for (const auto& [name, mode] : modeNames(true))
+    for (const auto& [name, mode] : modeNames(renderer::kGpuVolumeModes))
         names.push_back(name);
     return names;
 }
@@ -85,7 +84,7 @@ void addScene(std::vector<Lever>& r)
                                .defaultText = "view", .commands = {R, B, V}, .usedBy = all, .copy = Copy::Always,
                                .setting = Setting::Mode, .benchDefault = "axis2d,axis3d,view,ray", .example = "ray",
                                .onlyChoices = {{B, gpuModeNames()}, {V, gpuModeNames()}}},
-                   choice(modeNames()), ref([](Options& o) -> auto& { return o.frame.mode; }));
+                   choice(modeNames(renderer::kAllModes)), ref([](Options& o) -> auto& { return o.frame.mode; }));
     r.emplace_back(Declaration{.name = "--compositing", .help = "direct volume rendering, maximum intensity projection, or "
                                "the first isosurface crossing (the ray caster and the reference)",
                                .defaultText = "dvr", .commands = {R, B, V}, .usedBy = compositing, .picture = true,
@@ -335,9 +334,7 @@ void addOutputs(std::vector<Lever>& r)
 
 void addViewer(std::vector<Lever>& r)
 {
-    std::vector<std::pair<std::string, Mode>> viewerModes;
-    for (const auto& [name, mode] : modeNames(true))
-        viewerModes.emplace_back(name, mode);
+    const auto viewerModes = modeNames(renderer::kGpuVolumeModes);
     r.emplace_back(Declaration{.name = "--split", .help = "cornrow-view: the split view, the mode beside a second mode and "
                                "their difference (x10, a heat map)",
                                .defaultText = "off", .commands = {V}, .usedBy = all, .scope = Scope::Viewer, .example = "on"},

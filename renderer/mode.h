@@ -29,5 +29,30 @@ constexpr bool isSlicer(Mode mode) { return mode == Mode::Axis2D || mode == Mode
 constexpr bool composites(Mode mode) { return mode != Mode::Slice; }
 // The modes drawn with GL (all but the CPU reference).
 constexpr bool onGpu(Mode mode) { return mode != Mode::Reference; }
+// The GPU modes that composite a volume: the slicers and the ray caster, the modes the viewer
+// shows and bench measures.
+constexpr bool compositesOnGpu(Mode mode) { return composites(mode) && onGpu(mode); }
+
+// The modes of kAllModes for which `Keep` holds, in its order: every subset of the list is made
+// from it, never written again.
+template <bool (*Keep)(Mode)> constexpr auto modesWhere()
+{
+    constexpr std::size_t count = [] {
+        std::size_t n = 0;
+        for (Mode m : kAllModes)
+            n += Keep(m) ? 1 : 0;
+        return n;
+    }();
+    std::array<Mode, count> modes{};
+    std::size_t i = 0;
+    for (Mode m : kAllModes)
+        if (Keep(m))
+            modes[i++] = m;
+    return modes;
+}
+
+inline constexpr auto kGpuVolumeModes = modesWhere<compositesOnGpu>();
+inline constexpr auto kCompositingModes = modesWhere<composites>();
+inline constexpr auto kSlicerModes = modesWhere<isSlicer>();
 
 }  // namespace cornrow::renderer

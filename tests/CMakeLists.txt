@@ -83,7 +83,7 @@ cornrow_add_test(renderer/bricked_test.cpp LABELS gl LIBS cornrow_context_osmesa
 cornrow_add_test(stability/stability_test.cpp LABELS stability LIBS cornrow_context_osmesa cornrow_renderer cornrow_datasets)
 
 # The command line as users and scripts meet it: exit codes, messages, output files.
-cornrow_add_test(app/cli_test.cpp LABELS app LIBS cornrow_core)
+cornrow_add_test(app/cli_test.cpp LABELS app LIBS cornrow_scene_builder)
 target_compile_definitions(test_app_cli PRIVATE
   CORNROW_EXE="$<TARGET_FILE:cornrow>" CORNROW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CORNROW_EGL_EXE="$<IF:$<BOOL:${CORNROW_BUILD_EGL}>,$<TARGET_FILE_DIR:cornrow>/cornrow-egl,>")

@@ -2,6 +2,7 @@
 // files that are complete or absent. Runs the built executables.
 #include "core/image/image_io.h"
 #include "core/image/image_metrics.h"
+#include "renderer/mode.h"
 #include "support/run_command.h"
 #include "support/temp_dir.h"
 #include "support/volume_writers.h"
@@ -126,8 +127,9 @@ TEST_CASE("the slicer modes render the MRI lit and unlit and report their planes
         return;
     }
     test::TempDir dir;
-    for (const std::string mode : {"axis2d", "axis3d", "view"})
+    for (const cornrow::renderer::Mode m : cornrow::renderer::kSlicerModes)
         for (const std::string extra : {" --azimuth 0", " --azimuth 45 --elevation 15 --lighting"}) {
+            const std::string mode(cornrow::renderer::toString(m));
             INFO(mode << extra);
             const auto tif = (dir / "a.tif").string(), stats = (dir / "a.json").string();
             const Result r = runCornrow("render --volume " + std::string(path) + " --mode " + mode + extra +
@@ -251,7 +253,8 @@ TEST_CASE("pre-integrated classification renders in every GPU mode; the referenc
 {
     test::TempDir dir;
     const auto stats = (dir / "a.json").string(), tif = (dir / "a.tif").string();
-    for (const char* mode : {"axis2d", "axis3d", "view", "ray"}) {
+    for (const cornrow::renderer::Mode m : cornrow::renderer::kGpuVolumeModes) {
+        const std::string mode(cornrow::renderer::toString(m));
         INFO(mode);
         const Result r = runCornrow(std::string("render --mode ") + mode + " --classification preintegrated --tf narrow-band "
                                     "--lighting --size 32x32 --volume synthetic:marschner-lobb:n=16 --out-float " + tif +
@@ -297,14 +300,14 @@ TEST_CASE("every combination of mode, compositing, lighting and gradient source 
     // one line naming the flags in conflict; never exit 1 (a bug) or a signal.
     int rendered = 0, refused = 0;
     test::TempDir dir;
-    for (const char* mode : {"axis2d", "axis3d", "view", "ray", "reference", "slice"})
+    for (const cornrow::renderer::Mode m : cornrow::renderer::kAllModes)
         for (const char* compositing : {"dvr", "mip", "iso"})
             for (const char* lighting : {"off", "on"})
                 for (const char* gradients : {"rgb8", "rgb16f", "onthefly"}) {
                     const auto tif = (dir / "p.tif").string();
                     std::filesystem::remove(tif);
                     const std::string args = std::string("render --volume synthetic:marschner-lobb:n=8 --size 8x8 --step 1/2 --mode ") +
-                                             mode + " --compositing " + compositing + " --lighting " + lighting +
+                                             std::string(cornrow::renderer::toString(m)) + " --compositing " + compositing + " --lighting " + lighting +
                                              " --gradients " + gradients + " --out-float " + tif;
                     INFO("cornrow " << args);
                     const Result r = runCornrow(args);
@@ -476,7 +479,8 @@ TEST_CASE("a lit volume whose gradient volume does not fit memory renders bricke
     const auto limited = [&](const std::string& args) {
         return run("env", std::string("CORNROW_MEMORY_LIMIT=2 '") + CORNROW_EXE + "' render " + args);
     };
-    for (const std::string mode : {"ray", "axis2d", "axis3d", "view"}) {
+    for (const cornrow::renderer::Mode m : cornrow::renderer::kGpuVolumeModes) {
+        const std::string mode(cornrow::renderer::toString(m));
         for (const std::string gradients : {"rgb16f", "rgb8"}) {
             INFO(mode << ", --gradients " << gradients);
             const std::string flags = scene + "--mode " + mode + " --gradients " + gradients + " ";

@@ -80,12 +80,12 @@ TEST_CASE("cornrows: axis-aligned error grows from azimuth 0 to 45, view-aligned
         for (int a = 0; a < 2; ++a) {
             v.azimuth = a == 0 ? 0.0 : 45.0;
             const auto reference = referenceOf(scene, v);
-            for (Mode m : {Mode::Axis2D, Mode::Axis3D, Mode::View, Mode::Ray})
+            for (Mode m : renderer::kGpuVolumeModes)
                 e[static_cast<int>(m)][a] = errorOf(m, scene, v, reference, {}, &c[static_cast<int>(m)][a]);
         }
         std::ostringstream report;
         report << subject.label << ", RMSE (cornrow measure) at azimuth 0 -> 45:";
-        for (Mode m : {Mode::Axis2D, Mode::Axis3D, Mode::View, Mode::Ray}) {
+        for (Mode m : renderer::kGpuVolumeModes) {
             const int i = static_cast<int>(m);
             report << "  " << test::name(m) << " " << e[i][0] << " (" << c[i][0] << ") -> " << e[i][1] << " (" << c[i][1]
                    << ")";
@@ -120,7 +120,7 @@ TEST_CASE("sampling: every mode's error falls as slices or steps refine", "[qual
     v.elevation = 20;
     v.size = {64, 64};
     const auto reference = test::renderWith(Mode::Reference, scene, v, test::stepOf(1.0 / 32));
-    for (Mode m : {Mode::Axis2D, Mode::Axis3D, Mode::View, Mode::Ray, Mode::Reference}) {
+    for (Mode m : renderer::kCompositingModes) {
         std::vector<double> errors;
         for (double step : {2.0, 1.0, 0.5, 0.25})
             errors.push_back(errorOf(m, scene, v, reference, test::stepOf(step)));

@@ -71,7 +71,7 @@ core::Image checkedReference(const core::Scene& scene, const test::ViewSettings&
     return r.image;
 }
 
-const Mode kModes[] = {Mode::Axis2D, Mode::Axis3D, Mode::View, Mode::Ray};
+constexpr auto kModes = renderer::kGpuVolumeModes;
 
 }  // namespace
 

@@ -29,7 +29,7 @@ struct Case {
     bool rayOnly = false;  // isosurfaces and on-the-fly gradients are the ray caster's
 };
 
-constexpr renderer::Mode kModes[] = {renderer::Mode::Ray, renderer::Mode::Axis2D, renderer::Mode::Axis3D, renderer::Mode::View};
+constexpr auto kModes = renderer::kGpuVolumeModes;
 
 renderer::SceneSettings settingsFor(core::Compositing compositing, bool lit, const std::string& tf,
                                     std::optional<core::IntensityWindow> window, std::optional<double> iso)

@@ -23,7 +23,7 @@ using test::Mode;
 
 namespace {
 
-const Mode kGpuModes[] = {Mode::Axis2D, Mode::Axis3D, Mode::View, Mode::Ray};
+constexpr auto kGpuModes = renderer::kGpuVolumeModes;
 
 struct Case {
     core::Scene scene;

@@ -17,7 +17,7 @@ using renderer::Mode;
 inline std::string name(Mode m) { return std::string(renderer::toString(m)); }
 
 // The five modes that composite a volume.
-inline constexpr Mode kCompositingModes[] = {Mode::Axis2D, Mode::Axis3D, Mode::View, Mode::Ray, Mode::Reference};
+inline constexpr auto kCompositingModes = renderer::kCompositingModes;
 
 struct ViewSettings {
     core::Projection projection = core::Projection::Ortho;
