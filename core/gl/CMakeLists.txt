@@ -5,6 +5,7 @@
 add_library(cornrow_gl STATIC
   brick_cache.cpp
   chunk_binders.cpp
+  frame_passes.cpp
   frame_timer.cpp
   framebuffer.cpp
   gl_info.cpp
