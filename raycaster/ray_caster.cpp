@@ -18,8 +18,10 @@ namespace cornrow::raycaster {
 
 namespace {
 
-// Bricked early termination: at most about this many saturation checks a frame.
-constexpr std::size_t kChecksPerFrame = 32;
+// The ray caster's own texture units, after the chunks': entry and exit points, the scalar, and
+// for the saturation checks the target so far.
+constexpr int kEntryUnit = core::gl::kFirstRendererUnit, kExitUnit = kEntryUnit + 1, kScalarUnit = kEntryUnit + 2,
+              kCompositeUnit = kScalarUnit + 1;
 
 // The 36 vertices of a box's faces, counter-clockwise seen from outside.
 void appendBox(std::vector<glm::vec3>& out, const core::Box& box)
@@ -46,123 +48,101 @@ int brickApron(const core::Scene& scene, const RayCastSettings& settings)
            (readsBefore ? static_cast<int>(std::ceil(stepVoxels)) : 0);
 }
 
-void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const RayCastSettings& s,
-                     const core::gl::Framebuffer& target)
+RayCaster::RaySpan RayCaster::raySpan(const core::Scene& scene, const core::Camera& camera, const RayCastSettings& s)
 {
-    checkDrawable(scene);
-    bricks_ = {};
-    const bool iso = scene.compositing == core::Compositing::Iso;
-    const bool mip = scene.compositing == core::Compositing::Mip;
-    const glm::ivec2 size = target.size();
-    // The shared chunks: classification (every step stands for the same distance, so a
-    // preclassified table serves; pre-integrated, the table is exact for a full step), shading.
-    const core::gl::ClassificationBinder classification(scene, textures_, {.preclassifiedRatio = s.step, .segmentLength = s.step});
+    // Where rays sample: the clip box; skipping empty space (DVR: the bricks the classifier can
+    // show; MIP: those the window leaves above 0), the visible bricks' bounds, or their outer
+    // faces where those hug the visible part more tightly than the bounds do and the camera is in
+    // front of the whole clip box (else a face cut by the near plane could hide a stretch of a ray).
+    const core::Box clip = scene.worldClipBox();
+    if (!s.skipEmptySpace || scene.compositing == core::Compositing::Iso)
+        return {clip, false};
+    const core::EmptySpace& empty = textures_.emptySpace(scene.classifier, clip, scene.compositing == core::Compositing::Mip);
+    bool inFront = true;
+    for (int i = 0; i < 8; ++i) {
+        const glm::dvec3 corner(i & 1 ? clip.max.x : clip.min.x, i & 2 ? clip.max.y : clip.min.y, i & 4 ? clip.max.z : clip.min.z);
+        inFront = inFront && -(camera.view * glm::dvec4(corner, 1.0)).z > camera.nearPlane * 1.001;
+    }
+    const bool proxy = inFront && !empty.bounds.empty() && !empty.fillsBounds;
+    if (proxy && empty.generation != proxyGeneration_) {
+        proxy_ = visibleBrickFaces(textures_.brickRanges(), empty.visible, scene.worldBox(), scene.volume->spacing(), clip);
+        proxyGeneration_ = empty.generation;
+    }
+    return {empty.bounds, proxy};
+}
+
+const core::gl::Program& RayCaster::program(const core::Scene& scene, const RayCastSettings& s, bool proxy,
+                                            const core::gl::ClassificationBinder& classification,
+                                            const core::gl::ShadingBinder& shading)
+{
+    using shaders::Feature;
     const bool bricked = s.brickSize > 0;
-    const core::gl::ShadingBinder shading(scene, textures_, std::nullopt, bricked);
     shaders::Features features;
-    features.enable(iso ? shaders::Feature::CompositeIso : mip ? shaders::Feature::CompositeMip : shaders::Feature::CompositeDvr);
+    features.enable(scene.compositing == core::Compositing::Iso   ? Feature::CompositeIso
+                    : scene.compositing == core::Compositing::Mip ? Feature::CompositeMip
+                                                                  : Feature::CompositeDvr);
     classification.enable(features);
     shading.enable(features);
     if (s.jitter)
-        features.enable(shaders::Feature::Jitter);
-    // Where rays sample: the clip box; skipping empty space (DVR: the bricks the classifier can
-    // show; MIP: those the window leaves above 0), the visible bricks' bounds, or
-    // their outer faces where those hug the visible part more tightly than the bounds do and the
-    // camera is in front of the whole clip box (else a face cut by the near plane could hide a
-    // stretch of a ray).
-    const core::Box clip = scene.worldClipBox();
-    core::Box rayBox = clip;
-    bool useProxy = false;
-    const bool skip = s.skipEmptySpace && !iso;
-    if (skip) {
-        const core::EmptySpace& empty = textures_.emptySpace(scene.classifier, clip, mip);
-        rayBox = empty.bounds;
-        bool inFront = true;
-        for (int i = 0; i < 8; ++i) {
-            const glm::dvec3 corner(i & 1 ? clip.max.x : clip.min.x, i & 2 ? clip.max.y : clip.min.y, i & 4 ? clip.max.z : clip.min.z);
-            inFront = inFront && -(camera.view * glm::dvec4(corner, 1.0)).z > camera.nearPlane * 1.001;
-        }
-        useProxy = inFront && !rayBox.empty() && !empty.fillsBounds;
-        if (useProxy && empty.generation != proxyGeneration_) {
-            proxy_ = visibleBrickFaces(textures_.brickRanges(), empty.visible, scene.worldBox(), scene.volume->spacing(), clip);
-            proxyGeneration_ = empty.generation;
-        }
-    }
-    if (useProxy)
-        features.enable(shaders::Feature::EntryFromProxy);
+        features.enable(Feature::Jitter);
+    if (proxy)
+        features.enable(Feature::EntryFromProxy);
     if (countSamples_)
-        features.enable(shaders::Feature::CountSamples);
+        features.enable(Feature::CountSamples);
     if (bricked)
-        features.enable(shaders::Feature::Bricked);
-    const core::gl::Program& caster = programs_.get(
-        {.vertexStage = bricked ? "raycast_proxy.vert" : "common_fullscreen.vert",
-         .fragmentStage = "raycast.frag",
-         .chunks = core::gl::sharedChunks(),
-         .features = features});
+        features.enable(Feature::Bricked);
+    return programs_.get({.vertexStage = bricked ? "raycast_proxy.vert" : "common_fullscreen.vert",
+                          .fragmentStage = "raycast.frag",
+                          .chunks = core::gl::sharedChunks(),
+                          .features = features});
+}
 
-    const core::gl::ScopedRenderState restore;
-
-    if (countSamples_ && (!samples_ || samples_->size() != size))
-        samples_ = std::make_unique<core::gl::Framebuffer>(size, core::gl::ColorFormat::RGBA32F);
-    core::gl::lap(clock_, core::gl::Stage::Setup);
-    if (rayBox.empty()) {
-        // Nothing the classifier can show: no ray to cast (bricked: none of the bricks drawn).
-        if (bricked)
-            bricks_.total = core::BrickLayout::make(scene.volume->dims(), s.brickSize, brickApron(scene, s)).count();
-        target.clear(glm::vec4(0.0f));
-        if (countSamples_)
-            samples_->clear(glm::vec4(0.0f));
-        core::gl::lap(clock_, core::gl::Stage::Clear);
-        return;
+void RayCaster::drawEntryAndExit(const core::Camera& camera, glm::ivec2 size)
+{
+    if (!entry_ || entry_->size() != size) {
+        entry_ = std::make_unique<core::gl::Framebuffer>(size, core::gl::ColorFormat::RGBA32F, core::gl::DepthBuffer::Depth24);
+        exit_ = std::make_unique<core::gl::Framebuffer>(size, core::gl::ColorFormat::RGBA32F, core::gl::DepthBuffer::Depth24);
     }
-    if (useProxy) {
-        // Entry points: the nearest front face of the visible bricks; exit points: the farthest
-        // back face.
-        if (!entry_ || entry_->size() != size) {
-            entry_ = std::make_unique<core::gl::Framebuffer>(size, core::gl::ColorFormat::RGBA32F, core::gl::DepthBuffer::Depth24);
-            exit_ = std::make_unique<core::gl::Framebuffer>(size, core::gl::ColorFormat::RGBA32F, core::gl::DepthBuffer::Depth24);
-        }
-        const core::gl::Program& proxy = programs_.get({.vertexStage = "raycast_proxy.vert",
-                                                        .fragmentStage = "raycast_proxy.frag",
-                                                        .chunks = {},
-                                                        .features = {}});
-        glBindVertexArray(proxyArray_.name());
-        if (!proxy_.empty()) {
-            // Uploaded once per rebuild; the vertex array keeps the buffer and its layout.
-            glBindBuffer(GL_ARRAY_BUFFER, proxyVertices_.name());
-            glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(proxy_.size() * sizeof(glm::vec3)), proxy_.data(),
-                         GL_STATIC_DRAW);
-            glEnableVertexAttribArray(0);
-            glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
-            proxyVertexCount_ = static_cast<GLsizei>(proxy_.size());
-            proxy_.clear();
-        }
-        glDisable(GL_BLEND);
-        glEnable(GL_DEPTH_TEST);
-        glDepthMask(GL_TRUE);
-        glEnable(GL_CULL_FACE);
-        // A mirrored box (LAS) mirrors the view: its outward faces wind clockwise on screen.
-        glFrontFace(camera.mirrored() ? GL_CW : GL_CCW);
-        proxy.use();
-        proxy.set("uViewProjection", glm::mat4(camera.viewProjection()));
-        for (const auto& [framebuffer, culled, depthTest, clearDepth] :
-             {std::tuple{entry_.get(), GL_BACK, GL_LESS, 1.0}, std::tuple{exit_.get(), GL_FRONT, GL_GREATER, 0.0}}) {
-            framebuffer->bind();
-            glClearColor(0, 0, 0, 0);
-            glClearDepth(clearDepth);
-            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-            glCullFace(culled);
-            glDepthFunc(depthTest);
-            glDrawArrays(GL_TRIANGLES, 0, proxyVertexCount_);
-        }
-        glDepthFunc(GL_LESS);
-        glClearDepth(1.0);
-        glDisable(GL_DEPTH_TEST);
-        glDisable(GL_CULL_FACE);
-        core::gl::lap(clock_, core::gl::Stage::Proxy);
+    const core::gl::Program& proxy = programs_.get({.vertexStage = "raycast_proxy.vert",
+                                                    .fragmentStage = "raycast_proxy.frag",
+                                                    .chunks = {},
+                                                    .features = {}});
+    glBindVertexArray(proxyArray_.name());
+    if (!proxy_.empty()) {
+        // Uploaded once per rebuild; the vertex array keeps the buffer and its layout.
+        glBindBuffer(GL_ARRAY_BUFFER, proxyVertices_.name());
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(proxy_.size() * sizeof(glm::vec3)), proxy_.data(), GL_STATIC_DRAW);
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+        proxyVertexCount_ = static_cast<GLsizei>(proxy_.size());
+        proxy_.clear();
     }
+    glDisable(GL_BLEND);
+    glEnable(GL_DEPTH_TEST);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_CULL_FACE);
+    // A mirrored box (LAS) mirrors the view: its outward faces wind clockwise on screen.
+    glFrontFace(camera.mirrored() ? GL_CW : GL_CCW);
+    proxy.use();
+    proxy.set("uViewProjection", glm::mat4(camera.viewProjection()));
+    for (const auto& [framebuffer, culled, depthTest, clearDepth] :
+         {std::tuple{entry_.get(), GL_BACK, GL_LESS, 1.0}, std::tuple{exit_.get(), GL_FRONT, GL_GREATER, 0.0}}) {
+        framebuffer->bind();
+        glClearColor(0, 0, 0, 0);
+        glClearDepth(clearDepth);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glCullFace(culled);
+        glDepthFunc(depthTest);
+        glDrawArrays(GL_TRIANGLES, 0, proxyVertexCount_);
+    }
+    glDepthFunc(GL_LESS);
+    glClearDepth(1.0);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+}
 
-    // The colour target, and the sample counter when counting.
+core::gl::FramebufferName RayCaster::frameTarget(const core::gl::Framebuffer& target)
+{
     core::gl::FramebufferName framebuffer = core::gl::makeFramebuffer();
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer.name());
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target.colorTexture(), 0);
@@ -172,30 +152,21 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     glDrawBuffers(countSamples_ ? 2 : 1, buffers);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         throw core::InternalError("ray caster framebuffer incomplete");
-    glViewport(0, 0, size.x, size.y);
+    glViewport(0, 0, target.size().x, target.size().y);
+    return framebuffer;
+}
 
+void RayCaster::setUniforms(const core::gl::Program& caster, const core::Scene& scene, const core::Camera& camera,
+                            const RayCastSettings& s, const core::Box& rayBox, glm::ivec2 size)
+{
     const core::Volume& volume = *scene.volume;
-    // The ray caster's own textures, after the chunks' units: entry and exit points, the scalar.
-    constexpr int entryUnit = core::gl::kFirstRendererUnit, exitUnit = entryUnit + 1, scalarUnit = entryUnit + 2;
-    if (useProxy) {
-        glActiveTexture(GL_TEXTURE0 + entryUnit);
-        glBindTexture(GL_TEXTURE_2D, entry_->colorTexture());
-        glActiveTexture(GL_TEXTURE0 + exitUnit);
-        glBindTexture(GL_TEXTURE_2D, exit_->colorTexture());
-    }
-    if (!bricked) {
-        glActiveTexture(GL_TEXTURE0 + scalarUnit);
-        glBindTexture(GL_TEXTURE_3D, textures_.scalar3D().name());
-    }
-    caster.use();
-    caster.set("uEntry", entryUnit);
-    caster.set("uExit", exitUnit);
-    caster.set("uScalar", scalarUnit);
-    core::gl::bindWindow(caster, textures_, scene.classifier);
-    classification.bind(caster);
-    shading.bind(caster);
     const core::Box worldBox = scene.worldBox();
+    const core::Box clip = scene.worldClipBox();
+    caster.set("uEntry", kEntryUnit);
+    caster.set("uExit", kExitUnit);
+    caster.set("uScalar", kScalarUnit);
     caster.set("uInverseViewProjection", glm::mat4(glm::inverse(camera.viewProjection())));
+    caster.set("uViewProjection", glm::mat4(camera.viewProjection()));
     caster.set("uTargetSize", glm::vec2(size));
     caster.set("uBoxMin", glm::vec3(worldBox.min));
     caster.set("uBoxSize", glm::vec3(worldBox.size()));
@@ -212,46 +183,93 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     caster.set("uVoxel", glm::vec3(1.0f) / glm::vec3(volume.dims()));
     caster.set("uSpacing", glm::vec3(volume.spacing()));
     caster.set("uDataScale", static_cast<float>(mapping.scale()));
-    if (bricked) {
-        drawBricks(scene, camera, s, caster, target, framebuffer.name());
-    } else {
-        glBindVertexArray(emptyArray_.name());
-        glDrawArrays(GL_TRIANGLES, 0, 3);
+    caster.set("uVolumeDims", glm::vec3(volume.dims()));
+}
+
+void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const RayCastSettings& s,
+                     const core::gl::Framebuffer& target)
+{
+    checkDrawable(scene);
+    bricks_ = {};
+    const glm::ivec2 size = target.size();
+    const bool bricked = s.brickSize > 0;
+    // The shared chunks: classification (every step stands for the same distance, so a
+    // preclassified table serves; pre-integrated, the table is exact for a full step), shading.
+    const core::gl::ClassificationBinder classification(scene, textures_, {.preclassifiedRatio = s.step, .segmentLength = s.step});
+    const core::gl::ShadingBinder shading(scene, textures_, std::nullopt, bricked);
+    const RaySpan span = raySpan(scene, camera, s);
+    const core::gl::Program& caster = program(scene, s, span.proxy, classification, shading);
+
+    const core::gl::ScopedRenderState restore;
+    if (countSamples_ && (!samples_ || samples_->size() != size))
+        samples_ = std::make_unique<core::gl::Framebuffer>(size, core::gl::ColorFormat::RGBA32F);
+    core::gl::lap(clock_, core::gl::Stage::Setup);
+    if (span.box.empty()) {
+        // Nothing the classifier can show: no ray to cast (bricked: none of the bricks drawn).
+        if (bricked)
+            bricks_.total = core::BrickLayout::make(scene.volume->dims(), s.brickSize, brickApron(scene, s)).count();
+        target.clear(glm::vec4(0.0f));
+        if (countSamples_)
+            samples_->clear(glm::vec4(0.0f));
+        core::gl::lap(clock_, core::gl::Stage::Clear);
+        return;
     }
+    if (span.proxy) {
+        drawEntryAndExit(camera, size);
+        core::gl::lap(clock_, core::gl::Stage::Proxy);
+    }
+    const core::gl::FramebufferName framebuffer = frameTarget(target);
+    if (span.proxy) {
+        glActiveTexture(GL_TEXTURE0 + kEntryUnit);
+        glBindTexture(GL_TEXTURE_2D, entry_->colorTexture());
+        glActiveTexture(GL_TEXTURE0 + kExitUnit);
+        glBindTexture(GL_TEXTURE_2D, exit_->colorTexture());
+    }
+    if (!bricked) {
+        glActiveTexture(GL_TEXTURE0 + kScalarUnit);
+        glBindTexture(GL_TEXTURE_3D, textures_.scalar3D().name());
+    }
+    caster.use();
+    core::gl::bindWindow(caster, textures_, scene.classifier);
+    classification.bind(caster);
+    shading.bind(caster);
+    setUniforms(caster, scene, camera, s, span.box, size);
+    drawBricks(scene, camera, s, caster, target, framebuffer.name());
     core::gl::lap(clock_, core::gl::Stage::Sampling);
 }
 
 void RayCaster::drawBricks(const core::Scene& scene, const core::Camera& camera, const RayCastSettings& s,
                            const core::gl::Program& caster, const core::gl::Framebuffer& target, GLuint framebuffer)
 {
-    const core::Volume& volume = *scene.volume;
-    const core::BrickLayout layout = core::BrickLayout::make(volume.dims(), s.brickSize, brickApron(scene, s));
-    const auto planes = layout.planes(scene.worldBox(), volume.spacing());
-    const core::Box clip = scene.worldClipBox();
+    const bool bricked = s.brickSize > 0;
     const bool mip = scene.compositing == core::Compositing::Mip;
     const bool iso = scene.compositing == core::Compositing::Iso;
-    // The bricks the classifier (MIP: the window) leaves visible; the isosurface samples all.
-    const std::vector<bool>* visible =
-        s.skipEmptySpace && !iso ? &textures_.visibleBricks(layout, textures_.emptySpace(scene.classifier, clip, mip)) : nullptr;
-    const bool ortho = camera.projection == core::Projection::Ortho;
-    const std::vector<core::BrickPart> drawn =
-        core::visibleParts(layout, planes, clip, visible, ortho, ortho ? camera.forward : camera.eye);
-    core::gl::SpanClock spanClock(s.span);
-    const std::size_t first = std::min(s.span.first, drawn.size());
-    bricks_ = {drawn.size(), layout.count(), drawn.size()};
-    std::vector<glm::vec3> triangles;
+    // The volume in one texture is one pass, a full-screen triangle that writes every pixel.
+    std::optional<core::BrickLayout> layout;
+    std::vector<core::BrickPart> drawn;
+    if (bricked) {
+        layout = core::BrickLayout::make(scene.volume->dims(), s.brickSize, brickApron(scene, s));
+        const core::Box clip = scene.worldClipBox();
+        // The bricks the classifier (MIP: the window) leaves visible; the isosurface samples all.
+        const std::vector<bool>* visible =
+            s.skipEmptySpace && !iso ? &textures_.visibleBricks(*layout, textures_.emptySpace(scene.classifier, clip, mip)) : nullptr;
+        const bool ortho = camera.projection == core::Projection::Ortho;
+        drawn = core::visibleParts(*layout, layout->planes(scene.worldBox(), scene.volume->spacing()), clip, visible, ortho,
+                                   ortho ? camera.forward : camera.eye);
+        bricks_ = {drawn.size(), layout->count(), drawn.size()};
+    }
+    const std::size_t passes = bricked ? drawn.size() : 1;
     // Drawn a quarter voxel larger: a pixel on the box's silhouette whose ray the slab test puts
     // in the brick then still gets its fragment (the others find no span and add nothing).
-    const glm::dvec3 margin = 0.25 * volume.spacing();
+    const glm::dvec3 margin = 0.25 * scene.volume->spacing();
+    std::vector<glm::vec3> triangles;
     for (const core::BrickPart& d : drawn)
         appendBox(triangles, {d.part.min - margin, d.part.max + margin});
     // A pixel is done once its opacity reaches the bound (DVR), or at a surface hit (alpha 1):
     // what later bricks would add there is at most 1 - earlyExit, or nothing.
-    const bool checks = (iso || (!mip && s.earlyExit < 1.0)) && drawn.size() > 1;
+    const bool checks = (iso || (!mip && s.earlyExit < 1.0)) && passes > 1;
     const float doneAt = iso ? 1.0f : static_cast<float>(s.earlyExit);
-    // A check is a pass and a wait (SaturationStencil::mark): one before each brick while they
-    // are few, before every n-th of many.
-    const std::size_t checkEvery = std::max<std::size_t>(1, (drawn.size() + kChecksPerFrame - 1) / kChecksPerFrame);
+    const std::size_t every = core::gl::checkInterval(passes);
     if (checks) {
         saturation_.attach(target);
         glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
@@ -260,19 +278,23 @@ void RayCaster::drawBricks(const core::Scene& scene, const core::Camera& camera,
             throw core::InternalError("ray caster framebuffer with stencil incomplete");
         glClearStencil(0);
     }
-    // A new frame starts clear; one that goes on keeps its colour and its marks.
+    // A new bricked frame starts clear; one that goes on keeps its colour and its marks.
+    const core::BrickSpan span = bricked ? s.span : core::BrickSpan{};
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-    if (first == 0)
+    if (bricked && span.first == 0)
         glClear(GL_COLOR_BUFFER_BIT | (checks ? GL_STENCIL_BUFFER_BIT : 0));
-    if (first == drawn.size())
-        return;
     const core::gl::Program* saturated = checks ? &programs_.get({.vertexStage = "common_fullscreen.vert",
                                                                   .fragmentStage = "slicer_saturated.frag",
                                                                   .chunks = {},
                                                                   .features = {}})
                                                 : nullptr;
-    const auto brickState = [&] {
+    const auto passState = [&] {
         glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+        if (!bricked) {
+            glDisable(GL_BLEND);
+            glBindVertexArray(emptyArray_.name());
+            return;
+        }
         glBindVertexArray(brickArray_.name());
         // Under the frame, front to back (premultiplied: what is in front stays); MIP the maximum.
         glEnable(GL_BLEND);
@@ -291,52 +313,64 @@ void RayCaster::drawBricks(const core::Scene& scene, const core::Camera& camera,
         }
         caster.use();
     };
-    brickState();
-    glBindBuffer(GL_ARRAY_BUFFER, brickVertices_.name());
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(triangles.size() * sizeof(glm::vec3)), triangles.data(), GL_STREAM_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
-    caster.set("uViewProjection", glm::mat4(camera.viewProjection()));
-    constexpr int scalarUnit = core::gl::kFirstRendererUnit + 2, compositeUnit = scalarUnit + 1;
-    const bool gradientTextures = scene.needsGradients() && !scene.gradientsOnTheFly;
-    caster.set("uVolumeDims", glm::vec3(volume.dims()));
-    for (std::size_t i = first; i < drawn.size(); ++i) {
-        const glm::ivec3 b = drawn[i].brick;
-        if (checks && i > 0 && i % checkEvery == 0) {
-            // Over the rectangles of the bricks up to the next check.
-            glm::ivec2 lo = target.size(), hi(0);
-            for (std::size_t j = i; j < std::min(i + checkEvery, drawn.size()); ++j) {
-                const core::Box& part = drawn[j].part;
-                const glm::ivec4 r = core::gl::screenRectangle({part.min - margin, part.max + margin}, camera, target.size());
-                lo = glm::min(lo, glm::ivec2(r.x, r.y));
-                hi = glm::max(hi, glm::ivec2(r.x + r.z, r.y + r.w));
-            }
-            saturation_.mark(*saturated, target, doneAt, {lo, glm::max(hi - lo, glm::ivec2(0))}, compositeUnit);
-            brickState();
-        }
-        glActiveTexture(GL_TEXTURE0 + scalarUnit);
-        glBindTexture(GL_TEXTURE_3D, textures_.scalarBrick(layout, b));
-        if (gradientTextures) {
-            glActiveTexture(GL_TEXTURE0 + core::gl::kGradientUnit);
-            glBindTexture(GL_TEXTURE_3D, textures_.gradientBrick(*scene.gradients, scene.gradientPacking, layout, b));
-        }
-        const core::Box owned = core::BrickLayout::ownedBox(planes, b);
-        caster.set("uBrickMin", glm::vec3(owned.min));
-        caster.set("uBrickMax", glm::vec3(owned.max));
-        caster.set("uBrickOrigin", glm::vec3(layout.textureOrigin(b)));
-        caster.set("uBrickDims", glm::vec3(layout.textureDims(b)));
-        glDrawArrays(GL_TRIANGLES, static_cast<GLint>(36 * i), 36);
-        if (spanClock.spent()) {
-            bricks_.next = i + 1;
-            break;
-        }
+    passState();
+    if (bricked) {
+        glBindBuffer(GL_ARRAY_BUFFER, brickVertices_.name());
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(triangles.size() * sizeof(glm::vec3)), triangles.data(), GL_STREAM_DRAW);
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
     }
+    const auto rectangle = [&](std::size_t i) {
+        const core::Box& part = drawn[i].part;
+        return core::gl::screenRectangle({part.min - margin, part.max + margin}, camera, target.size());
+    };
+    const std::size_t next = core::gl::drawPasses(
+        {.count = passes,
+         .span = span,
+         .checkBefore = [&](std::size_t i) { return checks && i % every == 0; },
+         .check =
+             [&](std::size_t i) {
+                 // Over the rectangles of the bricks up to the next check.
+                 glm::ivec4 checked = rectangle(i);
+                 for (std::size_t j = i + 1; j < std::min(i + every, passes); ++j)
+                     checked = core::gl::rectangleUnion(checked, rectangle(j));
+                 saturation_.mark(*saturated, target, doneAt, checked, kCompositeUnit);
+                 passState();
+             },
+         .draw =
+             [&](std::size_t i) {
+                 if (!bricked) {
+                     glDrawArrays(GL_TRIANGLES, 0, 3);
+                     return;
+                 }
+                 drawBrick(scene, caster, *layout, drawn[i].brick);
+                 glDrawArrays(GL_TRIANGLES, static_cast<GLint>(36 * i), 36);
+             }},
+        clock_);
+    if (bricked)
+        bricks_.next = next;
     glDisable(GL_DEPTH_CLAMP);
     glDisable(GL_STENCIL_TEST);
     glBlendEquation(GL_FUNC_ADD);
 }
 
-double RayCaster::totalSamples() const
+void RayCaster::drawBrick(const core::Scene& scene, const core::gl::Program& caster, const core::BrickLayout& layout,
+                          const glm::ivec3& b)
+{
+    glActiveTexture(GL_TEXTURE0 + kScalarUnit);
+    glBindTexture(GL_TEXTURE_3D, textures_.scalarBrick(layout, b));
+    if (scene.needsGradients() && !scene.gradientsOnTheFly) {
+        glActiveTexture(GL_TEXTURE0 + core::gl::kGradientUnit);
+        glBindTexture(GL_TEXTURE_3D, textures_.gradientBrick(*scene.gradients, scene.gradientPacking, layout, b));
+    }
+    const core::Box owned = core::BrickLayout::ownedBox(layout.planes(scene.worldBox(), scene.volume->spacing()), b);
+    caster.set("uBrickMin", glm::vec3(owned.min));
+    caster.set("uBrickMax", glm::vec3(owned.max));
+    caster.set("uBrickOrigin", glm::vec3(layout.textureOrigin(b)));
+    caster.set("uBrickDims", glm::vec3(layout.textureDims(b)));
+}
+
+double RayCaster::lastSampleCount() const
 {
     if (!samples_)
         return 0.0;

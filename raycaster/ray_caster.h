@@ -13,11 +13,12 @@
 
 #include "core/bricks/brick_order.h"
 #include "core/scene/camera.h"
+#include "core/gl/chunk_binders.h"
+#include "core/gl/frame_passes.h"
 #include "core/gl/framebuffer.h"
 #include "core/gl/program_cache.h"
 #include "core/gl/saturation_stencil.h"
 #include "core/gl/scene_textures.h"
-#include "core/gl/stage_clock.h"
 #include "core/scene/scene.h"
 
 #include <memory>
@@ -44,46 +45,57 @@ struct RayCastSettings {
 int brickApron(const core::Scene& scene, const RayCastSettings& settings);
 
 
-class RayCaster {
+// One draw path: a frame is a list of passes (core/gl/frame_passes.h, the loop the slicers share).
+// A volume in one texture is one pass, a full-screen triangle; a bricked volume a pass a visible
+// brick, its owned box's back faces in visibility order with its textures bound, blended under
+// the frame (MIP: the maximum). With early termination (DVR) or isosurfaces, a check marks the
+// pixels that are done (opacity at the bound; a surface hit) before every n-th brick, over the
+// rectangles of the bricks up to the next check, and their rays there are not cast.
+class RayCaster : public core::gl::PassRenderer {
 public:
     RayCaster(core::gl::ProgramCache& programs, core::gl::SceneTextures& textures)
         : programs_(programs), textures_(textures)
     {
     }
 
-    // Clears `target` and casts one ray per pixel into it. Throws SceneError for what the ray
-    // caster cannot show (gradient display).
+    // Clears `target` (or, for a bricked frame drawn in parts, goes on with it) and casts one ray
+    // per pixel into it. Throws SceneError for what the ray caster cannot show (gradient display).
     void draw(const core::Scene& scene, const core::Camera& camera, const RayCastSettings& settings,
               const core::gl::Framebuffer& target);
 
-    // Counts the samples each ray takes in the following draws, into a second target read back
-    // by the functions below (a write a pixel, and a stall to read: use it outside timed frames).
-    void setCountSamples(bool count) { countSamples_ = count; }
-    // Books the following draws' stages to `clock` (null: none), for the bench's profiled frames.
-    void setStageClock(core::gl::StageClock* clock) { clock_ = clock; }
     // Samples per ray of the last counted draw, averaged over the pixels whose ray took any (so
     // the saving of early termination is visible).
     double meanSamplesPerRay() const;
     // All samples of the last counted draw (the sum over pixels).
-    double totalSamples() const;
-    // The bricks of the last draw (both 0 where it was not bricked).
-    core::BrickCount lastBricks() const { return bricks_; }
+    double lastSampleCount() const override;
 
 private:
-    // The bricked frame: each visible brick's owned box, drawn as its back faces in visibility
-    // order with its textures bound, blended under the frame (MIP: the maximum).
-    // With early termination (DVR) or isosurfaces, a pass marks the pixels that are done (opacity
-    // at the bound; a surface hit) before every n-th brick (n: one while there are few, so that a
-    // frame takes at most about 32 passes), over the rectangles of the bricks up to the next
-    // pass, and their rays there are not cast. `framebuffer` is the frame's, onto `target`.
+    // Where rays sample: the clip box, or skipping empty space the visible bricks' bounds, or
+    // their faces rasterised into entry and exit points (the proxy).
+    struct RaySpan {
+        core::Box box;
+        bool proxy = false;
+    };
+    RaySpan raySpan(const core::Scene& scene, const core::Camera& camera, const RayCastSettings& settings);
+    const core::gl::Program& program(const core::Scene& scene, const RayCastSettings& settings, bool proxy,
+                                      const core::gl::ClassificationBinder& classification,
+                                      const core::gl::ShadingBinder& shading);
+    // The entry and exit points: the nearest front face and the farthest back face of the proxy.
+    void drawEntryAndExit(const core::Camera& camera, glm::ivec2 size);
+    // The colour target, and the sample counter when counting.
+    core::gl::FramebufferName frameTarget(const core::gl::Framebuffer& target);
+    void setUniforms(const core::gl::Program& caster, const core::Scene& scene, const core::Camera& camera,
+                     const RayCastSettings& settings, const core::Box& rayBox, glm::ivec2 size);
+    // The bricked frame's passes after the set-up: `framebuffer` is the frame's, onto `target`.
     void drawBricks(const core::Scene& scene, const core::Camera& camera, const RayCastSettings& settings,
                     const core::gl::Program& caster, const core::gl::Framebuffer& target, GLuint framebuffer);
+    // A brick's textures and the part of the ray it owns.
+    void drawBrick(const core::Scene& scene, const core::gl::Program& caster, const core::BrickLayout& layout,
+                   const glm::ivec3& brick);
+
     // Entry and exit points (only when the brick proxy is drawn) and the per-pixel sample count
     // (only when counting), kept between frames of one size.
     std::unique_ptr<core::gl::Framebuffer> entry_, exit_, samples_;
-    bool countSamples_ = false;
-    core::gl::StageClock* clock_ = nullptr;
-    core::BrickCount bricks_;
     core::gl::SaturationStencil saturation_;  // bricked: the pixels that are done
     // The proxy of the last draw that skipped empty space, rebuilt when visibility or clip change:
     // its triangles wait in proxy_ until uploaded to proxyVertices_.

@@ -173,7 +173,7 @@ double Renderer::lastSampleCount() const
 {
     if (!counted_ || !gpu_)
         return 0.0;
-    return *counted_ == Mode::Ray ? gpu_->caster.totalSamples() : static_cast<double>(gpu_->slicer.lastSampleCount());
+    return *counted_ == Mode::Ray ? gpu_->caster.lastSampleCount() : gpu_->slicer.lastSampleCount();
 }
 
 double Renderer::meanSamplesPerRay() const

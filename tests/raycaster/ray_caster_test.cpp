@@ -288,11 +288,11 @@ TEST_CASE("empty-space skipping takes fewer samples and leaves the image as samp
                 s.skipEmptySpace = false;
                 caster.draw(scene, cameraFor(scene, v), s, target);
                 const auto all = target.read();
-                const double allSamples = caster.totalSamples();
+                const double allSamples = caster.lastSampleCount();
                 s.skipEmptySpace = true;
                 caster.draw(scene, cameraFor(scene, v), s, target);
                 const auto skipped = target.read();
-                const double skippedSamples = caster.totalSamples();
+                const double skippedSamples = caster.lastSampleCount();
                 float worst = 0.0f;
                 for (std::size_t i = 0; i < all.pixels().size(); ++i)
                     worst = std::max(worst, glm::length(all.pixels()[i] - skipped.pixels()[i]));
@@ -452,12 +452,12 @@ TEST_CASE("MIP skips the bricks the window maps to 0 and leaves the image as sam
         s.skipEmptySpace = false;
         caster.draw(scene, cameraFor(scene, v), s, target);
         const auto all = target.read();
-        const double allSamples = caster.totalSamples();
+        const double allSamples = caster.lastSampleCount();
         s.skipEmptySpace = true;
         caster.draw(scene, cameraFor(scene, v), s, target);
-        INFO("samples " << allSamples << " -> " << caster.totalSamples());
+        INFO("samples " << allSamples << " -> " << caster.lastSampleCount());
         CHECK(core::rmse(all, target.read(), core::Channels::Rgba) < 1e-6);
-        CHECK(caster.totalSamples() < 0.6 * allSamples);
+        CHECK(caster.lastSampleCount() < 0.6 * allSamples);
         CHECK(test::mean(all, 0) > 0.05);
     }
 }
