@@ -106,10 +106,16 @@ float jitter()
 #endif
 }
 
-void castRay()
+// The pixel's ray: from the near plane, its span in the clip box (clip, from the ray's origin)
+// and the part of it sampled (span); false where that part is empty.
+struct Ray {
+    vec3 origin, direction;
+    vec2 clip, span;
+    float offset;  // where in each step its sample lies, in [0, 1) (1/2 without JITTER)
+};
+
+bool pixelRay(out Ray ray)
 {
-    fragSamples = 0.0;
-    fragColor = vec4(0.0);
     // The pixel's centre, from the window position (not interpolated), so that a bricked pass
     // drawing box faces casts the very ray of the full-screen pass.
     vec2 vUv = gl_FragCoord.xy / uTargetSize;
@@ -125,7 +131,7 @@ void castRay()
     // the ray half-open.
     vec4 exitPoint = texture(uExit, vUv);
     if (exitPoint.a == 0.0)
-        return;
+        return false;
     vec2 span = slab(origin, direction, uBrickMin, uBrickMax);
     span = vec2(max(span.x, dot(texture(uEntry, vUv).xyz - origin, direction) - uStep),
                 min(span.y, dot(exitPoint.xyz - origin, direction) + uStep));
@@ -134,30 +140,185 @@ void castRay()
 #elif defined(ENTRY_FROM_PROXY)
     vec4 exitPoint = texture(uExit, vUv);
     if (exitPoint.a == 0.0)
-        return;
+        return false;
     vec2 span = vec2(dot(texture(uEntry, vUv).xyz - origin, direction), dot(exitPoint.xyz - origin, direction));
 #else
     vec2 span = slab(origin, direction, uRayBoxMin, uRayBoxMax);
 #endif
     span = vec2(max(span.x, clip.x), min(span.y, clip.y));
-    if (!(span.y > span.x))
-        return;
-    float offset = jitter();
-#ifdef BRICKED
-    // The brick's part of the ray, from the clip box's entry: a step's sample at t (from there)
-    // is this brick's when lo <= t < hi.
-    float lo = span.x - clip.x, hi = span.y - clip.x;
+    ray = Ray(origin, direction, clip, span, jitter());
+    return span.y > span.x;
+}
+
+// DVR: a full step's sample at p (texture coordinates), classified for uStep (from the
+// premultiplied table with PRECLASSIFIED) and shaded; premultiplied.
+vec4 fullStep(vec3 p, vec3 direction)
+{
+    float value = sampleScalar(p);
+#ifdef PRECLASSIFIED
+    vec4 c = classifyPremultiplied(value);
+#else
+    vec4 c = premultiply(classify(value, uStep / uReferenceDistance));
 #endif
-#if defined(BRICKED) && defined(COMPOSITE_DVR) && defined(PREINTEGRATED)
-    // The unbricked segments (below), each the brick's that holds its middle; a segment whose
-    // front is in the brick before reads it from the apron.
-    float boxLength = clip.y - clip.x;
-    float o = offset;
+#ifdef LIGHTING
+    if (c.a > 0.0)
+        c = shadePremultiplied(c, sampleGradient(p), -direction);
+#endif
+    return c;
+}
+
+// DVR: the box's last, shorter step's sample, classified for its own distance over ds0.
+vec4 lastStep(vec3 p, float ratio, vec3 direction)
+{
+    vec4 c = classify(sampleScalar(p), ratio);
+#ifdef LIGHTING
+    if (c.a > 0.0)
+        c.rgb = shade(c.rgb, sampleGradient(p), -direction);
+#endif
+    return premultiply(c);
+}
+
+#ifdef PREINTEGRATED
+// Pre-integrated DVR: the segment from a sample of `front` to one of `back`, `ratio` its length
+// over ds0, lit with the gradient at `middle`.
+vec4 segment(float front, float back, float ratio, vec3 middle, vec3 direction)
+{
+    vec4 c = preintegrate(front, back, ratio);
+#ifdef LIGHTING
+    if (c.a > 0.0)
+        c = shadePremultiplied(c, sampleGradient(middle), -direction);
+#endif
+    return c;
+}
+
+#endif
+
+// The isosurface between a (value va) and b, the samples on either side of a crossing of uIso:
+// refined by bisection, coloured by the transfer function at uIso, shaded.
+vec4 surface(vec3 a, float va, vec3 b, vec3 direction)
+{
+    for (int i = 0; i < 10; ++i) {
+        vec3 m = 0.5 * (a + b);
+        float vm = sampleScalar(m);
+        if ((va - uIso) * (vm - uIso) <= 0.0) {
+            b = m;
+        } else {
+            a = m;
+            va = vm;
+        }
+    }
+    vec3 hit = 0.5 * (a + b);
+    vec4 c = vec4(transferFunction(clamp(applyWindow(uIso), 0.0, 1.0)).rgb, 1.0);
+#ifdef LIGHTING
+    c.rgb = shade(c.rgb, sampleGradient(hit), -direction);
+#endif
+    return c;
+}
+
+// Step k covers [clip.x + k uStep, clip.x + (k + 1) uStep] of the clip box's span; the span
+// sampled is the steps from the one holding span.x to the one holding span.y. Every step but the
+// box's last is a full uStep, so it is classified for that one distance; the last for its own.
+vec4 castDvr(Ray r)
+{
+    float boxLength = r.clip.y - r.clip.x;
+    int steps = max(int(ceil(boxLength / uStep - 1e-4)), 1);
+    int k = clamp(int(floor((r.span.x - r.clip.x) / uStep)), 0, steps - 1);
+    int end = clamp(int(ceil((r.span.y - r.clip.x) / uStep - 1e-4)), k + 1, steps);
+    vec3 first = toTexture(r.origin + r.direction * (r.clip.x + r.offset * uStep));
+    vec3 delta = r.direction * uStep / uBoxSize;  // one full step in texture coordinates
+    vec4 accumulated = vec4(0.0);
+    int taken = 0;
+    for (; k < min(end, steps - 1) && accumulated.a < uEarlyExit; ++k) {
+        accumulated += (1.0 - accumulated.a) * fullStep(first + float(k) * delta, r.direction);
+        ++taken;
+    }
+    if (end == steps && accumulated.a < uEarlyExit) {
+        float t0 = float(steps - 1) * uStep;
+        float last = boxLength - t0;
+        vec3 p = toTexture(r.origin + r.direction * (r.clip.x + t0 + r.offset * last));
+        accumulated += (1.0 - accumulated.a) * lastStep(p, last / uReferenceDistance, r.direction);
+        ++taken;
+    }
+    fragSamples = float(taken);
+    return accumulated;
+}
+
+// Bricked: the unbricked steps (castDvr) whose sample lies in the brick's part [lo, hi) of the
+// ray, measured from the clip box's entry.
+vec4 castDvrBricked(Ray r)
+{
+    float lo = r.span.x - r.clip.x, hi = r.span.y - r.clip.x;
+    float boxLength = r.clip.y - r.clip.x;
+    int steps = max(int(ceil(boxLength / uStep - 1e-4)), 1);
+    int k = clamp(int(floor(lo / uStep - r.offset)), 0, steps - 1);
+    int end = clamp(int(ceil(hi / uStep - r.offset)) + 1, k, steps - 1);
+    vec3 first = toTexture(r.origin + r.direction * (r.clip.x + r.offset * uStep));
+    vec3 delta = r.direction * uStep / uBoxSize;
+    vec4 accumulated = vec4(0.0);
+    int taken = 0;
+    for (; k < end && accumulated.a < uEarlyExit; ++k) {
+        float t = (float(k) + r.offset) * uStep;
+        if (t < lo || t >= hi)
+            continue;
+        accumulated += (1.0 - accumulated.a) * fullStep(first + float(k) * delta, r.direction);
+        ++taken;
+    }
+    float t0 = float(steps - 1) * uStep;
+    float lastLength = boxLength - t0;
+    float tLast = t0 + r.offset * lastLength;
+    if (tLast >= lo && tLast < hi && accumulated.a < uEarlyExit) {
+        vec3 p = toTexture(r.origin + r.direction * (r.clip.x + tLast));
+        accumulated += (1.0 - accumulated.a) * lastStep(p, lastLength / uReferenceDistance, r.direction);
+        ++taken;
+    }
+    fragSamples = float(taken);
+    return accumulated;
+}
+
+#ifdef PREINTEGRATED
+// Segments between the samples post-classification takes, at B_k = (k + o - 1) uStep from the
+// clip box entry (o the jitter offset, 1/2 without jitter), and from the box's entry to the first
+// and from the last to its exit: the first and last are shorter, the others a full step; the
+// scalar is taken as linear over each. The segments sampled are those from the one holding span.x
+// to the one holding span.y; the others are empty space.
+vec4 castPreintegrated(Ray r)
+{
+    float boxLength = r.clip.y - r.clip.x;
+    float o = r.offset;
+    int segments = max(int(ceil(boxLength / uStep - o + 1.0 - 1e-4)), 1);
+    int k = clamp(int(floor((r.span.x - r.clip.x) / uStep - o + 1.0)), 0, segments - 1);
+    int last = clamp(int(floor((r.span.y - r.clip.x) / uStep - o + 1.0)), k, segments - 1);
+    vec3 entry = toTexture(r.origin + r.direction * r.clip.x);
+    vec3 along = r.direction / uBoxSize;  // texture coordinates per world unit along the ray
+    float b0 = clamp((float(k) + o - 1.0) * uStep, 0.0, boxLength);
+    float front = sampleScalar(entry + along * b0);
+    vec4 accumulated = vec4(0.0);
+    int taken = 1;
+    for (; k <= last && accumulated.a < uEarlyExit; ++k) {
+        float b1 = k + 1 == segments ? boxLength : clamp((float(k) + o) * uStep, 0.0, boxLength);
+        float back = sampleScalar(entry + along * b1);
+        accumulated += (1.0 - accumulated.a) *
+                       segment(front, back, (b1 - b0) / uReferenceDistance, entry + along * (0.5 * (b0 + b1)), r.direction);
+        front = back;
+        b0 = b1;
+        ++taken;
+    }
+    fragSamples = float(taken);
+    return accumulated;
+}
+
+// Bricked: the unbricked segments (castPreintegrated), each the brick's that holds its middle; a
+// segment whose front is in the brick before reads it from the apron.
+vec4 castPreintegratedBricked(Ray r)
+{
+    float lo = r.span.x - r.clip.x, hi = r.span.y - r.clip.x;
+    float boxLength = r.clip.y - r.clip.x;
+    float o = r.offset;
     int segments = max(int(ceil(boxLength / uStep - o + 1.0 - 1e-4)), 1);
     int k = clamp(int(floor(lo / uStep - o + 0.5)) - 1, 0, segments - 1);
     int last = clamp(int(floor(hi / uStep - o + 0.5)) + 1, k, segments - 1);
-    vec3 entry = toTexture(origin + direction * clip.x);
-    vec3 along = direction / uBoxSize;
+    vec3 entry = toTexture(r.origin + r.direction * r.clip.x);
+    vec3 along = r.direction / uBoxSize;
     vec4 accumulated = vec4(0.0);
     int taken = 0, fetched = -2;
     float front = 0.0, b0 = 0.0;
@@ -172,267 +333,152 @@ void castRay()
             ++taken;
         }
         float back = sampleScalar(entry + along * b1);
-        vec4 c = preintegrate(front, back, (b1 - start) / uReferenceDistance);
-#ifdef LIGHTING
-        if (c.a > 0.0)
-            c = shadePremultiplied(c, sampleGradient(entry + along * middle), -direction);
-#endif
-        accumulated += (1.0 - accumulated.a) * c;
+        accumulated += (1.0 - accumulated.a) * segment(front, back, (b1 - start) / uReferenceDistance, entry + along * middle,
+                                                       r.direction);
         front = back;
         b0 = b1;
         fetched = k;
         ++taken;
     }
-    fragColor = accumulated;
     fragSamples = float(taken);
-#elif defined(BRICKED) && defined(COMPOSITE_DVR)
-    // The unbricked steps (below) whose sample is the brick's.
-    float boxLength = clip.y - clip.x;
+    return accumulated;
+}
+
+#endif
+
+// As castDvr: step k covers [clip.x + k uStep, clip.x + (k + 1) uStep] of the clip box's span
+// (the last one shorter) and is sampled at its offset point; skipping empty space samples the
+// steps from the one holding span.x to the one holding span.y, so every sample stays put.
+vec4 castMip(Ray r)
+{
+    float boxLength = r.clip.y - r.clip.x;
     int steps = max(int(ceil(boxLength / uStep - 1e-4)), 1);
-    int k = clamp(int(floor(lo / uStep - offset)), 0, steps - 1);
-    int end = clamp(int(ceil(hi / uStep - offset)) + 1, k, steps - 1);
-    vec3 first = toTexture(origin + direction * (clip.x + offset * uStep));
-    vec3 delta = direction * uStep / uBoxSize;
-    vec4 accumulated = vec4(0.0);
-    int taken = 0;
-    for (; k < end && accumulated.a < uEarlyExit; ++k) {
-        float t = (float(k) + offset) * uStep;
-        if (t < lo || t >= hi)
-            continue;
-        vec3 p = first + float(k) * delta;
-        float value = sampleScalar(p);
-#ifdef PRECLASSIFIED
-        vec4 c = classifyPremultiplied(value);
-#else
-        vec4 c = premultiply(classify(value, uStep / uReferenceDistance));
-#endif
-#ifdef LIGHTING
-        if (c.a > 0.0)
-            c = shadePremultiplied(c, sampleGradient(p), -direction);
-#endif
-        accumulated += (1.0 - accumulated.a) * c;
-        ++taken;
+    int k = clamp(int(floor((r.span.x - r.clip.x) / uStep)), 0, steps - 1);
+    int end = clamp(int(ceil((r.span.y - r.clip.x) / uStep - 1e-4)), k + 1, steps);
+    vec3 start = r.origin + r.direction * r.clip.x;
+    float maximum = 0.0;
+    for (int j = k; j < end; ++j) {
+        float t0 = float(j) * uStep;
+        float t1 = min(t0 + uStep, boxLength);
+        maximum = max(maximum, applyWindow(sampleScalar(toTexture(start + r.direction * (t0 + r.offset * (t1 - t0))))));
     }
-    float t0 = float(steps - 1) * uStep;
-    float lastLength = boxLength - t0;
-    float tLast = t0 + offset * lastLength;
-    if (tLast >= lo && tLast < hi && accumulated.a < uEarlyExit) {
-        vec3 p = toTexture(origin + direction * (clip.x + tLast));
-        vec4 c = classify(sampleScalar(p), lastLength / uReferenceDistance);
-#ifdef LIGHTING
-        if (c.a > 0.0)
-            c.rgb = shade(c.rgb, sampleGradient(p), -direction);
-#endif
-        accumulated += (1.0 - accumulated.a) * premultiply(c);
-        ++taken;
-    }
-    fragColor = accumulated;
-    fragSamples = float(taken);
-#elif defined(BRICKED) && defined(COMPOSITE_MIP)
-    // The unbricked steps (below) whose sample is the brick's; the bricks' maxima meet in the blend.
-    float boxLength = clip.y - clip.x;
+    fragSamples = float(end - k);
+    return vec4(maximum);
+}
+
+// Bricked: the unbricked steps (castMip) whose sample is the brick's; the bricks' maxima meet in
+// the blend.
+vec4 castMipBricked(Ray r)
+{
+    float lo = r.span.x - r.clip.x, hi = r.span.y - r.clip.x;
+    float boxLength = r.clip.y - r.clip.x;
     int steps = max(int(ceil(boxLength / uStep - 1e-4)), 1);
     int j = clamp(int(floor(lo / uStep)) - 1, 0, steps - 1);
     int end = clamp(int(ceil(hi / uStep)) + 1, j, steps);
-    vec3 start = origin + direction * clip.x;
+    vec3 start = r.origin + r.direction * r.clip.x;
     float maximum = 0.0;
     int taken = 0;
     for (; j < end; ++j) {
         float t0 = float(j) * uStep;
         float t1 = min(t0 + uStep, boxLength);
-        float t = t0 + offset * (t1 - t0);
+        float t = t0 + r.offset * (t1 - t0);
         if (t < lo || t >= hi)
             continue;
-        maximum = max(maximum, applyWindow(sampleScalar(toTexture(start + direction * t))));
+        maximum = max(maximum, applyWindow(sampleScalar(toTexture(start + r.direction * t))));
         ++taken;
-    }
-    fragColor = vec4(maximum);
-    fragSamples = float(taken);
-#elif defined(BRICKED)
-    // The unbricked steps (below) whose sample is the brick's, each with the one before it (from
-    // the apron when that is the brick before's): a crossing belongs to the brick of its later
-    // sample, and the first brick along the ray that has one covers the rest (alpha 1).
-    vec3 start = origin + direction * clip.x;
-    float rayLength = clip.y - clip.x;
-    int steps = max(int(ceil(rayLength / uStep - 1e-4)), 1);
-    int k = clamp(int(floor(lo / uStep)) - 1, 0, steps - 1);
-    int end = clamp(int(ceil(hi / uStep)) + 1, k, steps);
-    float previous = 0.0;
-    int fetched = -2, taken = 0;
-    for (; k < end; ++k) {
-        float t0 = float(k) * uStep;
-        float t1 = min(t0 + uStep, rayLength);
-        float t = t0 + offset * (t1 - t0);
-        if (t < lo || t >= hi)
-            continue;
-        if (k > 0 && fetched != k - 1) {
-            float p0 = float(k - 1) * uStep;
-            previous = sampleScalar(toTexture(start + direction * (p0 + offset * (min(p0 + uStep, rayLength) - p0))));
-            ++taken;
-        }
-        vec3 b = toTexture(start + direction * t);
-        float value = sampleScalar(b);
-        ++taken;
-        if (k > 0 && (previous - uIso) * (value - uIso) <= 0.0 && previous != value) {
-            vec3 a = toTexture(start + direction * (t0 - uStep + offset * uStep));
-            float va = previous;
-            for (int i = 0; i < 10; ++i) {
-                vec3 m = 0.5 * (a + b);
-                float vm = sampleScalar(m);
-                if ((va - uIso) * (vm - uIso) <= 0.0) {
-                    b = m;
-                } else {
-                    a = m;
-                    va = vm;
-                }
-            }
-            vec3 hit = 0.5 * (a + b);
-            vec4 c = vec4(transferFunction(clamp(applyWindow(uIso), 0.0, 1.0)).rgb, 1.0);
-#ifdef LIGHTING
-            c.rgb = shade(c.rgb, sampleGradient(hit), -direction);
-#endif
-            fragColor = c;
-            break;
-        }
-        previous = value;
-        fetched = k;
     }
     fragSamples = float(taken);
-#elif defined(COMPOSITE_DVR) && defined(PREINTEGRATED)
-    // Segments between the samples post-classification takes, at B_k = (k + o - 1) uStep from the
-    // clip box entry (o the jitter offset, 1/2 without jitter), and from the box's entry to the
-    // first and from the last to its exit: the first and last are shorter, the others a full
-    // step; the scalar is taken as linear over each. The segments sampled are those from the one
-    // holding span.x to the one holding span.y; the others are empty space.
-    float boxLength = clip.y - clip.x;
-    float o = offset;
-    int segments = max(int(ceil(boxLength / uStep - o + 1.0 - 1e-4)), 1);
-    int k = clamp(int(floor((span.x - clip.x) / uStep - o + 1.0)), 0, segments - 1);
-    int last = clamp(int(floor((span.y - clip.x) / uStep - o + 1.0)), k, segments - 1);
-    vec3 entry = toTexture(origin + direction * clip.x);
-    vec3 along = direction / uBoxSize;  // texture coordinates per world unit along the ray
-    float b0 = clamp((float(k) + o - 1.0) * uStep, 0.0, boxLength);
-    float front = sampleScalar(entry + along * b0);
-    vec4 accumulated = vec4(0.0);
-    int taken = 1;
-    for (; k <= last && accumulated.a < uEarlyExit; ++k) {
-        float b1 = k + 1 == segments ? boxLength : clamp((float(k) + o) * uStep, 0.0, boxLength);
-        float back = sampleScalar(entry + along * b1);
-        vec4 c = preintegrate(front, back, (b1 - b0) / uReferenceDistance);
-#ifdef LIGHTING
-        if (c.a > 0.0)
-            c = shadePremultiplied(c, sampleGradient(entry + along * (0.5 * (b0 + b1))), -direction);
-#endif
-        accumulated += (1.0 - accumulated.a) * c;
-        front = back;
-        b0 = b1;
-        ++taken;
-    }
-    fragColor = accumulated;
-    fragSamples = float(taken);
-#elif defined(COMPOSITE_DVR)
-    // Step k covers [clip.x + k uStep, clip.x + (k + 1) uStep] of the clip box's span; the span
-    // sampled is the steps from the one holding span.x to the one holding span.y.
-    float boxLength = clip.y - clip.x;
-    int steps = max(int(ceil(boxLength / uStep - 1e-4)), 1);
-    int k = clamp(int(floor((span.x - clip.x) / uStep)), 0, steps - 1);
-    int end = clamp(int(ceil((span.y - clip.x) / uStep - 1e-4)), k + 1, steps);
-    vec3 first = toTexture(origin + direction * (clip.x + offset * uStep));
-    vec3 delta = direction * uStep / uBoxSize;  // one full step in texture coordinates
-    // Every step but the box's last is a full uStep, so it is classified for that one distance
-    // (from the premultiplied table with PRECLASSIFIED); the last, shorter step for its own.
-    vec4 accumulated = vec4(0.0);
-    int taken = 0;
-    for (; k < min(end, steps - 1) && accumulated.a < uEarlyExit; ++k) {
-        vec3 p = first + float(k) * delta;
-        float value = sampleScalar(p);
-#ifdef PRECLASSIFIED
-        vec4 c = classifyPremultiplied(value);
-#else
-        vec4 c = premultiply(classify(value, uStep / uReferenceDistance));
-#endif
-#ifdef LIGHTING
-        if (c.a > 0.0)
-            c = shadePremultiplied(c, sampleGradient(p), -direction);
-#endif
-        accumulated += (1.0 - accumulated.a) * c;
-        ++taken;
-    }
-    if (end == steps && accumulated.a < uEarlyExit) {
-        float t0 = float(steps - 1) * uStep;
-        float last = boxLength - t0;
-        vec3 p = toTexture(origin + direction * (clip.x + t0 + offset * last));
-        vec4 c = classify(sampleScalar(p), last / uReferenceDistance);
-#ifdef LIGHTING
-        if (c.a > 0.0)
-            c.rgb = shade(c.rgb, sampleGradient(p), -direction);
-#endif
-        accumulated += (1.0 - accumulated.a) * premultiply(c);
-        ++taken;
-    }
-    fragColor = accumulated;
-    fragSamples = float(taken);
-#elif defined(COMPOSITE_MIP)
-    // As for DVR: step k covers [clip.x + k uStep, clip.x + (k + 1) uStep] of the clip box's span
-    // (the last one shorter) and is sampled at its offset point; skipping empty space samples the
-    // steps from the one holding span.x to the one holding span.y, so every sample stays put.
-    float boxLength = clip.y - clip.x;
-    int steps = max(int(ceil(boxLength / uStep - 1e-4)), 1);
-    int k = clamp(int(floor((span.x - clip.x) / uStep)), 0, steps - 1);
-    int end = clamp(int(ceil((span.y - clip.x) / uStep - 1e-4)), k + 1, steps);
-    vec3 start = origin + direction * clip.x;
-    float maximum = 0.0;
-    for (int j = k; j < end; ++j) {
-        float t0 = float(j) * uStep;
-        float t1 = min(t0 + uStep, boxLength);
-        maximum = max(maximum, applyWindow(sampleScalar(toTexture(start + direction * (t0 + offset * (t1 - t0))))));
-    }
-    fragColor = vec4(maximum);
-    fragSamples = float(end - k);
-#elif defined(COMPOSITE_ISO)
-    // The first crossing of uIso, refined by bisection between the two samples around it.
-    vec3 start = origin + direction * span.x;
-    float rayLength = span.y - span.x;
+    return vec4(maximum);
+}
+
+// The first crossing of uIso along the span sampled, refined between the two samples around it.
+vec4 castIso(Ray r)
+{
+    vec3 start = r.origin + r.direction * r.span.x;
+    float rayLength = r.span.y - r.span.x;
     int steps = max(int(ceil(rayLength / uStep - 1e-4)), 1);
     float previous = 0.0;
-    fragColor = vec4(0.0);
+    vec4 colour = vec4(0.0);
     int k = 0;
     for (; k < steps; ++k) {
         float t0 = float(k) * uStep;
         float t1 = min(t0 + uStep, rayLength);
-        vec3 b = toTexture(start + direction * (t0 + offset * (t1 - t0)));
+        vec3 b = toTexture(start + r.direction * (t0 + r.offset * (t1 - t0)));
         float value = sampleScalar(b);
         if (k > 0 && (previous - uIso) * (value - uIso) <= 0.0 && previous != value) {
-            vec3 a = toTexture(start + direction * (t0 - uStep + offset * uStep));
-            float va = previous;
-            for (int i = 0; i < 10; ++i) {
-                vec3 m = 0.5 * (a + b);
-                float vm = sampleScalar(m);
-                if ((va - uIso) * (vm - uIso) <= 0.0) {
-                    b = m;
-                } else {
-                    a = m;
-                    va = vm;
-                }
-            }
-            vec3 hit = 0.5 * (a + b);
-            vec4 c = vec4(transferFunction(clamp(applyWindow(uIso), 0.0, 1.0)).rgb, 1.0);
-#ifdef LIGHTING
-            c.rgb = shade(c.rgb, sampleGradient(hit), -direction);
-#endif
-            fragColor = c;
+            colour = surface(toTexture(start + r.direction * (t0 - uStep + r.offset * uStep)), previous, b, r.direction);
             ++k;
             break;
         }
         previous = value;
     }
     fragSamples = float(k);
-#endif
+    return colour;
+}
+
+// Bricked: the unbricked steps of the clip box's span whose sample is the brick's, each with the
+// one before it (from the apron when that is the brick before's): a crossing belongs to the brick
+// of its later sample, and the first brick along the ray that has one covers the rest (alpha 1).
+vec4 castIsoBricked(Ray r)
+{
+    float lo = r.span.x - r.clip.x, hi = r.span.y - r.clip.x;
+    vec3 start = r.origin + r.direction * r.clip.x;
+    float rayLength = r.clip.y - r.clip.x;
+    int steps = max(int(ceil(rayLength / uStep - 1e-4)), 1);
+    int k = clamp(int(floor(lo / uStep)) - 1, 0, steps - 1);
+    int end = clamp(int(ceil(hi / uStep)) + 1, k, steps);
+    float previous = 0.0;
+    int fetched = -2, taken = 0;
+    vec4 colour = vec4(0.0);
+    for (; k < end; ++k) {
+        float t0 = float(k) * uStep;
+        float t1 = min(t0 + uStep, rayLength);
+        float t = t0 + r.offset * (t1 - t0);
+        if (t < lo || t >= hi)
+            continue;
+        if (k > 0 && fetched != k - 1) {
+            float p0 = float(k - 1) * uStep;
+            previous = sampleScalar(toTexture(start + r.direction * (p0 + r.offset * (min(p0 + uStep, rayLength) - p0))));
+            ++taken;
+        }
+        vec3 b = toTexture(start + r.direction * t);
+        float value = sampleScalar(b);
+        ++taken;
+        if (k > 0 && (previous - uIso) * (value - uIso) <= 0.0 && previous != value) {
+            colour = surface(toTexture(start + r.direction * (t0 - uStep + r.offset * uStep)), previous, b, r.direction);
+            break;
+        }
+        previous = value;
+        fetched = k;
+    }
+    fragSamples = float(taken);
+    return colour;
 }
 
 void main()
 {
-    castRay();
+    fragSamples = 0.0;
+    fragColor = vec4(0.0);
+    Ray r;
+    if (pixelRay(r)) {
+#if defined(BRICKED) && defined(COMPOSITE_DVR) && defined(PREINTEGRATED)
+        fragColor = castPreintegratedBricked(r);
+#elif defined(BRICKED) && defined(COMPOSITE_DVR)
+        fragColor = castDvrBricked(r);
+#elif defined(BRICKED) && defined(COMPOSITE_MIP)
+        fragColor = castMipBricked(r);
+#elif defined(BRICKED) && defined(COMPOSITE_ISO)
+        fragColor = castIsoBricked(r);
+#elif defined(COMPOSITE_DVR) && defined(PREINTEGRATED)
+        fragColor = castPreintegrated(r);
+#elif defined(COMPOSITE_DVR)
+        fragColor = castDvr(r);
+#elif defined(COMPOSITE_MIP)
+        fragColor = castMip(r);
+#elif defined(COMPOSITE_ISO)
+        fragColor = castIso(r);
+#endif
+    }
 #if defined(COUNT_SAMPLES) && defined(BRICKED)
     fragSampleCount = vec4(fragSamples, 0.0, 0.0, 0.0);
 #endif
