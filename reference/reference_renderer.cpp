@@ -157,35 +157,50 @@ glm::dvec3 shade(const core::Lighting& l, const glm::dvec3& colour, const glm::d
 
 }  // namespace
 
-core::Image renderReference(const core::Scene& scene, const core::Camera& camera, glm::ivec2 size,
-                            const ReferenceSettings& settings)
-{
-    const core::Volume& volume = *scene.volume;
-    const bool analytic = settings.source == ReferenceSource::Analytic;
-    if (analytic && !volume.analytic())
-        throw core::SceneError({core::Setting::ReferenceSource},
-                               volume.name() + ": the analytic source needs a synthetic volume with a known function");
-    const bool mip = scene.compositing == core::Compositing::Mip;
-    const bool iso = scene.compositing == core::Compositing::Iso;
-    const bool lit = scene.lit();
-    if (lit && !scene.gradients)
-        throw core::InternalError("the reference of a lit scene needs its gradient volume");
-    if (lit && !scene.gradients->whole())
-        throw core::InputError(scene.gradients->refusal);  // it reads them all
-    const GridField grid(volume, lit ? scene.gradients : nullptr);
-    const core::Box box = scene.worldBox();
-    const core::Box clip = scene.worldClipBox();
-    const glm::dvec3 boxSize = box.size();
-    const auto toBox = [&](const glm::dvec3& world) { return (world - box.min) / boxSize; };
-    const auto value = [&](const glm::dvec3& world) {
+namespace {
+
+// One scene's rays, each integrated on the CPU: what every ray of an image shares, and the two
+// ways a ray is summed (exactly between its sub-interval boundaries, or at its samples).
+class RayIntegrator {
+public:
+    RayIntegrator(const core::Scene& scene, const ReferenceSettings& settings)
+        : scene_(scene), settings_(settings), volume_(*scene.volume), analytic_(settings.source == ReferenceSource::Analytic),
+          lit_(scene.lit()), grid_(volume_, lit_ ? scene.gradients : nullptr), box_(scene.worldBox()), boxSize_(box_.size()),
+          classifier_(scene.classifier), ds0_(classifier_.referenceDistance), ds_(settings.step * ds0_),
+          threshold_(lit_ ? scene.lighting.gradientThreshold * scene.gradients->maxMagnitude : 0.0),
+          integrator_(classifier_.transferFunction), bricks_(grid_.bricks()), dims_(volume_.dims())
+    {
+        // Empty space: sub-intervals inside a brick the classifier makes transparent add nothing,
+        // so a ray jumps from inside one to the last sub-interval boundary before it leaves (the
+        // boundaries stay where they were: the image is the same to the bit, only sooner).
+        if (exact() && !analytic_ && settings.skipEmptySpace)
+            transparent_ = grid_.transparentBricks(classifier_);
+    }
+
+    // Opacity-corrected DVR is integrated exactly; MIP, isosurfaces and DVR without opacity
+    // correction (whose model is the samples themselves) at their samples.
+    bool exact() const
+    {
+        return scene_.compositing == core::Compositing::Dvr && classifier_.opacityCorrection;
+    }
+    glm::dvec4 integrate(const Ray& ray, double t0, double t1) const
+    {
+        return exact() ? integrateExactly(ray, t0, t1 - t0) : integrateSamples(ray, t0, t1 - t0);
+    }
+
+private:
+    glm::dvec3 toBox(const glm::dvec3& world) const { return (world - box_.min) / boxSize_; }
+    double value(const glm::dvec3& world) const
+    {
         const glm::dvec3 p = toBox(world);
-        return analytic ? volume.analytic()(glm::clamp(p, 0.0, 1.0)) : grid.value(p);
-    };
-    const glm::dvec3 spacing = volume.spacing();
-    const auto gradient = [&](const glm::dvec3& world) {
-        if (!analytic)
-            return grid.gradient(toBox(world));
+        return analytic_ ? volume_.analytic()(glm::clamp(p, 0.0, 1.0)) : grid_.value(p);
+    }
+    glm::dvec3 gradient(const glm::dvec3& world) const
+    {
+        if (!analytic_)
+            return grid_.gradient(toBox(world));
         // Central differences of the function itself, half a voxel either side.
+        const glm::dvec3 spacing = volume_.spacing();
         glm::dvec3 g;
         for (int a = 0; a < 3; ++a) {
             glm::dvec3 h(0.0);
@@ -193,24 +208,173 @@ core::Image renderReference(const core::Scene& scene, const core::Camera& camera
             g[a] = (value(world + h) - value(world - h)) / spacing[a];
         }
         return g;
+    }
+    // The ray's state along its sub-intervals: at a0 (from the clip box's entry) the value front
+    // and, once a lit sub-interval needed it, the shading.
+    struct Front {
+        double a0 = 0.0, value = 0.0;
+        std::optional<core::Shade> shading;
     };
-    const core::Classifier& classifier = scene.classifier;
-    const double ds0 = classifier.referenceDistance;
-    const double ds = settings.step * ds0;
-    const double threshold = lit ? scene.lighting.gradientThreshold * scene.gradients->maxMagnitude : 0.0;
-    const glm::dmat4 inverse = glm::inverse(camera.viewProjection());
-    const core::SegmentIntegrator integrator(classifier.transferFunction);
-    // Empty space: sub-intervals inside a brick the classifier makes transparent add nothing, so a
-    // ray jumps from inside one to the last sub-interval boundary before it leaves (the boundaries
-    // stay where they were: the image is the same to the bit, only sooner).
-    const bool exact = !mip && !iso && classifier.opacityCorrection;
-    // (The stop at settings.opaqueAt: in double the sum reaches 1 exactly only some thirty optical
-    // depths in, far inside an opaque object; 1 - 1e-9 made the lit MRI's reference 2.5 times
-    // faster for an RMSE of 2e-9.)
-    const std::vector<bool> transparent =
-        exact && !analytic && settings.skipEmptySpace ? grid.transparentBricks(classifier) : std::vector<bool>{};
-    const glm::ivec3 bricks = grid.bricks(), dims = volume.dims();
+    void skipTransparent(const Ray& ray, double t0, double length, int& k, Front& front) const;
+    glm::dvec4 integrateExactly(const Ray& ray, double t0, double length) const;
+    glm::dvec4 integrateSamples(const Ray& ray, double t0, double length) const;
+    glm::dvec4 isosurface(const Ray& ray, double lo, double hi, double vlo) const;
 
+    const core::Scene& scene_;
+    const ReferenceSettings& settings_;
+    const core::Volume& volume_;
+    const bool analytic_, lit_;
+    const GridField grid_;
+    const core::Box box_;
+    const glm::dvec3 boxSize_;
+    const core::Classifier& classifier_;
+    const double ds0_, ds_, threshold_;
+    const core::SegmentIntegrator integrator_;
+    const glm::ivec3 bricks_, dims_;
+    std::vector<bool> transparent_;
+};
+
+void RayIntegrator::skipTransparent(const Ray& ray, double t0, double length, int& k, Front& front) const
+{
+    // In cell coordinates (cell i spans [i, i + 1)): where the ray starts, per unit of a.
+    const glm::dvec3 start = toBox(ray.origin + ray.direction * (t0 + 0.0)) * glm::dvec3(dims_);
+    const glm::dvec3 velocity = ray.direction / boxSize_ * glm::dvec3(dims_);
+    const glm::dvec3 c = start + front.a0 * velocity;
+    const glm::ivec3 b = glm::clamp(glm::ivec3(glm::floor(c / double(GridField::kBrick))), glm::ivec3(0), bricks_ - 1);
+    if (!transparent_[(static_cast<std::size_t>(b.z) * bricks_.y + b.y) * bricks_.x + b.x])
+        return;
+    double leave = length;  // where the ray leaves the brick
+    for (int axis = 0; axis < 3; ++axis) {
+        if (velocity[axis] == 0.0)
+            continue;
+        const double face = velocity[axis] > 0.0 ? std::min((b[axis] + 1) * GridField::kBrick, dims_[axis])
+                                                 : b[axis] * GridField::kBrick;
+        leave = std::min(leave, (face - start[axis]) / velocity[axis]);
+    }
+    const int last = static_cast<int>(std::floor(leave / ds_));
+    if (last > k && last * ds_ > front.a0 && last * ds_ < length) {
+        k = last;
+        front.a0 = k * ds_;
+        front.value = value(ray.origin + ray.direction * (t0 + front.a0));
+        front.shading.reset();
+    }
+}
+
+// Sub-intervals of at most ds from the entry to the exit, also cut where the ray crosses a plane
+// of voxel centres (on the grid: there trilinear reconstruction has its kinks, smooth cubics
+// between them); the scalar is taken as linear over each and the transfer function, the window
+// and the opacity integrated exactly across it (core/scene/preintegration.h). So the error is the
+// scalar's linearisation and the lighting's, O(ds^2), however steep the transfer function.
+// (The stop at settings.opaqueAt: in double the sum reaches 1 exactly only some thirty optical
+// depths in, far inside an opaque object; 1 - 1e-9 made the lit MRI's reference 2.5 times faster
+// for an RMSE of 2e-9.)
+glm::dvec4 RayIntegrator::integrateExactly(const Ray& ray, double t0, double length) const
+{
+    const auto at = [&](double a) { return ray.origin + ray.direction * (t0 + a); };
+    CellCrossings crossings(analytic_ ? glm::ivec3(0) : volume_.dims(), toBox(at(0.0)), ray.direction / boxSize_);
+    // Shading: Blinn-Phong from the gradient at each sub-interval's ends, linear between.
+    const auto shadingAt = [&](double a) {
+        return core::blinnPhong(scene_.lighting, gradient(at(a)), -ray.direction, threshold_);
+    };
+    Front front{0.0, value(at(0.0)), std::nullopt};
+    glm::dvec4 sum(0.0);
+    for (int k = 0; front.a0 < length && sum.a < settings_.opaqueAt;) {
+        if (!transparent_.empty())
+            skipTransparent(ray, t0, length, k, front);
+        const double a0 = front.a0;
+        const double grid = std::min((k + 1) * ds_, length);
+        const double a1 = std::min(grid, crossings.next(a0, 1e-9 * ds_));
+        if (a1 >= grid)
+            ++k;
+        const double back = value(at(a1));
+        const double f = classifier_.window.apply(front.value), b = classifier_.window.apply(back);
+        std::optional<core::Shade> backShading;
+        if (classifier_.transferFunction.maxOpacity(std::min(f, b), std::max(f, b)) > 0.0) {
+            core::SegmentShading light;
+            if (lit_) {
+                if (!front.shading)
+                    front.shading = shadingAt(a0);
+                backShading = shadingAt(a1);
+                light = {*front.shading, *backShading};
+            }
+            const glm::dvec4 segment = integrator_.integrateValues(classifier_.window, front.value, back, (a1 - a0) / ds0_, light);
+            sum += (1.0 - sum.a) * segment;
+        }
+        front = {a1, back, backShading};
+    }
+    return sum;
+}
+
+// The isosurface between the ray's distances lo (value vlo) and hi, refined by bisection.
+glm::dvec4 RayIntegrator::isosurface(const Ray& ray, double lo, double hi, double vlo) const
+{
+    for (int i = 0; i < 40; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        const double vm = value(ray.origin + ray.direction * mid);
+        if ((vlo - scene_.iso) * (vm - scene_.iso) <= 0.0) {
+            hi = mid;
+        } else {
+            lo = mid;
+            vlo = vm;
+        }
+    }
+    const glm::dvec3 hit = ray.origin + ray.direction * (0.5 * (lo + hi));
+    glm::dvec3 colour(classifier_.transferFunction.evaluate(classifier_.window.apply(scene_.iso)));
+    if (lit_)
+        colour = shade(scene_.lighting, colour, gradient(hit), -ray.direction, threshold_);
+    return glm::dvec4(colour, 1.0);
+}
+
+// At the middle of each step of ds from the entry: MIP's maximum, the first crossing of the
+// isosurface, or (opacity correction off: the model is the samples themselves, each of opacity a
+// whatever the distance it stands for) the samples composited.
+glm::dvec4 RayIntegrator::integrateSamples(const Ray& ray, double t0, double length) const
+{
+    const bool mip = scene_.compositing == core::Compositing::Mip;
+    const bool iso = scene_.compositing == core::Compositing::Iso;
+    const int steps = static_cast<int>(std::ceil(length / ds_ - 1e-4));
+    glm::dvec4 sum(0.0);
+    double maximum = 0.0, previous = 0.0;
+    for (int k = 0; k < steps; ++k) {
+        const double a0 = k * ds_, a1 = std::min(a0 + ds_, length);
+        const glm::dvec3 position = ray.origin + ray.direction * (t0 + 0.5 * (a0 + a1));
+        const double v = value(position);
+        if (mip) {
+            maximum = std::max(maximum, classifier_.window.apply(v));
+            continue;
+        }
+        if (iso) {
+            if (k > 0 && (previous - scene_.iso) * (v - scene_.iso) <= 0.0 && previous != v)
+                return isosurface(ray, t0 + 0.5 * (a0 - ds_ + a0), t0 + 0.5 * (a0 + a1), previous);
+            previous = v;
+            continue;
+        }
+        const glm::dvec4 tf = classifier_.transferFunction.evaluate(classifier_.window.apply(v));
+        const double alpha = std::clamp(tf.a, 0.0, 1.0);
+        glm::dvec3 colour(tf);
+        if (lit_ && alpha > 0.0)
+            colour = shade(scene_.lighting, colour, gradient(position), -ray.direction, threshold_);
+        sum += (1.0 - sum.a) * glm::dvec4(colour * alpha, alpha);
+    }
+    return mip ? glm::dvec4(maximum) : sum;
+}
+
+}  // namespace
+
+core::Image renderReference(const core::Scene& scene, const core::Camera& camera, glm::ivec2 size,
+                            const ReferenceSettings& settings)
+{
+    const core::Volume& volume = *scene.volume;
+    if (settings.source == ReferenceSource::Analytic && !volume.analytic())
+        throw core::SceneError({core::Setting::ReferenceSource},
+                               volume.name() + ": the analytic source needs a synthetic volume with a known function");
+    if (scene.lit() && !scene.gradients)
+        throw core::InternalError("the reference of a lit scene needs its gradient volume");
+    if (scene.lit() && !scene.gradients->whole())
+        throw core::InputError(scene.gradients->refusal);  // it reads them all
+    const RayIntegrator integrator(scene, settings);
+    const core::Box clip = scene.worldClipBox();
+    const glm::dmat4 inverse = glm::inverse(camera.viewProjection());
     core::Image image(size.x, size.y);
     core::parallelFor(0, size.y, [&](int row) {
         for (int column = 0; column < size.x; ++column) {
@@ -220,124 +384,8 @@ core::Image renderReference(const core::Scene& scene, const core::Camera& camera
             glm::dvec4 far = inverse * glm::dvec4(ndc, 1.0, 1.0);
             const Ray ray{glm::dvec3(near) / near.w, glm::normalize(glm::dvec3(far) / far.w - glm::dvec3(near) / near.w)};
             double t0, t1;
-            if (!core::clipRay(ray.origin, ray.direction, clip, t0, t1))
-                continue;
-            const double length = t1 - t0;
-            const int steps = static_cast<int>(std::ceil(length / ds - 1e-4));
-            glm::dvec4 sum(0.0);
-            const auto at = [&](double a) { return ray.origin + ray.direction * (t0 + a); };
-            if (exact) {
-                // Sub-intervals of at most ds from the entry to the exit, also cut where the ray
-                // crosses a plane of voxel centres (on the grid: there trilinear reconstruction has
-                // its kinks, smooth cubics between them); the scalar is taken as linear over each
-                // and the transfer function, the window and the opacity integrated exactly across
-                // it (core/scene/preintegration.h). So the error is the scalar's linearisation and the
-                // lighting's, O(ds^2), however steep the transfer function.
-                CellCrossings crossings(analytic ? glm::ivec3(0) : volume.dims(), toBox(at(0.0)),
-                                        ray.direction / boxSize);
-                // Shading: Blinn-Phong from the gradient at each sub-interval's ends, linear between.
-                const auto shadingAt = [&](double a) {
-                    return core::blinnPhong(scene.lighting, gradient(at(a)), -ray.direction, threshold);
-                };
-                double a0 = 0.0, front = value(at(0.0));
-                std::optional<core::Shade> frontShading;  // at a0, once a lit sub-interval needed it
-                // In cell coordinates (cell i spans [i, i + 1)): where the ray starts, per unit of a.
-                const glm::dvec3 start = toBox(at(0.0)) * glm::dvec3(dims), velocity = ray.direction / boxSize * glm::dvec3(dims);
-                const auto skipTransparent = [&](int& k) {
-                    const glm::dvec3 c = start + a0 * velocity;
-                    const glm::ivec3 b = glm::clamp(glm::ivec3(glm::floor(c / double(GridField::kBrick))), glm::ivec3(0), bricks - 1);
-                    if (!transparent[(static_cast<std::size_t>(b.z) * bricks.y + b.y) * bricks.x + b.x])
-                        return;
-                    double leave = length;  // where the ray leaves the brick
-                    for (int axis = 0; axis < 3; ++axis) {
-                        if (velocity[axis] == 0.0)
-                            continue;
-                        const double face = velocity[axis] > 0.0 ? std::min((b[axis] + 1) * GridField::kBrick, dims[axis])
-                                                                 : b[axis] * GridField::kBrick;
-                        leave = std::min(leave, (face - start[axis]) / velocity[axis]);
-                    }
-                    const int last = static_cast<int>(std::floor(leave / ds));
-                    if (last > k && last * ds > a0 && last * ds < length) {
-                        k = last;
-                        a0 = k * ds;
-                        front = value(at(a0));
-                        frontShading.reset();
-                    }
-                };
-                for (int k = 0; a0 < length && sum.a < settings.opaqueAt;) {
-                    if (!transparent.empty())
-                        skipTransparent(k);
-                    const double grid = std::min((k + 1) * ds, length);
-                    const double a1 = std::min(grid, crossings.next(a0, 1e-9 * ds));
-                    if (a1 >= grid)
-                        ++k;
-                    const double back = value(at(a1));
-                    const double f = classifier.window.apply(front), b = classifier.window.apply(back);
-                    std::optional<core::Shade> backShading;
-                    if (classifier.transferFunction.maxOpacity(std::min(f, b), std::max(f, b)) > 0.0) {
-                        core::SegmentShading light;
-                        if (lit) {
-                            if (!frontShading)
-                                frontShading = shadingAt(a0);
-                            backShading = shadingAt(a1);
-                            light = {*frontShading, *backShading};
-                        }
-                        const glm::dvec4 segment =
-                            integrator.integrateValues(classifier.window, front, back, (a1 - a0) / ds0, light);
-                        sum += (1.0 - sum.a) * segment;
-                    }
-                    front = back;
-                    frontShading = backShading;
-                    a0 = a1;
-                }
-                image.at(column, row) = glm::vec4(sum);
-                continue;
-            }
-            double maximum = 0.0, previous = 0.0;
-            for (int k = 0; k < steps; ++k) {
-                const double a0 = k * ds, a1 = std::min(a0 + ds, length);
-                const glm::dvec3 position = at(0.5 * (a0 + a1));
-                const double v = value(position);
-                if (mip) {
-                    maximum = std::max(maximum, classifier.window.apply(v));
-                    continue;
-                }
-                if (iso) {
-                    if (k > 0 && (previous - scene.iso) * (v - scene.iso) <= 0.0 && previous != v) {
-                        double lo = t0 + 0.5 * (a0 - ds + a0), hi = t0 + 0.5 * (a0 + a1);
-                        double vlo = previous;
-                        for (int i = 0; i < 40; ++i) {
-                            const double mid = 0.5 * (lo + hi);
-                            const double vm = value(ray.origin + ray.direction * mid);
-                            if ((vlo - scene.iso) * (vm - scene.iso) <= 0.0) {
-                                hi = mid;
-                            } else {
-                                lo = mid;
-                                vlo = vm;
-                            }
-                        }
-                        const glm::dvec3 hit = ray.origin + ray.direction * (0.5 * (lo + hi));
-                        glm::dvec3 colour(classifier.transferFunction.evaluate(classifier.window.apply(scene.iso)));
-                        if (lit)
-                            colour = shade(scene.lighting, colour, gradient(hit), -ray.direction, threshold);
-                        sum = glm::dvec4(colour, 1.0);
-                        break;
-                    }
-                    previous = v;
-                    continue;
-                }
-                // Opacity correction off: the model is the samples themselves, each of opacity a
-                // whatever the distance it stands for, so the reference composites its own.
-                const glm::dvec4 tf = classifier.transferFunction.evaluate(classifier.window.apply(v));
-                const double alpha = std::clamp(tf.a, 0.0, 1.0);
-                glm::dvec3 colour(tf);
-                if (lit && alpha > 0.0)
-                    colour = shade(scene.lighting, colour, gradient(position), -ray.direction, threshold);
-                sum += (1.0 - sum.a) * glm::dvec4(colour * alpha, alpha);
-            }
-            if (mip)
-                sum = glm::dvec4(maximum);
-            image.at(column, row) = glm::vec4(sum);
+            if (core::clipRay(ray.origin, ray.direction, clip, t0, t1))
+                image.at(column, row) = glm::vec4(integrator.integrate(ray, t0, t1));
         }
     });
     return image;

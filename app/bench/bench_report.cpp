@@ -301,8 +301,10 @@ std::string csvField(const std::string& text)
 
 }  // namespace
 
-void writeResults(const fs::path& dir, const std::vector<Row>& rows, const std::vector<SceneFacts>& scenes,
-                  const RunFacts& run, double elapsedSeconds)
+namespace {
+
+// results.csv and the rows of results.json.
+nlohmann::json writeRows(const fs::path& dir, const std::vector<Row>& rows)
 {
     std::ostringstream csv;
     csv << "volume,mode,compositing,slices,step,azimuth,frame_ms_median,frame_ms_p90,frame_ms_min,gpu_ms_median,"
@@ -365,6 +367,12 @@ void writeResults(const fs::path& dir, const std::vector<Row>& rows, const std::
                             {"image", r.image.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.image)}});
     }
     writeText(dir / "results.csv", csv.str());
+    return jsonRows;
+}
+
+// results.json: the run's facts, every lever's values, the references' own errors, the rows.
+void writeJson(const fs::path& dir, const nlohmann::json& jsonRows, const std::vector<SceneFacts>& scenes, const RunFacts& run)
+{
     nlohmann::json meta{{"machine", run.machine},
                         {"gl_renderer", run.gl.renderer},
                         {"gl_version", run.gl.version},
@@ -384,6 +392,62 @@ void writeResults(const fs::path& dir, const std::vector<Row>& rows, const std::
     }
     writeText(dir / "results.json", nlohmann::json{{"meta", meta}, {"rows", jsonRows}}.dump(2) + "\n");
 
+}
+
+// One scene's section of REPORT.md.
+void sceneReport(std::ostringstream& report, const SceneFacts& scene, const std::vector<Row>& rows, bool bricksPlotted,
+                 const std::string& bricksNote)
+{
+    report << "## " << scene.name << "\n\nRooflines: ray loop, " << scene.ray.fetchesPerPixel << " trilinear fetches per pixel in "
+           << fixed(scene.ray.times.medianMs, 2) << " ms = " << fixed(scene.ray.samplesPerSecond / 1e6, 1)
+           << " M samples/s; blended slices, " << scene.slicing.fetchesPerPixel << " full-screen slices of one trilinear fetch in "
+           << fixed(scene.slicing.times.medianMs, 2) << " ms = " << fixed(scene.slicing.samplesPerSecond / 1e6, 1)
+           << " M samples/s. \"Of roofline\" is against the ray loop's for ray and the blended slices' for the slicers.\n\n"
+           << "### The reference's own error\n\n| azimuth | RMSE | PSNR dB | max abs | against step |\n| --- | --- | --- | --- | --- |\n";
+    for (const auto& [azimuth, e] : scene.referenceErrors)
+        report << "| " << azimuth << " | " << e.rmse << " | " << psnrText(e.psnr()) << " | " << fixed(e.maxAbs, 5) << " | "
+               << fixed(e.comparedStep, 4) << " |\n";
+    if (const std::string bricking = brickingTable(rows, scene.name); !bricking.empty()) {
+        report << "\n### Bricking\n\nEach bricked row after the unbricked frame of the same settings (\"whole\": "
+                  "one texture; a baseline beyond the texture limit or the budget is itself bricked, at the size "
+                  "shown). Bricks drawn: those the classifier leaves visible within the clip box. The RMSE is the "
+                  "bricked image's against the baseline's, over RGBA.";
+        if (const auto early = std::find_if(rows.begin(), rows.end(),
+                                            [&](const Row& r) { return r.scene == scene.name && r.unbrickedRmse && r.earlyExit < 1.0; });
+            early != rows.end())
+            report << " Early termination was on (`--early-exit " << early->earlyExit
+                   << "`): both sides stop a pixel once its opacity reaches that, but at different samples (an unbricked "
+                      "ray at once, a bricked one within each brick and across bricks at up to 32 checks a frame; an "
+                      "unbricked slicer every 16 planes, a bricked one before each brick), so a pixel may differ by up to "
+                   << fixed(1.0 - early->earlyExit, 3) << "; `--early-exit 1` compares every sample.";
+        report << "\n\n" << bricking;
+        if (bricksPlotted)
+            report << "\n![Frame time against bricks drawn](time_vs_bricks.png)\n";
+        else if (!bricksNote.empty())
+            report << "\n(" << bricksNote << ")\n";
+    }
+    report << "\n### Pareto front\n\n" << paretoTable(rows, scene.name)
+           << "\n### Fastest configuration of each mode\n\n" << perModeTable(rows, scene.name)
+           << "\n### All rows\n\n| mode | classification | settings | slices | step | scale | azimuth | median ms | p90 ms | fixed ms | "
+              "PSNR dB | SSIM | cornrow | samples/px | M samples/s | of roofline |\n| --- | --- | --- | --- | --- | --- | --- | --- | "
+              "--- | --- | --- | --- | --- | --- | --- | --- |\n";
+    for (const Row& r : rows)
+        if (r.scene == scene.name)
+            report << "| " << r.mode << " | " << levers::nameOf(r.classification) << " | " << (r.settings.empty() ? "-" : r.settings)
+                   << " | " << (r.slices ? std::to_string(*r.slices) : "-") << " | " << fixed(r.step, 3) << " | "
+                   << fixed(r.renderScale, 3) << " | " << r.azimuth << " | " << fixed(r.times.medianMs, 1) << " | "
+                   << fixed(r.times.p90Ms, 1) << " | " << fixed(r.fixedMs, 1) << " | " << psnrText(r.claimedPsnr(), r.backed()) << " | " << fixed(r.error.ssim, 4)
+                   << " | " << fixed(r.cornrow, 5) << " | " << fixed(r.samplesPerPixel, 1) << " | "
+                   << fixed(r.samplesPerSecond / 1e6, 1) << " | " << fixed(100.0 * r.rooflineFraction, 0) << "% |\n";
+    report << "\n";
+}
+
+}  // namespace
+
+void writeResults(const fs::path& dir, const std::vector<Row>& rows, const std::vector<SceneFacts>& scenes,
+                  const RunFacts& run, double elapsedSeconds)
+{
+    writeJson(dir, writeRows(dir, rows), scenes, run);
     std::vector<std::string> names;
     for (const auto& scene : scenes)
         names.push_back(scene.name);
@@ -416,50 +480,8 @@ void writeResults(const fs::path& dir, const std::vector<Row>& rows, const std::
         report << "![PSNR against frame time](error_vs_time.png)\n\n";
     else
         report << "(" << plotNote << ")\n\n";
-    for (const auto& scene : scenes) {
-        report << "## " << scene.name << "\n\nRooflines: ray loop, " << scene.ray.fetchesPerPixel << " trilinear fetches per pixel in "
-               << fixed(scene.ray.times.medianMs, 2) << " ms = " << fixed(scene.ray.samplesPerSecond / 1e6, 1)
-               << " M samples/s; blended slices, " << scene.slicing.fetchesPerPixel << " full-screen slices of one trilinear fetch in "
-               << fixed(scene.slicing.times.medianMs, 2) << " ms = " << fixed(scene.slicing.samplesPerSecond / 1e6, 1)
-               << " M samples/s. \"Of roofline\" is against the ray loop's for ray and the blended slices' for the slicers.\n\n"
-               << "### The reference's own error\n\n| azimuth | RMSE | PSNR dB | max abs | against step |\n| --- | --- | --- | --- | --- |\n";
-        for (const auto& [azimuth, e] : scene.referenceErrors)
-            report << "| " << azimuth << " | " << e.rmse << " | " << psnrText(e.psnr()) << " | " << fixed(e.maxAbs, 5) << " | "
-                   << fixed(e.comparedStep, 4) << " |\n";
-        if (const std::string bricking = brickingTable(rows, scene.name); !bricking.empty()) {
-            report << "\n### Bricking\n\nEach bricked row after the unbricked frame of the same settings (\"whole\": "
-                      "one texture; a baseline beyond the texture limit or the budget is itself bricked, at the size "
-                      "shown). Bricks drawn: those the classifier leaves visible within the clip box. The RMSE is the "
-                      "bricked image's against the baseline's, over RGBA.";
-            if (const auto early = std::find_if(rows.begin(), rows.end(),
-                                                [&](const Row& r) { return r.scene == scene.name && r.unbrickedRmse && r.earlyExit < 1.0; });
-                early != rows.end())
-                report << " Early termination was on (`--early-exit " << early->earlyExit
-                       << "`): both sides stop a pixel once its opacity reaches that, but at different samples (an unbricked "
-                          "ray at once, a bricked one within each brick and across bricks at up to 32 checks a frame; an "
-                          "unbricked slicer every 16 planes, a bricked one before each brick), so a pixel may differ by up to "
-                       << fixed(1.0 - early->earlyExit, 3) << "; `--early-exit 1` compares every sample.";
-            report << "\n\n" << bricking;
-            if (bricksPlotted)
-                report << "\n![Frame time against bricks drawn](time_vs_bricks.png)\n";
-            else if (!bricksNote.empty())
-                report << "\n(" << bricksNote << ")\n";
-        }
-        report << "\n### Pareto front\n\n" << paretoTable(rows, scene.name)
-               << "\n### Fastest configuration of each mode\n\n" << perModeTable(rows, scene.name)
-               << "\n### All rows\n\n| mode | classification | settings | slices | step | scale | azimuth | median ms | p90 ms | fixed ms | "
-                  "PSNR dB | SSIM | cornrow | samples/px | M samples/s | of roofline |\n| --- | --- | --- | --- | --- | --- | --- | --- | "
-                  "--- | --- | --- | --- | --- | --- | --- | --- |\n";
-        for (const Row& r : rows)
-            if (r.scene == scene.name)
-                report << "| " << r.mode << " | " << levers::nameOf(r.classification) << " | " << (r.settings.empty() ? "-" : r.settings)
-                       << " | " << (r.slices ? std::to_string(*r.slices) : "-") << " | " << fixed(r.step, 3) << " | "
-                       << fixed(r.renderScale, 3) << " | " << r.azimuth << " | " << fixed(r.times.medianMs, 1) << " | "
-                       << fixed(r.times.p90Ms, 1) << " | " << fixed(r.fixedMs, 1) << " | " << psnrText(r.claimedPsnr(), r.backed()) << " | " << fixed(r.error.ssim, 4)
-                       << " | " << fixed(r.cornrow, 5) << " | " << fixed(r.samplesPerPixel, 1) << " | "
-                       << fixed(r.samplesPerSecond / 1e6, 1) << " | " << fixed(100.0 * r.rooflineFraction, 0) << "% |\n";
-        report << "\n";
-    }
+    for (const auto& scene : scenes)
+        sceneReport(report, scene, rows, bricksPlotted, bricksNote);
     writeText(dir / "REPORT.md", report.str());
 
     for (const auto& scene : scenes)

@@ -313,7 +313,7 @@ TEST_CASE("loadNifti geometry: sform, qform, spacing only", "[datasets]")
     }
 }
 
-TEST_CASE("loadNifti refuses bad input with one line naming the file", "[datasets]")
+TEST_CASE("loadNifti refuses bad files, headers and types with one line naming the file", "[datasets]")
 {
     const TempDir dir;
     const bool bigEndian = GENERATE(false, true);
@@ -389,6 +389,21 @@ TEST_CASE("loadNifti refuses bad input with one line naming the file", "[dataset
         write(volume.bytes());
         requireInputError(path, "bitpix 8 does not match datatype 512");
     }
+}
+
+TEST_CASE("loadNifti refuses bad dimensions, spacing and voxel data with one line naming the file", "[datasets]")
+{
+    const TempDir dir;
+    const bool bigEndian = GENERATE(false, true);
+    const bool gzip = GENERATE(false, true);
+    INFO("big-endian " << bigEndian << " gzip " << gzip);
+    const fs::path path = dir / (gzip ? "bad.nii.gz" : "bad.nii");
+    const core::Volume volume = test::makeTestVolume(core::VoxelType::UInt16, kDims, kSpacing);
+    test::NiftiHeader h = test::niftiHeaderFor(volume);
+    const auto write = [&](std::span<const std::byte> voxels) {
+        test::writeNiftiFile(path, h, voxels, gzip, bigEndian);
+    };
+
     SECTION("dim[0] = 0")
     {
         h.dim[0] = 0;
