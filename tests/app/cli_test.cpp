@@ -3,6 +3,7 @@
 #include "core/image/image_io.h"
 #include "core/image/image_metrics.h"
 #include "renderer/mode.h"
+#include "support/mricron_data.h"
 #include "support/run_command.h"
 #include "support/temp_dir.h"
 #include "support/volume_writers.h"
@@ -72,11 +73,7 @@ TEST_CASE("info on the Marschner-Lobb volume prints its facts", "[app]")
 
 TEST_CASE("info on the Colin27 MRI from mricron-data", "[app][data]")
 {
-    const char* path = "/usr/share/mricron/templates/ch2.nii.gz";
-    if (!std::filesystem::exists(path)) {
-        WARN("mricron-data is not installed: skipped");
-        return;
-    }
+    const std::string path = test::mricronFile("ch2.nii.gz");
     const Result r = runCornrow(std::string("info ") + path + " --json");
     REQUIRE(r.exitCode == 0);
     const auto json = nlohmann::json::parse(r.out);
@@ -121,11 +118,7 @@ TEST_CASE("render writes PNG, float TIFF and stats JSON", "[app]")
 
 TEST_CASE("the slicer modes render the MRI lit and unlit and report their planes", "[app][data]")
 {
-    const char* path = "/usr/share/mricron/templates/ch2.nii.gz";
-    if (!std::filesystem::exists(path)) {
-        WARN("mricron-data is not installed: skipped");
-        return;
-    }
+    const std::string path = test::mricronFile("ch2.nii.gz");
     test::TempDir dir;
     for (const cornrow::renderer::Mode m : cornrow::renderer::kSlicerModes)
         for (const std::string extra : {" --azimuth 0", " --azimuth 45 --elevation 15 --lighting"}) {

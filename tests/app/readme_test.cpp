@@ -2,6 +2,7 @@
 // standing in for the repository's root (so the outputs land under its out/, never in the
 // checkout), with build/app/ the executables just built. Lines that read mricron-data's MRI
 // are run where the package is installed (the test command installs it).
+#include "support/mricron_data.h"
 #include "support/run_command.h"
 
 #include <catch2/catch.hpp>
@@ -42,13 +43,10 @@ TEST_CASE("every command of the README's Use section runs as written and writes 
     REQUIRE(commands.size() >= 10);
     test::TempDir root;
     const std::string bin = std::filesystem::path(CORNROW_EXE).parent_path().string();
-    const bool mri = std::filesystem::exists("/usr/share/mricron/templates/ch2.nii.gz");
     int run = 0;
     for (const auto& written : commands) {
-        if (!mri && written.find("/usr/share/mricron") != std::string::npos) {
-            WARN("mricron-data is not installed: skipped " << written);
-            continue;
-        }
+        if (written.find("/usr/share/mricron") != std::string::npos)
+            test::mricronFile("ch2.nii.gz");  // the test command installs it
         if (written.find("cornrow-egl") != std::string::npos && std::string(CORNROW_EGL_EXE).empty())
             continue;  // built without EGL
         // The executables of this build in place of build/app/, and the fresh folder as the root.
@@ -60,7 +58,7 @@ TEST_CASE("every command of the README's Use section runs as written and writes 
         CHECK(r.exitCode == 0);
         ++run;
     }
-    CHECK(run >= (mri ? 11 : 8));
+    CHECK(run >= 11);
     // Everything landed under out/.
     for (const auto& entry : std::filesystem::directory_iterator(root.path()))
         CHECK(entry.path().filename() == "out");

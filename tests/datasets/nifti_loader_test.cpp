@@ -6,6 +6,7 @@
 #include "datasets/nifti_loader.h"
 
 #include "core/error.h"
+#include "support/mricron_data.h"
 #include "support/temp_dir.h"
 #include "support/input_error.h"
 #include "support/volume_writers.h"
@@ -507,11 +508,7 @@ TEST_CASE("loadNifti refuses a damaged gzip stream", "[datasets]")
 
 TEST_CASE("loadNifti reads the MNI Colin 27 template from mricron-data", "[datasets]")
 {
-    const fs::path path = "/usr/share/mricron/templates/ch2.nii.gz";
-    if (!fs::exists(path)) {
-        WARN(path.string() << " is absent (Debian package mricron-data); skipped");
-        return;
-    }
+    const fs::path path = cornrow::test::mricronFile("ch2.nii.gz");
     const core::Volume volume = loadNifti(path);
     CHECK(volume.dims() == glm::ivec3(181, 217, 181));
     CHECK(volume.spacing().x == Approx(1.0));

@@ -10,6 +10,7 @@
 #include "core/volume/volume_statistics.h"
 #include "datasets/volume_spec.h"
 #include "gradients/gradient_filter.h"
+#include "support/mricron_data.h"
 #include "support/scenes.h"
 #include "support/render_modes.h"
 
@@ -81,10 +82,7 @@ TEST_CASE("stiff transfer functions: pre-integration beats post-classification a
     const auto context = core::gl::HeadlessContext::create();
     std::vector<std::pair<std::string, core::Volume>> subjects;
     subjects.emplace_back("marschner-lobb", datasets::loadVolume("synthetic:marschner-lobb:n=48"));
-    if (std::filesystem::exists(kMri))
-        subjects.emplace_back("ch2bet", datasets::loadVolume(kMri));
-    else
-        WARN(kMri << " is missing (Debian's mricron-data): the MRI cases are skipped");
+    subjects.emplace_back("ch2bet", datasets::loadVolume(test::mricronFile("ch2bet.nii.gz")));
     for (const auto& [name, volume] : subjects) {
         const auto stats = core::computeStatistics(volume, 1);
         const core::IntensityWindow window = core::IntensityWindow::fromRange(stats.min, stats.max);
@@ -134,10 +132,7 @@ TEST_CASE("stiff transfer functions: pre-integration beats post-classification a
 
 TEST_CASE("the issue's scene: the MRI with a narrow band, one pixel per voxel column, along z", "[quality][slow]")
 {
-    if (!std::filesystem::exists(kMri)) {
-        WARN(kMri << " is missing (Debian's mricron-data): skipped");
-        return;
-    }
+    test::mricronFile("ch2bet.nii.gz");
     const auto context = core::gl::HeadlessContext::create();
     const auto mri = datasets::loadVolume(kMri);
     const auto stats = core::computeStatistics(mri, 1);
@@ -165,8 +160,7 @@ TEST_CASE("the pre-integration table: size and format against error and build ti
     const auto context = core::gl::HeadlessContext::create();
     std::vector<std::pair<std::string, core::Volume>> subjects;
     subjects.emplace_back("marschner-lobb", datasets::loadVolume("synthetic:marschner-lobb:n=48"));
-    if (std::filesystem::exists(kMri))
-        subjects.emplace_back("ch2bet", datasets::loadVolume(kMri));
+    subjects.emplace_back("ch2bet", datasets::loadVolume(test::mricronFile("ch2bet.nii.gz")));
     for (const auto& [name, volume] : subjects) {
         const auto stats = core::computeStatistics(volume, 1);
         core::Scene scene = test::sceneOf(volume, core::TransferFunction::preset("narrow-band"),

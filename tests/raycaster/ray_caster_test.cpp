@@ -236,10 +236,16 @@ TEST_CASE("gradients: precomputed against on-the-fly; jitter is deterministic", 
     WARN("lit ray cast, red RMSE against RGB16F gradients: RGB8 " << e8 << ", on the fly " << eLive);
     CHECK(e8 < 0.02);
     CHECK(eLive < 0.02);  // the same central differences, at samples instead of voxels
+    // Jitter: reproducible, and it moves the samples (against the same frame without it, every
+    // other lever equal), by less than a step's worth of change.
     const auto jitterA = cast(scene, v, {.step = 1.0, .jitter = true, .earlyExit = 0.99});
     const auto jitterB = cast(scene, v, {.step = 1.0, .jitter = true, .earlyExit = 0.99});
+    const auto still = cast(scene, v, {.step = 1.0, .jitter = false, .earlyExit = 0.99});
     CHECK(jitterA.pixels() == jitterB.pixels());
-    CHECK(core::rmse(jitterA, rgb8, core::Channels::Rgba) > 0.0);
+    const double moved = core::rmse(jitterA, still, core::Channels::Rgba);
+    INFO("jitter against none: RMSE " << moved);
+    CHECK(moved > 1e-4);
+    CHECK(moved < 0.05);
 }
 
 TEST_CASE("the ray caster honours the clip box and leaves no GL state behind", "[gl][raycaster]")

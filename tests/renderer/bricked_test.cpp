@@ -11,6 +11,7 @@
 #include "datasets/volume_spec.h"
 #include "renderer/scene_builder.h"
 #include "support/image_stats.h"
+#include "support/mricron_data.h"
 
 #include <catch2/catch.hpp>
 
@@ -118,11 +119,7 @@ TEST_CASE("bricked ray casting gives the unbricked image: Marschner-Lobb", "[gl]
 
 TEST_CASE("bricked ray casting gives the unbricked image: the MRI", "[gl][bricks]")
 {
-    const std::filesystem::path path = "/usr/share/mricron/templates/ch2bet.nii.gz";
-    if (!std::filesystem::exists(path)) {
-        WARN("skipped: needs mricron-data (" << path << ")");
-        return;
-    }
+    const std::filesystem::path path = test::mricronFile("ch2bet.nii.gz");
     const auto context = core::gl::HeadlessContext::create();
     const auto mri = datasets::loadVolume(path.string());
     checkBricksMatch(mri, casesFor("brain-surface", std::nullopt, 80.0, {66.5, 133.0}), {128, 128});

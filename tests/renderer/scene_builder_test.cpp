@@ -14,17 +14,21 @@ using namespace cornrow;
 
 TEST_CASE("the default window is the 0.5th to 99.5th percentile, so outliers do not blank the picture", "[renderer]")
 {
-    // 1000 voxels rising 0..99, and three bright outliers at 10000.
+    // 1000 voxels rising 0..999, and three bright outliers at 10000: the 0.5th percentile of the
+    // 1003 values is about 5, the 99.5th about 998. The bins are 10000/4096 = 2.44 wide, so a
+    // window from the data's minimum (0) or its maximum fails the checks, and so would one whose
+    // percentiles were off by more than a bin.
     core::Volume v("outliers", {1003, 1, 1}, {1, 1, 1}, core::VoxelType::Float32);
     for (int i = 0; i < 1000; ++i)
-        v.setValue(static_cast<std::size_t>(i), i * 0.099);
+        v.setValue(static_cast<std::size_t>(i), i);
     for (int i = 1000; i < 1003; ++i)
         v.setValue(static_cast<std::size_t>(i), 10000.0);
     renderer::SceneData data(v);
     CHECK(data.dataRange().upper() == Approx(10000.0));
     const core::IntensityWindow w = data.defaultWindow();
-    CHECK(w.lower() == Approx(0.5).margin(3.0));  // within one of 4096 bins of 10000
-    CHECK(w.upper() < 100.0);
+    const double bin = 10000.0 / 4096;
+    CHECK(w.lower() == Approx(5.0).margin(bin));
+    CHECK(w.upper() == Approx(998.0).margin(bin));
     const core::Scene scene = renderer::buildScene(data, renderer::Mode::Ray, {}, {});
     CHECK(scene.classifier.window.centre == w.centre);
     CHECK(scene.classifier.window.width == w.width);

@@ -6,6 +6,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include <filesystem>
 #include <fstream>
 
@@ -77,20 +79,26 @@ TEST_CASE("the classified table is premultiplied and opacity-corrected for its o
 {
     const core::TransferFunction tf({{0.0, {0.2, 0.4, 0.6, 0.0}}, {1.0, {1.0, 0.5, 0.25, 1.0}}}, "ramp-ish");
     const int n = 1024;
+    // Entry i stands for t = i / (n - 1), where the ramp's opacity is t and its colour linear
+    // between the two points; corrected for a distance `ratio` times ds0 the opacity is
+    // 1 - (1 - t)^ratio (CLI.md), and the colour is premultiplied by it. (Floats: 1e-6.)
     for (double ratio : {0.25, 1.0, 2.0}) {
         const auto table = core::classifiedLookupTable(tf, n, ratio, true);
-        const auto straight = tf.lookupTable(n);
         REQUIRE(table.size() == static_cast<std::size_t>(n));
         for (int i : {0, 1, 300, 512, 1022, 1023}) {
-            const double a = core::correctOpacity(straight[i].a, ratio);
-            CHECK(table[i].a == Approx(a).margin(1e-7));
-            CHECK(table[i].r == Approx(straight[i].r * a).margin(1e-7));
-            CHECK(table[i].b == Approx(straight[i].b * a).margin(1e-7));
+            const double t = i / double(n - 1);
+            const double a = 1.0 - std::pow(1.0 - t, ratio);
+            CHECK(table[i].a == Approx(a).margin(1e-6));
+            CHECK(table[i].r == Approx((0.2 + 0.8 * t) * a).margin(1e-6));
+            CHECK(table[i].g == Approx((0.4 + 0.1 * t) * a).margin(1e-6));
+            CHECK(table[i].b == Approx((0.6 - 0.35 * t) * a).margin(1e-6));
         }
         CHECK(table.back().a == 1.0f);  // opaque stays opaque at every distance
     }
+    // Uncorrected, the opacity is the function's own whatever the distance.
     const auto uncorrected = core::classifiedLookupTable(tf, n, 4.0, false);
-    CHECK(uncorrected[512].a == Approx(tf.lookupTable(n)[512].a));
+    CHECK(uncorrected[512].a == Approx(512.0 / 1023).margin(1e-6));
+    CHECK(uncorrected[512].r == Approx((0.2 + 0.8 * 512.0 / 1023) * 512.0 / 1023).margin(1e-6));
 }
 
 TEST_CASE("a transfer-function path that is a folder, or a file with text after its JSON, is an input error (issue 15)", "[core]")
