@@ -155,3 +155,7 @@ if(TARGET cornrow-view)
   set_tests_properties("app/readme: every viewer command of the README opens, draws and closes" PROPERTIES
                        LABELS "app;viewer" SKIP_RETURN_CODE 77 TIMEOUT 180)
 endif()
+
+# The rooms' build check: no GL header in a GL-free library, and the model's rooms in one direction.
+cornrow_add_test(design/rooms_test.cpp LABELS unit)
+target_compile_definitions(test_design_rooms PRIVATE CORNROW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
