@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(cornrow VERSION 0.1.0 LANGUAGES CXX)
 
 # cornrow: texture-slicing and ray-cast volume rendering, compared on equal terms.
-# See ../shared/DESIGN.md for the architecture; this file only wires the folders together.
+# See docs/design.md for the architecture; this file only wires the folders together.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -20,7 +20,7 @@ if(CORNROW_BUILD_EGL)
   target_link_libraries(cornrow-egl PRIVATE cornrow_context_egl cornrow_app)
 endif()
 
-# The desktop viewer: GLFW + GLX, its own executable (see DESIGN.md on GL providers). Dear ImGui is
+# The desktop viewer: GLFW + GLX, its own executable (see docs/design.md on GL providers). Dear ImGui is
 # Debian's libimgui-dev; its GLFW and OpenGL 3 backends ship as example sources and are compiled here.
 pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
 set(imgui_backends /usr/share/doc/libimgui-dev/examples/backends)

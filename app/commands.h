@@ -1,5 +1,5 @@
 #pragma once
-// The sub-commands of `cornrow` (../shared/CLI.md). Each takes the arguments after its name and
+// The sub-commands of `cornrow` (docs/cli.md). Each takes the arguments after its name and
 // returns the exit code; bad input throws core::InputError, which main() turns into exit code 2.
 
 #include <string>

@@ -1,5 +1,5 @@
 // `cornrow` and `cornrow-egl`: one program, two GL providers (chosen at link time). Maps errors to
-// the exit codes of ../shared/CLI.md: 0 success, 2 bad input or usage, 1 internal failure.
+// the exit codes of docs/cli.md: 0 success, 2 bad input or usage, 1 internal failure.
 
 #include "app/commands.h"
 #include "app/options.h"

@@ -1,5 +1,5 @@
 #pragma once
-// The volume spec of CLI.md: a path (.raw with sidecar or name pattern, .tif/.tiff, a folder of
+// The volume spec of docs/cli.md: a path (.raw with sidecar or name pattern, .tif/.tiff, a folder of
 // TIFFs, .nii/.nii.gz) or `synthetic:NAME[:key=value,...]`. Dispatches to the loader or generator.
 
 #include "core/volume/volume.h"

@@ -266,8 +266,8 @@ void RayIntegrator::skipTransparent(const Ray& ray, double t0, double length, in
 // and the opacity integrated exactly across it (core/scene/preintegration.h). So the error is the
 // scalar's linearisation and the lighting's, O(ds^2), however steep the transfer function.
 // (The stop at settings.opaqueAt: in double the sum reaches 1 exactly only some thirty optical
-// depths in, far inside an opaque object; 1 - 1e-9 made the lit MRI's reference 2.5 times faster
-// for an RMSE of 2e-9.)
+// depths in, far inside an opaque object, so the reference stops a hair before, its error far
+// below what it measures.)
 glm::dvec4 RayIntegrator::integrateExactly(const Ray& ray, double t0, double length) const
 {
     const auto at = [&](double a) { return ray.origin + ray.direction * (t0 + a); };

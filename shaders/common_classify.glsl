@@ -1,4 +1,4 @@
-// Classification shared by every GPU renderer (CLI.md): value -> window (common_window.glsl) ->
+// Classification shared by every GPU renderer (docs/cli.md): value -> window (common_window.glsl) ->
 // t -> transfer function -> opacity correction. The C++ twin is core/scene/classifier.h.
 // Features: OPACITY_CORRECTION, PRECLASSIFIED.
 uniform sampler1D uTransferFunction;

@@ -1,4 +1,4 @@
-// Intensity window (CLI.md), in texture units: t = clamp((v - (c - w/2)) / w, 0, 1). Width 0 is
+// Intensity window (docs/cli.md), in texture units: t = clamp((v - (c - w/2)) / w, 0, 1). Width 0 is
 // a step at c, never a division by zero. Twin of core/scene/intensity_window.h.
 uniform vec2 uWindow;  // (centre, width) in normalised texture units
 

@@ -1,6 +1,6 @@
 #pragma once
 // Assembles one GLSL stage as: `#version 330 core`, one `#define` per enabled feature, the shared
-// chunks in order, the stage file (STYLE.md, after Magnum). A scene's features become #defines,
+// chunks in order, the stage file (after Magnum). A scene's features become #defines,
 // never runtime branches; what a scene does not use is not compiled. Features are an enum, so a
 // misspelt one does not compile (and a test checks that every feature set is read by a stage of
 // its program). The composer remembers where each part starts so a compiler message can be traced

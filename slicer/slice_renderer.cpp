@@ -19,8 +19,8 @@ namespace cornrow::slicer {
 namespace {
 
 // Planes between two saturation passes: a pass costs about what one full-screen plane does, so
-// one every 16 planes adds a few percent where nothing saturates (on the lit MRI, step 1/2, every
-// 4 to 64 planes were within the noise; 16 leaves about 8 samples a pixel where 64 leaves 12).
+// one every 16 planes adds a few percent where nothing saturates, and stops pixels soon after
+// they saturate.
 constexpr std::size_t kPlanesPerSaturationCheck = 16;
 
 // The slicer's own texture units, after the shared chunks': the scalar (a stack or the 3D texture),

@@ -130,7 +130,7 @@ std::string paretoTable(const std::vector<Row>& rows, const std::string& scene)
     return s.str();
 }
 
-// For each mode, its fastest configuration at each error level (issue 8 asks for every mode's).
+// For each mode, its fastest configuration at each error level (every mode's, not only the front's).
 namespace {
 
 // With --brick-sizes: each bricked row after its baseline (frame time against brick size and

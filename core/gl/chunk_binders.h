@@ -32,7 +32,7 @@ inline const std::vector<std::string>& sharedChunks()
     return chunks;
 }
 
-// common_window.glsl: uWindow, the window in texture units. CPU twin: IntensityWindow::t
+// common_window.glsl: uWindow, the window in texture units. CPU twin: IntensityWindow::apply
 // (core/scene/intensity_window.h), on data values (core::TextureMapping turns one into the other).
 void bindWindow(const Program& program, SceneTextures& textures, const Classifier& classifier);
 

@@ -28,7 +28,7 @@ struct PassLoop {
 
 // Bricked frames check before every n-th pass, n such that a frame takes at most about this many
 // checks: a check is a pass and a wait (SaturationStencil::mark), so one before each of many
-// bricks costs more than their samples saved (bricks of 32 on the MRI: 130 checks took 300 ms).
+// small bricks costs more than their samples saved.
 inline constexpr std::size_t kChecksPerFrame = 32;
 inline std::size_t checkInterval(std::size_t passes) { return std::max<std::size_t>(1, (passes + kChecksPerFrame - 1) / kChecksPerFrame); }
 // The smallest rectangle (x, y, width, height) holding both.

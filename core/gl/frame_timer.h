@@ -1,5 +1,5 @@
 #pragma once
-// Frame timing, DESIGN.md: wall time (steady_clock) around glFinish, median and p90 of N frames
+// Frame timing (docs/design.md): wall time (steady_clock) around glFinish, median and p90 of N frames
 // after one warm-up frame; GL_TIME_ELAPSED only where the driver's queries are truthful
 // (GlInfo::timerQueriesTrusted), otherwise absent.
 

@@ -14,7 +14,7 @@ struct GlInfo {
     int max3DTextureSize = 0;
     int maxTextureSize = 0;
     // GL_TIME_ELAPSED is reported only where the driver's values can be believed: llvmpipe's are
-    // garbage (seen: about 690 s for one query, 0.56 ms for 12 ms of wall time).
+    // not (the README's Measurements say how far off).
     bool timerQueriesTrusted = false;
     bool khrDebug = false;
 };

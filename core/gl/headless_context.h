@@ -1,7 +1,7 @@
 #pragma once
 // A headless OpenGL 3.3 core context with functions loaded, current on the calling thread. One
 // interface, two back ends, chosen at link time because one process can hold only one GL provider
-// (libOSMesa's exported gl* symbols shadow libGL's, see ../shared/DESIGN.md):
+// (libOSMesa's exported gl* symbols shadow libGL's, see docs/design.md):
 //   osmesa_context.cpp  -> `cornrow`      (always software: Mesa llvmpipe)
 //   egl_context.cpp     -> `cornrow-egl`  (EGL device or surfaceless platform: a real GPU where
 //                                          the machine has one, llvmpipe otherwise)

@@ -1,6 +1,6 @@
 #pragma once
 // Thin RAII owners for GL object names (textures, framebuffers, vertex arrays, buffers): move-only,
-// deleted with their owner. Richer wrappers (Program, Texture, Framebuffer) build on these.
+// deleted with their owner. Richer wrappers (Program, VolumeTexture, Framebuffer) build on these.
 
 #include <GL/glew.h>
 

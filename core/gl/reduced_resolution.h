@@ -1,7 +1,6 @@
 #pragma once
 // Rendering at a fraction of the target's resolution, stretched back over the target with
-// bilinear filtering: where the image oversamples the volume (P1 of issue 8 has four pixels per
-// voxel face) the renderers draw at the volume's projected resolution (voxelMatchedScale) and
+// bilinear filtering: where the image oversamples the volume (as at four pixels per voxel face) the renderers draw at the volume's projected resolution (voxelMatchedScale) and
 // the upsampling adds the few pixels' error that interpolating a smooth image makes. Premultiplied
 // colour and alpha interpolate correctly. Scale 1 draws straight into the target.
 

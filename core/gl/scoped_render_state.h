@@ -1,6 +1,6 @@
 #pragma once
 // Saves every piece of GL state a renderer's draw call may change and restores it on scope exit,
-// so no GL state leaks out of a draw (STYLE.md): the program, vertex array and array buffer, the
+// so no GL state leaks out of a draw: the program, vertex array and array buffer, the
 // texture bindings of units 0-7 (1D, 2D, 3D, 2D array), the active unit, blending (enable,
 // functions, equations), depth test, face culling and winding, and the framebuffer bindings and viewport.
 

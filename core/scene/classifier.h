@@ -1,6 +1,9 @@
 #pragma once
-// Classification, CLI.md: value -> window -> t -> transfer function -> opacity correction. The
-// GLSL twin is shaders/common_classify.glsl; the CPU reference uses this one.
+// The classifier (docs/cli.md): value -> window -> t -> transfer function -> opacity correction,
+// post-classified or pre-integrated. The GLSL twin is shaders/common_classify.glsl (with
+// common_preintegrate.glsl); the CPU reference integrates the same transfer function and window
+// exactly across each sub-interval (core/scene/preintegration.h) instead of per sample, and
+// composites samples with these terms only where opacity correction is off.
 
 #include "core/scene/intensity_window.h"
 #include "core/scene/transfer_function.h"

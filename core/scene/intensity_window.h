@@ -1,5 +1,5 @@
 #pragma once
-// Intensity windowing, CLI.md: value -> t = clamp((value - (C - W/2)) / W, 0, 1). Width 0 is a
+// Intensity windowing, docs/cli.md: value -> t = clamp((value - (C - W/2)) / W, 0, 1). Width 0 is a
 // step at C (t = 1 at and above C), never a division by zero. The GLSL twin is
 // shaders/common_window.glsl; the two must agree (tested).
 

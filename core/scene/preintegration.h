@@ -1,6 +1,6 @@
 #pragma once
 // Emission-absorption over a segment whose scalar runs linearly from a front to a back value, for
-// the piecewise-linear transfer function of CLI.md, integrated exactly across its breakpoints
+// the piecewise-linear transfer function of docs/cli.md, integrated exactly across its breakpoints
 // (and across the window's clamp and a zero-width window's step), GL-free. One definition for the
 // reference renderer (which integrates every 1/16-voxel sub-interval this way) and for the
 // pre-integration table of the GPU modes (Engel, Kraus, Ertl 2001, "High-quality pre-integrated

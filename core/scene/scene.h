@@ -15,7 +15,7 @@ namespace cornrow::core {
 enum class Compositing { Dvr, Mip, Iso };
 
 // Early ray termination once the opacity reaches this: what the rest of the ray could still add
-// is below half an 8-bit level, so no PNG pixel changes (0.99 costs ~44 dB on issue 8's P1).
+// is below half an 8-bit level, so no PNG pixel changes (0.99 would cost visible error).
 inline constexpr double kDefaultEarlyExit = 1.0 - 1.0 / 510.0;
 
 struct Scene {

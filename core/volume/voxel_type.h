@@ -32,7 +32,7 @@ constexpr std::string_view toString(VoxelType type)
     return "?";
 }
 
-// Accepts the names of CLI.md (uint8 uint16 int16 float32).
+// Accepts the names of docs/cli.md (uint8 uint16 int16 float32).
 std::optional<VoxelType> parseVoxelType(std::string_view name);
 
 }  // namespace cornrow::core

@@ -157,7 +157,7 @@ TEST_CASE("bench refuses bad flags with exit 2", "[app][bench]")
     CHECK(slurp(dir / "stderr").find("--classifications") != std::string::npos);
     CHECK(run("bench --volume synthetic:sphere", dir) == 2);  // no --out
     CHECK(slurp(dir / "stderr").find("--out") != std::string::npos);
-    // A volume that does not load leaves no output folder (issue 15).
+    // A volume that does not load leaves no output folder.
     CHECK(run("bench --volume missing.nii --out " + (dir / "never").string(), dir) == 2);
     CHECK_FALSE(std::filesystem::exists(dir / "never"));
 }

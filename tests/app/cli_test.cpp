@@ -452,7 +452,7 @@ TEST_CASE("render: a CT preset brings its window in Hounsfield units; --window b
     CHECK(view.err.find("--view") != std::string::npos);
 }
 
-TEST_CASE("render's outputs are all or nothing: one that cannot be written stops it before any is (issue 15)", "[app]")
+TEST_CASE("render's outputs are all or nothing: one that cannot be written stops it before any is", "[app]")
 {
     const test::TempDir dir;
     std::filesystem::create_directory(dir / "dir.tif");

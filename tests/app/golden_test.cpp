@@ -1,6 +1,6 @@
 // The pictures do not move under a refactor: every scene of tests/golden/scenes.txt is rendered
 // again by `cornrow render` and compared, all four channels, with the image the commit before the
-// issue-13 restructuring rendered (tests/golden/NAME.tif, from tests/golden/make.sh).
+// first restructuring rendered (tests/golden/NAME.tif, from tests/golden/make.sh).
 #include "core/image/image_metrics.h"
 #include "core/image/image_io.h"
 #include "support/image_stats.h"

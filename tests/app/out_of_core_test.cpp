@@ -1,4 +1,4 @@
-// Out of core (issue 17): a RAW file twice the GPU budget and larger than any texture renders
+// Out of core: a RAW file twice the GPU budget and larger than any texture renders
 // bricked from its memory mapping, while the process's peak resident memory stays within the
 // budget plus 1 GiB. Minutes on two cores and 2 GiB of temporary disk: labelled long.
 #include "support/run_command.h"

@@ -352,7 +352,7 @@ TEST_CASE("loadTiff refuses bad input with one line naming the file", "[datasets
 
 }  // namespace cornrow
 
-TEST_CASE("TIFF headers that claim more than their file holds are refused before allocation (issue 15)", "[datasets]")
+TEST_CASE("TIFF headers that claim more than their file holds are refused before allocation", "[datasets]")
 {
     const cornrow::test::TempDir dir;
     // 65536 x 65536 (4 GiB) declared in a file of a few hundred bytes.

@@ -67,7 +67,7 @@ TEST_CASE("paths dispatch by extension; unknown ones are named", "[datasets]")
     CHECK_THROWS_AS(loadVolume(""), InputError);
 }
 
-// The findings of issue 15's outside fuzzing pass, each answered with one line and no large
+// The findings of an outside fuzzing pass, each answered with one line and no large
 // allocation.
 TEST_CASE("bad files found by fuzzing: headers that overclaim, FIFOs, devices, folders, wrapped sizes", "[datasets]")
 {

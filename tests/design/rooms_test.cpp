@@ -118,3 +118,19 @@ TEST_CASE("each room of the model includes only the rooms below it", "[design]")
                     }
             }
 }
+
+TEST_CASE("shaders/README.md names every file of the folder", "[design]")
+{
+    std::ifstream in(kRoot / "shaders" / "README.md");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::size_t files = 0;
+    for (const auto& entry : fs::directory_iterator(kRoot / "shaders")) {
+        const std::string name = entry.path().filename().string();
+        if (name == "README.md")
+            continue;
+        INFO(name);
+        CHECK(text.find("`" + name + "`") != std::string::npos);
+        ++files;
+    }
+    CHECK(files >= 18);
+}

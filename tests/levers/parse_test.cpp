@@ -34,7 +34,7 @@ TEST_CASE("defaults: the built-in scene, 512x512, one frame, opacity correction 
     CHECK_FALSE(o.scene.window);
 }
 
-TEST_CASE("the whole flag set of CLI.md parses", "[app]")
+TEST_CASE("the whole flag set of docs/cli.md parses", "[app]")
 {
     const auto o = parseRenderOptions(
         {"--volume", "synthetic:sphere", "--mode", "view", "--compositing", "iso", "--iso", "0.5",

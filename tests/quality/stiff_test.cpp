@@ -130,7 +130,7 @@ TEST_CASE("stiff transfer functions: pre-integration beats post-classification a
     }
 }
 
-TEST_CASE("the issue's scene: the MRI with a narrow band, one pixel per voxel column, along z", "[quality][slow]")
+TEST_CASE("the stiff scene: the MRI with a narrow band, one pixel per voxel column, along z", "[quality][slow]")
 {
     test::mricronFile("ch2bet.nii.gz");
     const auto context = core::gl::HeadlessContext::create();

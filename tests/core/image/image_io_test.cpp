@@ -86,7 +86,7 @@ TEST_CASE("a failed write leaves no file; unreadable images are input errors", "
     CHECK(files == 2);
 }
 
-TEST_CASE("image headers that claim more than their files hold are refused before allocation (issue 15)", "[core]")
+TEST_CASE("image headers that claim more than their files hold are refused before allocation", "[core]")
 {
     cornrow::test::TempDir dir;
     // A PNG of about 80 bytes declaring 30000 x 30000 RGBA: 3.6 GB it cannot hold.
@@ -101,7 +101,7 @@ TEST_CASE("image headers that claim more than their files hold are refused befor
     CHECK_THROWS_WITH(readImage(dir / "cut.png"), Catch::Contains("truncated PNG"));
 }
 
-TEST_CASE("a YCbCr TIFF with chroma subsampling is refused, not read past its rows (issue 15)", "[core]")
+TEST_CASE("a YCbCr TIFF with chroma subsampling is refused, not read past its rows", "[core]")
 {
     cornrow::test::TempDir dir;
     cornrow::test::writeSubsampledYCbCrTiff(dir / "ycbcr.tif");

@@ -81,7 +81,7 @@ TEST_CASE("the classified table is premultiplied and opacity-corrected for its o
     const int n = 1024;
     // Entry i stands for t = i / (n - 1), where the ramp's opacity is t and its colour linear
     // between the two points; corrected for a distance `ratio` times ds0 the opacity is
-    // 1 - (1 - t)^ratio (CLI.md), and the colour is premultiplied by it. (Floats: 1e-6.)
+    // 1 - (1 - t)^ratio (docs/cli.md), and the colour is premultiplied by it. (Floats: 1e-6.)
     for (double ratio : {0.25, 1.0, 2.0}) {
         const auto table = core::classifiedLookupTable(tf, n, ratio, true);
         REQUIRE(table.size() == static_cast<std::size_t>(n));
@@ -101,7 +101,7 @@ TEST_CASE("the classified table is premultiplied and opacity-corrected for its o
     CHECK(uncorrected[512].r == Approx((0.2 + 0.8 * 512.0 / 1023) * 512.0 / 1023).margin(1e-6));
 }
 
-TEST_CASE("a transfer-function path that is a folder, or a file with text after its JSON, is an input error (issue 15)", "[core]")
+TEST_CASE("a transfer-function path that is a folder, or a file with text after its JSON, is an input error", "[core]")
 {
     cornrow::test::TempDir dir;
     std::filesystem::create_directory(dir / "folder.json");
