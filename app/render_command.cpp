@@ -183,7 +183,7 @@ int runRender(const std::vector<std::string>& args)
         }
 
     const core::Volume volume = datasets::loadVolume(o.volume);
-    renderer::SceneData data(volume);
+    renderer::SceneCache data(volume);
     RenderSummary summary;
     core::Image image;
     core::IntensityWindow window;  // the scene's, for the black-image warning and the stats

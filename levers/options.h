@@ -25,7 +25,7 @@ enum class Command { Render, Bench, View };
 // One frame.
 struct FrameOptions {
     std::string volume = datasets::kDefaultVolumeSpec;
-    Mode mode = Mode::View;
+    Mode mode = Mode::ViewAligned;
     renderer::SceneSettings scene;
     renderer::Sampling sampling;
     core::CameraSettings camera;

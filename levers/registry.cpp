@@ -207,13 +207,13 @@ void addSampling(std::vector<Lever>& r)
                                "without it only a volume beyond the texture limit or the GPU budget, or lit with a gradient "
                                "volume beyond the memory, is bricked, at 128 (bench: each size after an unbricked baseline)",
                                .defaultText = "whole volume", .commands = {R, B, V}, .usedBy = gpuCompositing, .example = "32"},
-                   optional(integer("N", 2, 4096)), ref([](Options& o) -> auto& { return o.frame.sampling.brickSize; }));
+                   optional(integer("N", 2, 4096)), ref([](Options& o) -> auto& { return o.frame.sampling.bricking.size; }));
     r.emplace_back(Declaration{.name = "--gpu-budget", .help = "the texture memory bricks may take; a frame whose visible "
                                "bricks exceed it streams them, least recently used out first",
                                .defaultText = "the driver's memory less a quarter, else 2048", .commands = {R, B, V},
                                .usedBy = gpuCompositing, .single = true, .example = "512"},
                    optional(number("MiB", 1.0 / 16, 1 << 24, "MiB in 1/16..16777216")),
-                   ref([](Options& o) -> auto& { return o.frame.sampling.gpuBudgetMiB; }));
+                   ref([](Options& o) -> auto& { return o.frame.sampling.bricking.gpuBudgetMiB; }));
     r.emplace_back(Declaration{.name = "--render-scale", .benchName = "--render-scales", .help = "draw at S of the "
                                "resolution, in (0, 1], and upsample (auto: a pixel a voxel)",
                                .defaultText = "1", .commands = {R, B, V}, .usedBy = gpuCompositing, .example = "0.5"},
@@ -236,18 +236,18 @@ void addSlice(std::vector<Lever>& r)
                                              {"sagittal", core::SlicePlane::Sagittal}},
                                             {{"x", core::SlicePlane::Sagittal}, {"y", core::SlicePlane::Coronal},
                                              {"z", core::SlicePlane::Axial}}),
-                   ref([](Options& o) -> auto& { return o.frame.sampling.slicePlane; }));
+                   ref([](Options& o) -> auto& { return o.frame.sampling.slice.plane; }));
     r.emplace_back(Declaration{.name = "--slice-position", .help = "--mode slice: where along the plane's axis, in [0, 1] from "
                                "left, posterior or inferior",
                                .defaultText = "0.5", .commands = {R}, .usedBy = slice, .example = "0.25"},
                    number("F", 0.0, 1.0, "a position in [0, 1]"),
-                   ref([](Options& o) -> auto& { return o.frame.sampling.slicePosition; }));
+                   ref([](Options& o) -> auto& { return o.frame.sampling.slice.position; }));
     r.emplace_back(Declaration{.name = "--convention", .help = "--mode slice: the subject's right on the image's left "
                                "(radiological) or right (neurological) in axial and coronal slices",
                                .defaultText = "radiological", .commands = {R}, .usedBy = slice, .example = "neurological"},
                    choice<core::Convention>({{"radiological", core::Convention::Radiological},
                                              {"neurological", core::Convention::Neurological}}),
-                   ref([](Options& o) -> auto& { return o.frame.sampling.convention; }));
+                   ref([](Options& o) -> auto& { return o.frame.sampling.slice.convention; }));
     r.emplace_back(Declaration{.name = "--labels", .help = "the orientation letters (R/L, A/P, S/I) at the image's edges",
                                .defaultText = "on for --mode slice, off otherwise", .commands = {R}, .usedBy = all,
                                .scope = Scope::Output, .example = "on"},

@@ -7,7 +7,7 @@ std::string_view toString(Mode mode)
     switch (mode) {
     case Mode::Axis2D: return "axis2d";
     case Mode::Axis3D: return "axis3d";
-    case Mode::View: return "view";
+    case Mode::ViewAligned: return "view";
     case Mode::Ray: return "ray";
     case Mode::Reference: return "reference";
     case Mode::Slice: return "slice";

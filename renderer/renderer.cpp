@@ -13,7 +13,7 @@ slicer::SlicingMethod slicingMethod(Mode mode)
     switch (mode) {
     case Mode::Axis2D: return slicer::SlicingMethod::Axis2D;
     case Mode::Axis3D: return slicer::SlicingMethod::Axis3D;
-    case Mode::View: return slicer::SlicingMethod::ViewAligned;
+    case Mode::ViewAligned: return slicer::SlicingMethod::ViewAligned;
     default: throw core::InternalError(std::string(toString(mode)) + " is not a slicer");
     }
 }
@@ -41,16 +41,16 @@ int Renderer::brickSizeFor(Mode mode, const core::Scene& scene, const Sampling& 
 {
     Gpu& g = gpu();
     // The driver's memory less a quarter for targets and tables, or the stated default.
-    const std::size_t budget = s.gpuBudgetMiB ? static_cast<std::size_t>(*s.gpuBudgetMiB * (1 << 20))
+    const std::size_t budget = s.bricking.gpuBudgetMiB ? static_cast<std::size_t>(*s.bricking.gpuBudgetMiB * (1 << 20))
                                : g.reportedMemory ? *g.reportedMemory / 4 * 3
-                                                  : static_cast<std::size_t>(Sampling::kDefaultGpuBudgetMiB * (1 << 20));
+                                                  : static_cast<std::size_t>(Bricking::kDefaultGpuBudgetMiB * (1 << 20));
     g.textures.setGpuBudget(budget);
     const core::Volume& volume = *scene.volume;
     const std::optional<core::GradientPacking> gradients =
         scene.needsGradients() && !scene.gradientsOnTheFly ? std::optional(scene.gradientPacking) : std::nullopt;
-    int size = s.brickSize.value_or(0);
+    int size = s.bricking.size.value_or(0);
     std::string why = "--brick-size " + std::to_string(size);
-    if (!s.brickSize && mode != Mode::Slice) {
+    if (!s.bricking.size && mode != Mode::Slice) {
         const glm::ivec3 d = volume.dims();
         const core::GpuMemoryEstimate whole = core::estimateGpuMemory(volume);
         const std::size_t bytes = (mode == Mode::Axis2D ? whole.stacks2D : whole.scalar3D) +
@@ -64,7 +64,7 @@ int Renderer::brickSizeFor(Mode mode, const core::Scene& scene, const Sampling& 
             why = "its textures (" + mib(bytes) + " MiB) exceed --gpu-budget " + mib(budget) + " MiB";
         else
             return 0;
-        size = Sampling::kDefaultBrickSize;
+        size = Bricking::kDefaultSize;
     }
     if (size == 0)
         return 0;
@@ -99,7 +99,7 @@ Renderer::Gpu& Renderer::gpu()
 
 core::SliceFrame sliceFrameFor(const core::Volume& volume, const Sampling& s)
 {
-    return core::sliceFrame(volume.boxAxes().axes, volume.extent(), s.slicePlane, s.slicePosition, s.convention);
+    return core::sliceFrame(volume.boxAxes().axes, volume.extent(), s.slice.plane, s.slice.position, s.slice.convention);
 }
 
 FrameFacts Renderer::draw(Mode mode, const core::Scene& scene, const core::Camera& camera, const Sampling& s,

@@ -15,7 +15,7 @@ namespace cornrow::renderer {
 using core::SceneError;
 using core::Setting;
 
-const core::IntensityWindow& SceneData::dataRange()
+const core::IntensityWindow& SceneCache::dataRange()
 {
     if (!range_) {
         const auto stats = core::computeStatistics(volume_, 1);
@@ -24,7 +24,7 @@ const core::IntensityWindow& SceneData::dataRange()
     return *range_;
 }
 
-const core::IntensityWindow& SceneData::defaultWindow()
+const core::IntensityWindow& SceneCache::defaultWindow()
 {
     if (!defaultWindow_) {
         // 4096 bins: the percentiles are accurate to 1/4096 of the range.
@@ -37,7 +37,7 @@ const core::IntensityWindow& SceneData::defaultWindow()
     return *defaultWindow_;
 }
 
-const core::GradientVolume& SceneData::gradients(gradients::GradientMethod filter)
+const core::GradientVolume& SceneCache::gradients(gradients::GradientMethod filter)
 {
     auto it = gradients_.find(filter);
     // Whole where they fit memory; else by region, for bricks (the renderer then bricks).
@@ -74,7 +74,7 @@ void checkDrawable(Mode mode, const core::Scene& scene)
 
 }  // namespace
 
-core::Scene buildScene(SceneData& data, Mode mode, const SceneSettings& s, const Sampling& sampling)
+core::Scene buildScene(SceneCache& data, Mode mode, const SceneSettings& s, const Sampling& sampling)
 {
     checkSampling(mode, sampling);
     const core::Volume& volume = data.volume();

@@ -28,7 +28,7 @@ enum class GradientSource { Rgb8, Rgb16F, OnTheFly };
 // What the frame shows, as the user sets it.
 struct SceneSettings {
     // Data units; default: the transfer function's own window where it is in data units, else
-    // SceneData::defaultWindow(). Both at once are refused.
+    // SceneCache::defaultWindow(). Both at once are refused.
     std::optional<core::IntensityWindow> window;
     core::TransferFunction transferFunction = core::TransferFunction::preset("ramp");
     core::Classification classification = core::Classification::Post;
@@ -49,9 +49,9 @@ inline constexpr std::pair<double, double> kDefaultWindowPercentiles{0.005, 0.99
 // What the scenes of one volume derive from it, computed on first use and kept: its value range
 // and its gradient volume for each filter (the largest CPU object a scene holds). The volume
 // must outlive this object; the gradient volumes stay where they are while it lives.
-class SceneData {
+class SceneCache {
 public:
-    explicit SceneData(const core::Volume& volume) : volume_(volume) {}
+    explicit SceneCache(const core::Volume& volume) : volume_(volume) {}
     const core::Volume& volume() const { return volume_; }
     const core::IntensityWindow& dataRange();
     // The window a scene gets when none is given: the 0.5th to 99.5th percentile of the finite
@@ -69,6 +69,6 @@ private:
 
 // The scene `mode` renders. Throws core::SceneError, before any GL work and before computing
 // gradients, where `mode` cannot render it: the renderer's own refusal, and the sampling's.
-core::Scene buildScene(SceneData& data, Mode mode, const SceneSettings& settings, const Sampling& sampling);
+core::Scene buildScene(SceneCache& data, Mode mode, const SceneSettings& settings, const Sampling& sampling);
 
 }  // namespace cornrow::renderer

@@ -132,7 +132,7 @@ std::string varying(const std::vector<Sweep>& sweeps, const std::vector<const Va
 // Everything the reference's picture depends on: the value of every lever the registry marks as
 // changing the picture, what the volume's file held (its size, range and default window), and
 // the reference's step.
-std::string pictureKey(const Options& picture, const core::Volume& volume, renderer::SceneData& data, double referenceStep)
+std::string pictureKey(const Options& picture, const core::Volume& volume, renderer::SceneCache& data, double referenceStep)
 {
     levers::Json key{{"key", 5}, {"reference-step", referenceStep}};
     const core::IntensityWindow& range = data.dataRange();
@@ -224,7 +224,7 @@ private:
     std::vector<bench::Row>& rows_;
     std::vector<bench::SceneFacts>& scenes_;
     std::map<std::string, std::size_t>& refusals_;  // one line per kind of combination refused
-    renderer::SceneData data_;
+    renderer::SceneCache data_;
     renderer::Renderer renderer_;
     fs::path dir_;
     std::map<std::pair<int, int>, std::pair<bench::Roofline, bench::Roofline>> rooflines_;  // per image size

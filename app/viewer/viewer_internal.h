@@ -33,7 +33,7 @@ struct Viewer::Loaded {
         histogramMax = histogram.empty() ? 1.0f : std::max(*std::max_element(histogram.begin(), histogram.end()), 1e-6f);
     }
     core::Volume volume;
-    renderer::SceneData data;
+    renderer::SceneCache data;
     core::VolumeStatistics stats;
     std::vector<float> histogram;  // log counts over [stats.min, stats.max], for the editor
     float histogramMax = 1.0f;

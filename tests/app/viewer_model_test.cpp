@@ -141,7 +141,7 @@ TEST_CASE("view state: the JSON file reads back to the same state, every field",
 {
     ViewState s;
     s.frame.volume = "synthetic:sphere:n=20";
-    s.frame.mode = Mode::View;
+    s.frame.mode = Mode::ViewAligned;
     s.frame.scene.compositing = core::Compositing::Mip;
     s.frame.scene.iso = 0.25;
     s.frame.scene.window = core::IntensityWindow{-1.0 / 3, 0.7};
@@ -158,8 +158,8 @@ TEST_CASE("view state: the JSON file reads back to the same state, every field",
     s.frame.sampling.earlyExit = 0.9;
     s.frame.sampling.skipEmptySpace = false;
     s.frame.sampling.renderScale = {true, 1.0};
-    s.frame.sampling.brickSize = 40;
-    s.frame.sampling.gpuBudgetMiB = 96;
+    s.frame.sampling.bricking.size = 40;
+    s.frame.sampling.bricking.gpuBudgetMiB = 96;
     s.frame.camera = {core::Projection::Ortho, -12.5, 33.0, 1.75};
     s.frame.size = {300, 200};
     s.frame.camera.pan = {0.125, -0.5};
@@ -176,8 +176,8 @@ TEST_CASE("view state: the JSON file reads back to the same state, every field",
     CHECK(r == s);
     CHECK(r.frame.scene.window->centre == -1.0 / 3);
     CHECK(r.frame.scene.transferFunction.points()[1].rgba.b == 1.0 / 3);
-    CHECK(r.frame.sampling.brickSize == 40);
-    CHECK(r.frame.sampling.gpuBudgetMiB == 96.0);
+    CHECK(r.frame.sampling.bricking.size == 40);
+    CHECK(r.frame.sampling.bricking.gpuBudgetMiB == 96.0);
     CHECK(r.frame.scene.lighting.gradientThreshold == 0.05);
     ViewState elsewhere;
     elsewhere.viewer.screenshotDir = "/tmp";

@@ -197,7 +197,7 @@ TEST_CASE("the transfer function and the view state are saved and loaded back", 
     s.frame.camera = {core::Projection::Perspective, 31.5, -12.0, 1.4, core::View::Left, {0.1, -0.05}};
     s.frame.scene.lighting.specular = 0.6;
     s.viewer.split = true;
-    s.viewer.second = Mode::View;
+    s.viewer.second = Mode::ViewAligned;
     s.viewer.panelCollapsed = true;
     v.setState(s);
     settle(v);
@@ -225,7 +225,7 @@ TEST_CASE("the transfer function and the view state are saved and loaded back", 
     CHECK(r.frame.camera.pan == glm::dvec2(0.1, -0.05));
     CHECK(r.frame.camera.view == core::View::Left);
     CHECK(r.viewer.split);
-    CHECK(r.viewer.second == Mode::View);
+    CHECK(r.viewer.second == Mode::ViewAligned);
     CHECK(r.viewer.panelCollapsed);
     settle(v);
     CHECK(difference(v.frameImage(), saved) < 1e-6);
@@ -256,7 +256,7 @@ TEST_CASE("copy render command: cornrow render with that line draws the viewer's
         core::Compositing compositing;
     };
     for (const Case c : {Case{Mode::Ray, true, true, core::Compositing::Dvr}, Case{Mode::Axis2D, false, false, core::Compositing::Dvr},
-                         Case{Mode::View, true, false, core::Compositing::Mip}}) {
+                         Case{Mode::ViewAligned, true, false, core::Compositing::Mip}}) {
         ViewState s = v.state();
         s.frame.mode = c.mode;
         s.frame.scene.compositing = c.compositing;
@@ -398,7 +398,7 @@ TEST_CASE("a bricked frame streams over several turns, shown as it fills, and en
     test::TempDir dir;
     ViewState o = options(dir.path());
     o.frame.mode = renderer::Mode::Ray;
-    o.frame.sampling.brickSize = 8;  // 27 bricks of the 24^3 ball
+    o.frame.sampling.bricking.size = 8;  // 27 bricks of the 24^3 ball
     Viewer v(o);
     settle(v);  // each frame whole, in one turn: bricks of 8 take well under the default budget
     REQUIRE_FALSE(v.streaming());

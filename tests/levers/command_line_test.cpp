@@ -75,9 +75,9 @@ TEST_CASE("an isosurface, MIP and a slicer frame parse back to themselves", "[ap
 
     FrameOptions slice;
     slice.mode = Mode::Slice;
-    slice.sampling.slicePlane = core::SlicePlane::Sagittal;
-    slice.sampling.slicePosition = 0.25;
-    slice.sampling.convention = core::Convention::Neurological;
+    slice.sampling.slice.plane = core::SlicePlane::Sagittal;
+    slice.sampling.slice.position = 0.25;
+    slice.sampling.slice.convention = core::Convention::Neurological;
     slice.scene.window = core::IntensityWindow{40, 80};
     CHECK(roundTrip(slice) == slice);
 

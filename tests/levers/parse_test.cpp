@@ -42,7 +42,7 @@ TEST_CASE("the whole flag set of docs/cli.md parses", "[app]")
          "--opacity-correction", "off", "--jitter", "--early-exit", "1", "--projection", "ortho",
          "--azimuth", "45", "--elevation=-30", "--zoom", "2.5", "--size", "640x480", "--frames", "10",
          "--out", "a.png", "--out-float", "a.tif", "--stats", "a.json"});
-    CHECK(o.mode == Mode::View);
+    CHECK(o.mode == Mode::ViewAligned);
     CHECK(o.scene.compositing == cornrow::core::Compositing::Iso);
     CHECK(*o.scene.iso == 0.5);
     CHECK(*o.sampling.step == 0.125);

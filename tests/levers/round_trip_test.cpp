@@ -28,7 +28,7 @@ Mode modeFor(const Lever& l)
         if (l.usedBy(m))
             return m;
     FAIL(l.name() << " is used by no mode");
-    return Mode::View;
+    return Mode::ViewAligned;
 }
 
 std::vector<std::string> args(Command command, const Lever& l, Mode mode)
@@ -147,7 +147,7 @@ TEST_CASE("the state file is held to the flags' own ranges and names the key at 
     CHECK(error(R"({"split": true})").find("no such setting of frame") != std::string::npos);  // it is the viewer's
     // Saved and read back: the bricking the viewer takes.
     Options o;
-    o.frame.sampling.brickSize = 48;
-    o.frame.sampling.gpuBudgetMiB = 256;
+    o.frame.sampling.bricking.size = 48;
+    o.frame.sampling.bricking.gpuBudgetMiB = 256;
     CHECK(readLeversJson(leversJson(o, Command::View).dump(), "s", Command::View, base) == o);
 }

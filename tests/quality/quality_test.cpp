@@ -91,7 +91,7 @@ TEST_CASE("cornrows: axis-aligned error grows from azimuth 0 to 45, view-aligned
                    << ")";
         }
         WARN(report.str());
-        const int a2 = static_cast<int>(Mode::Axis2D), vw = static_cast<int>(Mode::View), ry = static_cast<int>(Mode::Ray);
+        const int a2 = static_cast<int>(Mode::Axis2D), vw = static_cast<int>(Mode::ViewAligned), ry = static_cast<int>(Mode::Ray);
         // The slice spacing along the ray grows by sqrt(2) and the planes turn 45 degrees away
         // from the view: a clear factor in error and in its striped part.
         CHECK(e[a2][1] > 2.0 * e[a2][0]);
@@ -150,7 +150,7 @@ TEST_CASE("the ray caster at step 1/8 and the view-aligned slicer at matched spa
         v.size = {64, 64};
         const auto reference = referenceOf(scene, v);
         const double ray = core::psnr(errorOf(Mode::Ray, scene, v, reference, test::stepOf(1.0 / 8)));
-        const double view = core::psnr(errorOf(Mode::View, scene, v, reference, test::stepOf(1.0 / 8)));
+        const double view = core::psnr(errorOf(Mode::ViewAligned, scene, v, reference, test::stepOf(1.0 / 8)));
         WARN(subject.label << ": PSNR against the reference at spacing 1/8: ray " << ray << " dB, view " << view << " dB");
         // float32 textures and targets, 1/8 against 1/16 voxel: the sampling error left is about
         // a quarter of the 1/8 step's (order 2), well under 1e-3 RMS.

@@ -143,9 +143,9 @@ TEST_CASE("the stiff scene: the MRI with a narrow band, one pixel per voxel colu
     double own = 0.0;
     const core::Image reference = checkedReference(scene, v, own);
     const double rayPre = psnrOf(Mode::Ray, scene, core::Classification::Preintegrated, v, 1.0, reference);
-    const double viewPre = psnrOf(Mode::View, scene, core::Classification::Preintegrated, v, 1.0, reference);
+    const double viewPre = psnrOf(Mode::ViewAligned, scene, core::Classification::Preintegrated, v, 1.0, reference);
     const double rayPost = psnrOf(Mode::Ray, scene, core::Classification::Post, v, 0.25, reference);
-    const double viewPost = psnrOf(Mode::View, scene, core::Classification::Post, v, 0.25, reference);
+    const double viewPost = psnrOf(Mode::ViewAligned, scene, core::Classification::Post, v, 0.25, reference);
     WARN("ch2bet, narrow band, ortho along z: reference's own PSNR " << own << " dB; pre-integrated at step 1: ray "
          << rayPre << " dB, view " << viewPre << " dB; post at step 1/4: ray " << rayPost << " dB, view " << viewPost << " dB");
     CHECK(own >= 55.0);

@@ -47,7 +47,7 @@ renderer::SceneSettings settingsFor(core::Compositing compositing, bool lit, con
 // RMSE of every bricked case against the unbricked frame, in every mode that draws it.
 void checkBricksMatch(const core::Volume& volume, const std::vector<Case>& cases, glm::ivec2 size)
 {
-    renderer::SceneData data(volume);
+    renderer::SceneCache data(volume);
     renderer::Renderer renderer(volume);
     for (const renderer::Mode mode : kModes)
         for (const Case& c : cases) {
@@ -62,7 +62,7 @@ void checkBricksMatch(const core::Volume& volume, const std::vector<Case>& cases
             const core::Image whole = renderer.render(mode, scene, camera, sampling, size);
             REQUIRE(test::maxValue(whole) > 0.2);  // a picture, not a blank that anything matches
             for (int brickSize : {16, 17, 64}) {
-                sampling.brickSize = brickSize;
+                sampling.bricking.size = brickSize;
                 const core::Image bricked = renderer.render(mode, scene, camera, sampling, size);
                 const double e = core::rmse(bricked, whole, core::Channels::Rgba);
                 INFO(volume.name() << ", " << toString(mode) << ", " << c.name << ", brick size " << brickSize << ": RMSE " << e);
@@ -101,7 +101,7 @@ std::vector<Case> casesFor(const std::string& tf, std::optional<core::IntensityW
 struct SmallScene {
     std::unique_ptr<core::gl::HeadlessContext> context = core::gl::HeadlessContext::create();
     core::Volume ml = datasets::loadVolume("synthetic:marschner-lobb:n=41");
-    renderer::SceneData data{ml};
+    renderer::SceneCache data{ml};
     renderer::Renderer renderer{ml};
     glm::ivec2 size{64, 64};
     core::Camera camera = core::makeCamera({core::Projection::Perspective, 30.0, 20.0, 1.0, core::View::Superior}, ml.extent(),
@@ -137,7 +137,7 @@ TEST_CASE("bricked early termination stops each pixel within its bound, in every
         sampling.earlyExit = 1.0;
         const core::Image all = renderer.render(mode, scene, camera, sampling, size);
         sampling.earlyExit = 0.95;
-        sampling.brickSize = 16;
+        sampling.bricking.size = 16;
         const core::Image stopped = renderer.render(mode, scene, camera, sampling, size);
         // What a pixel leaves out after reaching 0.95 is at most 0.05 of each channel.
         INFO(toString(mode));
@@ -165,7 +165,7 @@ TEST_CASE("a bricked ray stops at the brick where its pixel saturates or meets t
         renderer::Sampling sampling;
         sampling.earlyExit = 0.95;
         const double whole = samples(*scene, sampling);
-        sampling.brickSize = 8;
+        sampling.bricking.size = 8;
         const double bricked = samples(*scene, sampling);
         sampling.earlyExit = 1.0;
         const double everySample = samples(*scene, sampling);
@@ -185,8 +185,8 @@ TEST_CASE("bricks stream through a budget smaller than the volume, with the same
     sampling.earlyExit = 1.0;
     const core::Image whole = renderer.render(renderer::Mode::Ray, scene, camera, sampling, size);
     // 27 bricks of 16 (18^3 texels of R32F and RGB16F: 57 KiB each), within a quarter of them.
-    sampling.brickSize = 16;
-    sampling.gpuBudgetMiB = 0.4;
+    sampling.bricking.size = 16;
+    sampling.bricking.gpuBudgetMiB = 0.4;
     for (int frame = 0; frame < 2; ++frame) {
         const core::Image streamed = renderer.render(renderer::Mode::Ray, scene, camera, sampling, size);
         CHECK(core::rmse(streamed, whole, core::Channels::Rgba) <= 1e-5);
@@ -200,12 +200,12 @@ TEST_CASE("a budget smaller than one brick is refused, naming the budget and the
 {
     const auto context = core::gl::HeadlessContext::create();
     const auto ml = datasets::loadVolume("synthetic:marschner-lobb:n=41");
-    renderer::SceneData data(ml);
+    renderer::SceneCache data(ml);
     renderer::Renderer renderer(ml);
     const core::Scene scene = renderer::buildScene(data, renderer::Mode::Ray, {}, {});
     renderer::Sampling sampling;
-    sampling.brickSize = 32;
-    sampling.gpuBudgetMiB = 0.0625;
+    sampling.bricking.size = 32;
+    sampling.bricking.gpuBudgetMiB = 0.0625;
     const core::Camera camera = core::makeCamera({}, ml.extent(), {16, 16}, ml.boxAxes().axes);
     CHECK_THROWS_WITH(renderer.render(renderer::Mode::Ray, scene, camera, sampling, {16, 16}),
                       Catch::Contains("--gpu-budget 0.06 MiB") && Catch::Contains("--brick-size 32"));
@@ -229,7 +229,7 @@ TEST_CASE("a bricked frame drawn a brick a call is the frame drawn in one, in ev
             INFO(toString(mode) << ", " << v.tf << ", bricks of " << v.brickSize << ", render scale " << v.renderScale);
             const core::Scene scene = renderer::buildScene(data, mode, settingsFor(core::Compositing::Dvr, true, v.tf, {}, {}), {});
             renderer::Sampling sampling;
-            sampling.brickSize = v.brickSize;
+            sampling.bricking.size = v.brickSize;
             sampling.earlyExit = 0.95;
             sampling.renderScale.fixed = v.renderScale;
             const renderer::FrameFacts whole = renderer.draw(mode, scene, camera, sampling, target);

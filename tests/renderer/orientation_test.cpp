@@ -94,7 +94,7 @@ core::Volume markerVolume()
 core::Image renderOf(Mode mode, const core::Volume& volume, core::Compositing compositing, bool lit, core::View view,
                      double azimuth, double elevation, glm::ivec2 size)
 {
-    renderer::SceneData data(volume);
+    renderer::SceneCache data(volume);
     renderer::SceneSettings settings;
     settings.window = core::IntensityWindow{0.5, 1.0};
     settings.transferFunction = core::TransferFunction::preset("mid-band");
@@ -182,18 +182,18 @@ TEST_CASE("the 2D slice puts the subject's right where the convention says, in e
         const auto path = dir.path() / (std::string(order.codes) + ".nii");
         writeInOrder(path, ras, order);
         const core::Volume volume = datasets::loadVolume(path.string());
-        renderer::SceneData data(volume);
+        renderer::SceneCache data(volume);
         renderer::SceneSettings settings;
         settings.window = core::IntensityWindow{0.5, 1.0};
         renderer::Renderer r(volume);
         for (const auto convention : {core::Convention::Radiological, core::Convention::Neurological}) {
             renderer::Sampling s;
-            s.convention = convention;
+            s.slice.convention = convention;
             // Through the marker: axial at z 9.5 of 12, coronal at y 11 of 14.
             const std::pair<core::SlicePlane, double> planes[] = {{core::SlicePlane::Axial, 9.5 / 12}, {core::SlicePlane::Coronal, 11.0 / 14}};
             for (const auto& [plane, position] : planes) {
-                s.slicePlane = plane;
-                s.slicePosition = position;
+                s.slice.plane = plane;
+                s.slice.position = position;
                 const core::Scene scene = renderer::buildScene(data, Mode::Slice, settings, s);
                 const glm::dvec2 c = brightCentre(r.render(Mode::Slice, scene, core::Camera{}, s, {32, 32}));
                 INFO(order.codes << " " << core::toString(plane) << ": marker at " << c.x << ", " << c.y);
@@ -202,8 +202,8 @@ TEST_CASE("the 2D slice puts the subject's right where the convention says, in e
                 CHECK(c.y > 0.1);
             }
             // Sagittal: anterior on the left, superior up, either convention.
-            s.slicePlane = core::SlicePlane::Sagittal;
-            s.slicePosition = 12.5 / 16;
+            s.slice.plane = core::SlicePlane::Sagittal;
+            s.slice.position = 12.5 / 16;
             const core::Scene scene = renderer::buildScene(data, Mode::Slice, settings, s);
             const glm::dvec2 c = brightCentre(r.render(Mode::Slice, scene, core::Camera{}, s, {32, 32}));
             INFO(order.codes << " sagittal: marker at " << c.x << ", " << c.y);

@@ -23,7 +23,7 @@ TEST_CASE("the default window is the 0.5th to 99.5th percentile, so outliers do 
         v.setValue(static_cast<std::size_t>(i), i);
     for (int i = 1000; i < 1003; ++i)
         v.setValue(static_cast<std::size_t>(i), 10000.0);
-    renderer::SceneData data(v);
+    renderer::SceneCache data(v);
     CHECK(data.dataRange().upper() == Approx(10000.0));
     const core::IntensityWindow w = data.defaultWindow();
     const double bin = 10000.0 / 4096;
@@ -37,12 +37,12 @@ TEST_CASE("the default window is the 0.5th to 99.5th percentile, so outliers do 
     core::Volume two("two", {10, 10, 10}, {1, 1, 1}, core::VoxelType::UInt8);
     for (std::size_t i = 0; i < two.voxelCount(); i += 2)
         two.setValue(i, 200.0);
-    renderer::SceneData twoData(two);
+    renderer::SceneCache twoData(two);
     CHECK(twoData.defaultWindow().lower() == Approx(0.0).margin(0.1));
     CHECK(twoData.defaultWindow().upper() == Approx(200.0).margin(0.1));
     // A constant volume: the range (width 0), never NaN.
     core::Volume flat("flat", {4, 4, 4}, {1, 1, 1}, core::VoxelType::UInt8);
-    renderer::SceneData flatData(flat);
+    renderer::SceneCache flatData(flat);
     CHECK(flatData.defaultWindow().width == 0.0);
 }
 
@@ -51,7 +51,7 @@ TEST_CASE("CT presets are in Hounsfield units and bring their own window; --wind
     core::Volume ct("ct", {8, 8, 8}, {1, 1, 1}, core::VoxelType::Int16);
     for (std::size_t i = 0; i < ct.voxelCount(); ++i)
         ct.setValue(i, i % 2 ? 1200.0 : -1000.0);  // bone and air
-    renderer::SceneData data(ct);
+    renderer::SceneCache data(ct);
     for (const std::string name : {"ct-bone", "ct-soft-tissue", "ct-lung", "ct-skin"}) {
         INFO(name);
         CHECK(core::TransferFunction::presetInDataUnits(name));

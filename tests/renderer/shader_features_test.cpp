@@ -73,7 +73,7 @@ TEST_CASE("every feature a program is compiled with is read by one of its stages
     std::size_t frames = 0;
     std::set<shaders::Feature> used;
     for (const core::Volume* volume : {&ml, &sphere}) {
-    renderer::SceneData data(*volume);
+    renderer::SceneCache data(*volume);
     renderer::Renderer renderer(*volume);
     for (const renderer::Mode mode : renderer::kAllModes) {
         if (!renderer::onGpu(mode))
@@ -92,7 +92,7 @@ TEST_CASE("every feature a program is compiled with is read by one of its stages
                 sampling.jitter = v.jitter;
                 sampling.step = 0.5;
                 if (v.bricked)
-                    sampling.brickSize = 12;
+                    sampling.bricking.size = 12;
                 try {
                     const core::Scene scene = renderer::buildScene(data, mode, s, sampling);
                     const core::Camera camera = core::makeCamera({v.projection, 30.0, 20.0, 1.0, core::View::Superior},

@@ -110,9 +110,9 @@ TEST_CASE("thousands of faint slices: float targets hold the image, 8-bit target
     const auto reference = test::renderWith(Mode::Reference, scene, v, test::stepOf(1.0 / 16));
     renderer::Sampling sampling;
     sampling.slices = 4000;  // 1/125 voxel apart: each slice carries about 1e-4 of opacity
-    const auto f32 = test::renderWith(Mode::View, scene, v, sampling);
-    const auto f16 = test::renderWith(Mode::View, scene, v, sampling, core::gl::ColorFormat::RGBA16F);
-    const auto u8 = test::renderWith(Mode::View, scene, v, sampling, core::gl::ColorFormat::RGBA8);
+    const auto f32 = test::renderWith(Mode::ViewAligned, scene, v, sampling);
+    const auto f16 = test::renderWith(Mode::ViewAligned, scene, v, sampling, core::gl::ColorFormat::RGBA16F);
+    const auto u8 = test::renderWith(Mode::ViewAligned, scene, v, sampling, core::gl::ColorFormat::RGBA8);
     const double e32 = core::rmse(f32, reference), e16 = core::rmse(f16, reference), e8 = core::rmse(u8, reference);
     WARN("4000 view-aligned slices, RMSE against the reference: RGBA32F " << e32 << ", RGBA16F " << e16 << ", RGBA8 "
          << e8 << " (mean alpha: reference " << test::mean(reference, 3) << ", 8-bit " << test::mean(u8, 3) << ")");
@@ -144,7 +144,7 @@ TEST_CASE("stiff transfer functions, zero window width, zero gradients", "[stabi
     // The slicers differ from the reference only along the box's silhouette, where their planes
     // end (4e-3 RMSE at 48x48 on llvmpipe 22.3, the whole box in view).
     checkAllModes(lit.scene, v, 6e-3, "constant lit");
-    const auto image = test::renderWith(Mode::View, lit.scene, v);
+    const auto image = test::renderWith(Mode::ViewAligned, lit.scene, v);
     CHECK(image.at(24, 24).r == Approx(0.6 * image.at(24, 24).a).epsilon(1e-4));  // unlit colour
 }
 
@@ -197,7 +197,7 @@ TEST_CASE("one-voxel-thick and 1x1x1 volumes, 100:1 spacing", "[stability]")
     test::ViewSettings axial;
     axial.size = {8, 8};
     CHECK(test::renderWith(Mode::Ray, scene, axial).at(4, 4).a == Approx(0.5).epsilon(1e-5));
-    CHECK(test::renderWith(Mode::View, scene, axial).at(4, 4).a == Approx(0.5).epsilon(1e-5));
+    CHECK(test::renderWith(Mode::ViewAligned, scene, axial).at(4, 4).a == Approx(0.5).epsilon(1e-5));
     const auto anisotropic = datasets::loadVolume("synthetic:sphere:dims=32x32x8,spacing=1,1,100");
     checkAllModes(test::sceneOf(anisotropic, faint, {0.5, 1.0}), v, 0.05, "spacing 100:1");
 }

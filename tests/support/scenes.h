@@ -13,7 +13,7 @@ namespace cornrow::test {
 inline core::Scene sceneOf(const core::Volume& volume, const core::TransferFunction& tf,
                            core::IntensityWindow window = {0.5, 1.0}, renderer::Mode mode = renderer::Mode::Ray)
 {
-    renderer::SceneData data(volume);
+    renderer::SceneCache data(volume);
     renderer::SceneSettings settings;
     settings.window = window;
     settings.transferFunction = tf;
