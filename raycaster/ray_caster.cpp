@@ -324,16 +324,14 @@ void RayCaster::drawBricks(const core::Scene& scene, const core::Camera& camera,
         const core::Box& part = drawn[i].part;
         return core::gl::screenRectangle({part.min - margin, part.max + margin}, camera, target.size());
     };
-    const std::size_t next = core::gl::drawPasses(
+    runPasses(
         {.count = passes,
          .span = span,
-         .checkBefore = [&](std::size_t i) { return checks && i % every == 0; },
+         .checks = checks,
+         .checkEvery = every,
+         .rectangle = rectangle,
          .check =
-             [&](std::size_t i) {
-                 // Over the rectangles of the bricks up to the next check.
-                 glm::ivec4 checked = rectangle(i);
-                 for (std::size_t j = i + 1; j < std::min(i + every, passes); ++j)
-                     checked = core::gl::rectangleUnion(checked, rectangle(j));
+             [&](std::size_t, const glm::ivec4& checked) {
                  saturation_.mark(*saturated, target, doneAt, checked, kCompositeUnit);
                  passState();
              },
@@ -346,9 +344,7 @@ void RayCaster::drawBricks(const core::Scene& scene, const core::Camera& camera,
                  drawBrick(scene, caster, *layout, drawn[i].brick);
                  glDrawArrays(GL_TRIANGLES, static_cast<GLint>(36 * i), 36);
              }},
-        clock_);
-    if (bricked)
-        bricks_.next = next;
+        bricked);
     glDisable(GL_DEPTH_CLAMP);
     glDisable(GL_STENCIL_TEST);
     glBlendEquation(GL_FUNC_ADD);

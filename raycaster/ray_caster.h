@@ -53,10 +53,7 @@ int brickApron(const core::Scene& scene, const RayCastSettings& settings);
 // rectangles of the bricks up to the next check, and their rays there are not cast.
 class RayCaster : public core::gl::PassRenderer {
 public:
-    RayCaster(core::gl::ProgramCache& programs, core::gl::SceneTextures& textures)
-        : programs_(programs), textures_(textures)
-    {
-    }
+    using PassRenderer::PassRenderer;
 
     // Clears `target` (or, for a bricked frame drawn in parts, goes on with it) and casts one ray
     // per pixel into it. Throws SceneError for what the ray caster cannot show (gradient display).
@@ -102,8 +99,6 @@ private:
     unsigned proxyGeneration_ = 0;  // of the textures' EmptySpace it was built from
     std::vector<glm::vec3> proxy_;
     GLsizei proxyVertexCount_ = 0;
-    core::gl::ProgramCache& programs_;
-    core::gl::SceneTextures& textures_;
     core::gl::VertexArrayName proxyArray_ = core::gl::makeVertexArray();
     core::gl::BufferName proxyVertices_ = core::gl::makeBuffer();
     core::gl::VertexArrayName emptyArray_ = core::gl::makeVertexArray();

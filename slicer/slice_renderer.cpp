@@ -153,17 +153,19 @@ void SliceRenderer::markSaturated(const core::gl::Program& saturated, const core
 void SliceRenderer::drawVisibleFaces(const Frame& frame, bool farthest)
 {
     const core::Box box = frame.scene.worldBox();
-    const glm::mat4 viewProjection(frame.camera.viewProjection());
+    // The faces' programs take the planes' vertex stage.
+    const auto facesProgram = [&](const char* fragmentStage) -> const core::gl::Program& {
+        const core::gl::Program& p =
+            programs_.get({.vertexStage = "slicer_slices.vert", .fragmentStage = fragmentStage, .chunks = {}, .features = {}});
+        p.use();
+        p.set("uViewProjection", glm::mat4(frame.camera.viewProjection()));
+        p.set("uBoxMin", glm::vec3(box.min));
+        p.set("uBoxSize", glm::vec3(box.size()));
+        return p;
+    };
     // The nearest visible face per pixel, pulled a little towards the camera so that rounding
     // keeps, rather than drops, the fragments on it.
-    const core::gl::Program& depth = programs_.get({.vertexStage = "slicer_slices.vert",
-                                                    .fragmentStage = "slicer_depth.frag",
-                                                    .chunks = {},
-                                                    .features = {}});
-    depth.use();
-    depth.set("uViewProjection", viewProjection);
-    depth.set("uBoxMin", glm::vec3(box.min));
-    depth.set("uBoxSize", glm::vec3(box.size()));
+    facesProgram("slicer_depth.frag");
     glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
@@ -183,15 +185,7 @@ void SliceRenderer::drawVisibleFaces(const Frame& frame, bool farthest)
     glDisable(GL_STENCIL_TEST);
     const float lowest[4] = {-std::numeric_limits<float>::max(), 0.0f, 0.0f, 0.0f};
     glClearBufferfv(GL_COLOR, 0, lowest);
-    const core::gl::Program& far = programs_.get({.vertexStage = "slicer_slices.vert",
-                                                  .fragmentStage = "slicer_farthest.frag",
-                                                  .chunks = {},
-                                                  .features = {}});
-    far.use();
-    far.set("uViewProjection", viewProjection);
-    far.set("uBoxMin", glm::vec3(box.min));
-    far.set("uBoxSize", glm::vec3(box.size()));
-    far.set("uPlaneNormal", glm::vec3(frame.plan.normal));
+    facesProgram("slicer_farthest.frag").set("uPlaneNormal", glm::vec3(frame.plan.normal));
     glEnable(GL_BLEND);
     glBlendEquation(GL_MAX);
     glBlendFunc(GL_ONE, GL_ONE);
@@ -584,15 +578,14 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     };
     // Bricked, a check is before every n-th brick, over the rectangles up to the next one.
     const std::size_t every = bricked ? core::gl::checkInterval(passes.size()) : 1;
-    const std::size_t next = core::gl::drawPasses(
+    runPasses(
         {.count = passes.size(),
          .span = bricked ? settings.span : core::BrickSpan{},
-         .checkBefore = [&](std::size_t i) { return frame.checks && i % every == 0; },
+         .checks = frame.checks,
+         .checkEvery = every,
+         .rectangle = [&](std::size_t i) { return passes[i].checked; },
          .check =
-             [&](std::size_t i) {
-                 glm::ivec4 checked = passes[i].checked;
-                 for (std::size_t j = i + 1; j < std::min(i + every, passes.size()); ++j)
-                     checked = core::gl::rectangleUnion(checked, passes[j].checked);
+             [&](std::size_t i, const glm::ivec4& checked) {
                  markSaturated(*saturated, target, earlyExit, checked, passes[i].nextPlane);
                  glBindFramebuffer(GL_FRAMEBUFFER, saturation_.composite());
                  compositeState(frame);
@@ -603,9 +596,7 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
                  drawPass(frame, passes[i], drawRun);
                  current = nullptr;
              }},
-        clock_);
-    if (bricked)
-        bricks_.next = next;
+        bricked);
     glDisable(GL_STENCIL_TEST);
     glDisable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);

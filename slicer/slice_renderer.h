@@ -40,10 +40,7 @@ namespace cornrow::slicer {
 
 class SliceRenderer : public core::gl::PassRenderer {
 public:
-    SliceRenderer(core::gl::ProgramCache& programs, core::gl::SceneTextures& textures)
-        : programs_(programs), textures_(textures)
-    {
-    }
+    using PassRenderer::PassRenderer;
 
     // Clears `target` (or, for a bricked frame drawn in parts, goes on with it) and composites the
     // slices into it. Throws SceneError for settings the slicer cannot render (isosurfaces, too
@@ -130,8 +127,6 @@ private:
     core::gl::TextureName farthestTexture_;  // R32F: the farthest visible offset along the normal
     core::gl::FramebufferName farthest_;
     std::uint64_t samples_ = 0;
-    core::gl::ProgramCache& programs_;
-    core::gl::SceneTextures& textures_;
     core::gl::VertexArrayName vertexArray_ = core::gl::makeVertexArray();
     core::gl::BufferName vertices_ = core::gl::makeBuffer();
 };

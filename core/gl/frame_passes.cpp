@@ -17,9 +17,12 @@ std::size_t drawPasses(const PassLoop& loop, StageClock* clock)
 {
     SpanClock spanClock(loop.span);
     for (std::size_t i = std::min(loop.span.first, loop.count); i < loop.count; ++i) {
-        if (i > 0 && loop.checkBefore(i)) {
+        if (i > 0 && loop.checks && i % loop.checkEvery == 0) {
+            glm::ivec4 checked = loop.rectangle(i);
+            for (std::size_t j = i + 1; j < std::min(i + loop.checkEvery, loop.count); ++j)
+                checked = rectangleUnion(checked, loop.rectangle(j));
             lap(clock, Stage::Sampling);
-            loop.check(i);
+            loop.check(i, checked);
             lap(clock, Stage::Saturation);
         }
         loop.draw(i);

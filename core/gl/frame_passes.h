@@ -6,6 +6,8 @@
 // frame may be drawn in parts, core::BrickSpan), and the stages booked to the bench's clock.
 
 #include "core/bricks/brick_order.h"
+#include "core/gl/program_cache.h"
+#include "core/gl/scene_textures.h"
 #include "core/gl/stage_clock.h"
 
 #include <glm/glm.hpp>
@@ -20,9 +22,12 @@ namespace cornrow::core::gl {
 struct PassLoop {
     std::size_t count = 0;  // the frame's passes
     BrickSpan span;         // which of them this call draws
-    // Whether a saturation check precedes pass i (i > 0), and the check.
-    std::function<bool(std::size_t)> checkBefore;
-    std::function<void(std::size_t)> check;
+    // Early termination: a saturation check before every `checkEvery`-th pass (never the first),
+    // over the screen rectangles of the passes up to the next check.
+    bool checks = false;
+    std::size_t checkEvery = 1;
+    std::function<glm::ivec4(std::size_t)> rectangle;
+    std::function<void(std::size_t, const glm::ivec4&)> check;
     std::function<void(std::size_t)> draw;
 };
 
@@ -41,6 +46,8 @@ std::size_t drawPasses(const PassLoop& loop, StageClock* clock);
 // The interface the Renderer facade drives both kinds of renderer through.
 class PassRenderer {
 public:
+    // Both draw with the volume's compiled programs and uploaded textures (renderer/renderer.h).
+    PassRenderer(ProgramCache& programs, SceneTextures& textures) : programs_(programs), textures_(textures) {}
     virtual ~PassRenderer() = default;
     // Counts the samples of the following draws (a stall each to read back: outside timed frames).
     void setCountSamples(bool count) { countSamples_ = count; }
@@ -52,6 +59,16 @@ public:
     virtual double lastSampleCount() const = 0;
 
 protected:
+    // Draws the loop's passes (drawPasses); a bricked frame notes where the next call goes on.
+    void runPasses(const PassLoop& loop, bool bricked)
+    {
+        const std::size_t next = drawPasses(loop, clock_);
+        if (bricked)
+            bricks_.next = next;
+    }
+
+    ProgramCache& programs_;
+    SceneTextures& textures_;
     bool countSamples_ = false;
     StageClock* clock_ = nullptr;
     BrickCount bricks_;
