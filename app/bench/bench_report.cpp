@@ -418,7 +418,8 @@ void sceneReport(std::ostringstream& report, const SceneFacts& scene, const std:
             report << " Early termination was on (`--early-exit " << early->earlyExit
                    << "`): both sides stop a pixel once its opacity reaches that, but at different samples (an unbricked "
                       "ray at once, a bricked one within each brick and across bricks at up to 32 checks a frame; an "
-                      "unbricked slicer every 16 planes, a bricked one before each brick), so a pixel may differ by up to "
+                      "unbricked slicer every 16 planes, a bricked one at up to 32 checks a frame too), so a pixel may "
+                      "differ by up to "
                    << fixed(1.0 - early->earlyExit, 3) << "; `--early-exit 1` compares every sample.";
         report << "\n\n" << bricking;
         if (bricksPlotted)
