@@ -246,6 +246,7 @@ void RayCaster::drawBricks(const core::Scene& scene, const core::Camera& camera,
     const bool iso = scene.compositing == core::Compositing::Iso;
     // The volume in one texture is one pass, a full-screen triangle that writes every pixel.
     std::optional<core::BrickLayout> layout;
+    std::array<std::vector<double>, 3> planes;
     std::vector<core::BrickPart> drawn;
     if (bricked) {
         layout = core::BrickLayout::make(scene.volume->dims(), s.brickSize, brickApron(scene, s));
@@ -254,7 +255,8 @@ void RayCaster::drawBricks(const core::Scene& scene, const core::Camera& camera,
         const std::vector<bool>* visible =
             s.skipEmptySpace && !iso ? &textures_.visibleBricks(*layout, textures_.emptySpace(scene.classifier, clip, mip)) : nullptr;
         const bool ortho = camera.projection == core::Projection::Ortho;
-        drawn = core::visibleParts(*layout, layout->planes(scene.worldBox(), scene.volume->spacing()), clip, visible, ortho,
+        planes = layout->planes(scene.worldBox(), scene.volume->spacing());
+        drawn = core::visibleParts(*layout, planes, clip, visible, ortho,
                                    ortho ? camera.forward : camera.eye);
         bricks_ = {drawn.size(), layout->count(), drawn.size()};
     }
@@ -341,7 +343,7 @@ void RayCaster::drawBricks(const core::Scene& scene, const core::Camera& camera,
                      glDrawArrays(GL_TRIANGLES, 0, 3);
                      return;
                  }
-                 drawBrick(scene, caster, *layout, drawn[i].brick);
+                 drawBrick(scene, caster, *layout, core::BrickLayout::ownedBox(planes, drawn[i].brick), drawn[i].brick);
                  glDrawArrays(GL_TRIANGLES, static_cast<GLint>(36 * i), 36);
              }},
         bricked);
@@ -351,7 +353,7 @@ void RayCaster::drawBricks(const core::Scene& scene, const core::Camera& camera,
 }
 
 void RayCaster::drawBrick(const core::Scene& scene, const core::gl::Program& caster, const core::BrickLayout& layout,
-                          const glm::ivec3& b)
+                          const core::Box& owned, const glm::ivec3& b)
 {
     glActiveTexture(GL_TEXTURE0 + kScalarUnit);
     glBindTexture(GL_TEXTURE_3D, textures_.scalarBrick(layout, b));
@@ -359,7 +361,6 @@ void RayCaster::drawBrick(const core::Scene& scene, const core::gl::Program& cas
         glActiveTexture(GL_TEXTURE0 + core::gl::kGradientUnit);
         glBindTexture(GL_TEXTURE_3D, textures_.gradientBrick(*scene.gradients, scene.gradientPacking, layout, b));
     }
-    const core::Box owned = core::BrickLayout::ownedBox(layout.planes(scene.worldBox(), scene.volume->spacing()), b);
     caster.set("uBrickMin", glm::vec3(owned.min));
     caster.set("uBrickMax", glm::vec3(owned.max));
     caster.set("uBrickOrigin", glm::vec3(layout.textureOrigin(b)));

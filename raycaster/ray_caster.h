@@ -86,9 +86,9 @@ private:
     // The bricked frame's passes after the set-up: `framebuffer` is the frame's, onto `target`.
     void drawBricks(const core::Scene& scene, const core::Camera& camera, const RayCastSettings& settings,
                     const core::gl::Program& caster, const core::gl::Framebuffer& target, GLuint framebuffer);
-    // A brick's textures and the part of the ray it owns.
+    // A brick's textures and the box it owns (the part of the ray it samples).
     void drawBrick(const core::Scene& scene, const core::gl::Program& caster, const core::BrickLayout& layout,
-                   const glm::ivec3& brick);
+                   const core::Box& owned, const glm::ivec3& brick);
 
     // Entry and exit points (only when the brick proxy is drawn) and the per-pixel sample count
     // (only when counting), kept between frames of one size.

@@ -215,7 +215,11 @@ private:
         double a0 = 0.0, value = 0.0;
         std::optional<core::Shade> shading;
     };
-    void skipTransparent(const Ray& ray, double t0, double length, int& k, Front& front) const;
+    // The ray in cell coordinates (cell i spans [i, i + 1)): where it starts, per unit of a.
+    struct CellRay {
+        glm::dvec3 start, velocity;
+    };
+    void skipTransparent(const Ray& ray, const CellRay& cells, double t0, double length, int& k, Front& front) const;
     glm::dvec4 integrateExactly(const Ray& ray, double t0, double length) const;
     glm::dvec4 integrateSamples(const Ray& ray, double t0, double length) const;
     glm::dvec4 isosurface(const Ray& ray, double lo, double hi, double vlo) const;
@@ -234,11 +238,10 @@ private:
     std::vector<bool> transparent_;
 };
 
-void RayIntegrator::skipTransparent(const Ray& ray, double t0, double length, int& k, Front& front) const
+void RayIntegrator::skipTransparent(const Ray& ray, const CellRay& cells, double t0, double length, int& k, Front& front) const
 {
-    // In cell coordinates (cell i spans [i, i + 1)): where the ray starts, per unit of a.
-    const glm::dvec3 start = toBox(ray.origin + ray.direction * (t0 + 0.0)) * glm::dvec3(dims_);
-    const glm::dvec3 velocity = ray.direction / boxSize_ * glm::dvec3(dims_);
+    const glm::dvec3& start = cells.start;
+    const glm::dvec3& velocity = cells.velocity;
     const glm::dvec3 c = start + front.a0 * velocity;
     const glm::ivec3 b = glm::clamp(glm::ivec3(glm::floor(c / double(GridField::kBrick))), glm::ivec3(0), bricks_ - 1);
     if (!transparent_[(static_cast<std::size_t>(b.z) * bricks_.y + b.y) * bricks_.x + b.x])
@@ -277,10 +280,11 @@ glm::dvec4 RayIntegrator::integrateExactly(const Ray& ray, double t0, double len
         return core::blinnPhong(scene_.lighting, gradient(at(a)), -ray.direction, threshold_);
     };
     Front front{0.0, value(at(0.0)), std::nullopt};
+    const CellRay cells{toBox(at(0.0)) * glm::dvec3(dims_), ray.direction / boxSize_ * glm::dvec3(dims_)};
     glm::dvec4 sum(0.0);
     for (int k = 0; front.a0 < length && sum.a < settings_.opaqueAt;) {
         if (!transparent_.empty())
-            skipTransparent(ray, t0, length, k, front);
+            skipTransparent(ray, cells, t0, length, k, front);
         const double a0 = front.a0;
         const double grid = std::min((k + 1) * ds_, length);
         const double a1 = std::min(grid, crossings.next(a0, 1e-9 * ds_));

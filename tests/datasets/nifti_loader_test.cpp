@@ -314,18 +314,34 @@ TEST_CASE("loadNifti geometry: sform, qform, spacing only", "[datasets]")
     }
 }
 
+// A file to spoil, in each byte order, plain or gzipped: a valid header of a small volume, its
+// fields changed by each case before write().
+struct BadNifti {
+    BadNifti(bool bigEndian, bool gzip)
+        : bigEndian(bigEndian), gzip(gzip), path(dir / (gzip ? "bad.nii.gz" : "bad.nii")),
+          volume(test::makeTestVolume(core::VoxelType::UInt16, kDims, kSpacing)), header(test::niftiHeaderFor(volume))
+    {
+    }
+    void write(std::span<const std::byte> voxels) const { test::writeNiftiFile(path, header, voxels, gzip, bigEndian); }
+
+    const bool bigEndian, gzip;
+    const TempDir dir;
+    const fs::path path;
+    const core::Volume volume;
+    test::NiftiHeader header;
+};
+
 TEST_CASE("loadNifti refuses bad files, headers and types with one line naming the file", "[datasets]")
 {
-    const TempDir dir;
     const bool bigEndian = GENERATE(false, true);
     const bool gzip = GENERATE(false, true);
     INFO("big-endian " << bigEndian << " gzip " << gzip);
-    const fs::path path = dir / (gzip ? "bad.nii.gz" : "bad.nii");
-    const core::Volume volume = test::makeTestVolume(core::VoxelType::UInt16, kDims, kSpacing);
-    test::NiftiHeader h = test::niftiHeaderFor(volume);
-    const auto write = [&](std::span<const std::byte> voxels) {
-        test::writeNiftiFile(path, h, voxels, gzip, bigEndian);
-    };
+    BadNifti bad(bigEndian, gzip);
+    const TempDir& dir = bad.dir;
+    const fs::path& path = bad.path;
+    const core::Volume& volume = bad.volume;
+    test::NiftiHeader& h = bad.header;
+    const auto write = [&](std::span<const std::byte> voxels) { bad.write(voxels); };
 
     SECTION("missing file")
     {
@@ -394,16 +410,14 @@ TEST_CASE("loadNifti refuses bad files, headers and types with one line naming t
 
 TEST_CASE("loadNifti refuses bad dimensions, spacing and voxel data with one line naming the file", "[datasets]")
 {
-    const TempDir dir;
     const bool bigEndian = GENERATE(false, true);
     const bool gzip = GENERATE(false, true);
     INFO("big-endian " << bigEndian << " gzip " << gzip);
-    const fs::path path = dir / (gzip ? "bad.nii.gz" : "bad.nii");
-    const core::Volume volume = test::makeTestVolume(core::VoxelType::UInt16, kDims, kSpacing);
-    test::NiftiHeader h = test::niftiHeaderFor(volume);
-    const auto write = [&](std::span<const std::byte> voxels) {
-        test::writeNiftiFile(path, h, voxels, gzip, bigEndian);
-    };
+    BadNifti bad(bigEndian, gzip);
+    const fs::path& path = bad.path;
+    const core::Volume& volume = bad.volume;
+    test::NiftiHeader& h = bad.header;
+    const auto write = [&](std::span<const std::byte> voxels) { bad.write(voxels); };
 
     SECTION("dim[0] = 0")
     {
