@@ -1,7 +1,7 @@
 # The command-line program, built twice from the same sources: `cornrow` on OSMesa and
 # `cornrow-egl` on EGL. One process holds one GL provider, so the choice is made at link time.
 add_library(cornrow_app STATIC
-  options.cpp label_inputs.cpp
+  options.cpp layer_inputs.cpp
   render_command.cpp compare_command.cpp info_command.cpp
   bench/bench_command.cpp bench/bench_report.cpp bench/reference_cache.cpp bench/sampling_roofline.cpp)
 cornrow_embed_shaders(cornrow_app cornrow::app::bench::embedded app/bench/shaders/bench_shaders.h

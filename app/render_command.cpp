@@ -3,7 +3,7 @@
 // and the stats JSON.
 
 #include "app/commands.h"
-#include "app/label_inputs.h"
+#include "app/layer_inputs.h"
 #include "app/options.h"
 
 #include "core/atomic_file.h"
@@ -168,6 +168,12 @@ std::vector<std::filesystem::path> inputFiles(const core::Volume& volume, const 
     std::vector<std::filesystem::path> inputs = volume.sourceFiles();
     if (const auto tf = parsed.text.find("--tf"); tf != parsed.text.end() && tf->second.ends_with(".json"))
         inputs.emplace_back(tf->second);
+    const renderer::SceneSettings& scene = parsed.options.frame.scene;
+    if (scene.transferFunction2D && !scene.transferFunction2D->name().empty())
+        inputs.emplace_back(scene.transferFunction2D->name());
+    for (const auto& overlay : scene.overlays)
+        if (overlay.transferFunction.name().ends_with(".json"))
+            inputs.emplace_back(overlay.transferFunction.name());
     return inputs;
 }
 
@@ -200,10 +206,13 @@ int runRender(const std::vector<std::string>& args)
     std::vector<std::filesystem::path> inputs = inputFiles(volume, parsed);
     for (const auto& file : labelInputFiles(o, labels))
         inputs.push_back(file);
+    const std::vector<core::Volume> overlays = loadOverlays(o);
+    for (const auto& file : overlayInputFiles(overlays))
+        inputs.push_back(file);
     for (const auto& path : {options.render.out, options.render.outFloat, options.render.stats})
         if (path)
             core::refuseOverwritingInputs(*path, inputs);
-    renderer::SceneCache data(volume, labels ? &*labels : nullptr);
+    renderer::SceneCache data(volume, labels ? &*labels : nullptr, pointersTo(overlays));
     RenderSummary summary;
     core::Image image;
     core::IntensityWindow window;  // the scene's, for the black-image warning and the stats

@@ -41,6 +41,7 @@ public:
 enum class Setting {
     Mode, Compositing, Iso, Lighting, GradientSource, ShowGradients, Classification, OpacityCorrection,
     Sampling, ReferenceSource, Size, Window, TransferFunction, Labels, LabelSelection, LabelOpacity,
+    Overlays, OverlayOperator, TransferFunction2D, GradientOpacity,
 };
 
 // A frame the renderers cannot draw (an isosurface asked of a slicer, a gradient display asked of

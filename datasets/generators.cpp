@@ -4,6 +4,7 @@
 #include "core/parallel.h"
 
 #include <array>
+#include <sstream>
 #include <cmath>
 #include <numbers>
 #include <set>
@@ -42,6 +43,33 @@ public:
             throw InputError(spec_ + ": key '" + key + "' = " + it->second + " is outside [" +
                              trim(lo) + ", " + trim(hi) + "]");
         return v;
+    }
+
+    // Comma-separated numbers, a multiple of `group` of them; empty when the key is absent.
+    std::vector<double> numbers(const std::string& key, std::size_t group)
+    {
+        known_.insert(key);
+        const auto it = keys_.find(key);
+        std::vector<double> values;
+        if (it == keys_.end())
+            return values;
+        std::stringstream text(it->second);
+        for (std::string item; std::getline(text, item, ',');) {
+            std::size_t used = 0;
+            double v = 0.0;
+            try {
+                v = std::stod(item, &used);
+            } catch (const std::exception&) {
+                used = 0;
+            }
+            if (used != item.size() || !std::isfinite(v) || std::abs(v) > 1e6)
+                throw InputError(spec_ + ": key '" + key + "' expects numbers within 1e6, got '" + it->second + "'");
+            values.push_back(v);
+        }
+        if (values.empty() || values.size() % group != 0)
+            throw InputError(spec_ + ": key '" + key + "' expects numbers in groups of " + std::to_string(group) + ", got '" +
+                             it->second + "'");
+        return values;
     }
 
     int axis(const std::string& key, int fallback)
@@ -168,10 +196,12 @@ AnalyticField sheppLoganField()
     };
 }
 
-// Samples `field` at voxel centres, in parallel over slices.
-core::Volume sample(const std::string& spec, const GeneratorSettings& s, const AnalyticField& field)
+// Samples `field` at voxel centres, in parallel over slices; the first voxel's centre at
+// `origin` (world millimetres, the voxel axes along R, A, S).
+core::Volume sample(const std::string& spec, const GeneratorSettings& s, const AnalyticField& field, const glm::dmat4& indexToWorld)
 {
     core::Volume volume(spec, s.dims, s.spacing, s.type);
+    volume.setIndexToWorld(indexToWorld);
     const double scale = s.type == core::VoxelType::UInt8    ? 255.0
                          : s.type == core::VoxelType::UInt16 ? 65535.0
                          : s.type == core::VoxelType::Int16  ? 32767.0
@@ -203,7 +233,7 @@ double marschnerLobb(const glm::dvec3& x, double fm, double alpha)
 
 std::vector<std::string> generatorNames()
 {
-    return {"marschner-lobb", "sphere", "shells", "shepp-logan", "constant", "step", "slab", "ramp"};
+    return {"marschner-lobb", "sphere", "shells", "shepp-logan", "constant", "step", "slab", "ramp", "blobs"};
 }
 
 core::Volume generate(const std::string& spec, const std::string& generator,
@@ -214,8 +244,38 @@ core::Volume generate(const std::string& spec, const std::string& generator,
     const auto edgeWidth = [&] {
         return keys.number("edge", 1.0, 0.0, 64.0) / std::max({settings.dims.x, settings.dims.y, settings.dims.z});
     };
+    // Any generator's grid may be placed in the world: its first voxel's centre at origin=X,Y,Z mm.
+    glm::dmat4 indexToWorld(1.0);
+    for (int a = 0; a < 3; ++a)
+        indexToWorld[a][a] = settings.spacing[a];
+    if (const auto origin = keys.numbers("origin", 3); !origin.empty()) {
+        if (origin.size() != 3)
+            throw InputError(spec + ": key 'origin' expects X,Y,Z");
+        indexToWorld[3] = glm::dvec4(origin[0], origin[1], origin[2], 1.0);
+    }
     AnalyticField field;
-    if (generator == "marschner-lobb") {
+    if (generator == "blobs") {
+        // Gaussian blobs at world positions (an activation map): at=X,Y,Z[,X,Y,Z...] mm, each of
+        // peak `value` and falling to 1/e^2 of it at `radius` mm.
+        const std::vector<double> at = keys.numbers("at", 3);
+        const double radius = keys.number("radius", 8.0, 1e-3, 1e4);
+        const double value = keys.number("value", 1.0, -1e30, 1e30);
+        std::vector<glm::dvec3> centres;
+        for (std::size_t i = 0; i < at.size(); i += 3)
+            centres.emplace_back(at[i], at[i + 1], at[i + 2]);
+        if (centres.empty())
+            centres.push_back(glm::dvec3(indexToWorld * glm::dvec4(glm::dvec3(settings.dims) * 0.5 - 0.5, 1.0)));
+        const glm::dvec3 dims(settings.dims);
+        field = [centres, radius, value, indexToWorld, dims](const glm::dvec3& p) {
+            const glm::dvec3 world(indexToWorld * glm::dvec4(p * dims - 0.5, 1.0));
+            double v = 0.0;
+            for (const glm::dvec3& c : centres) {
+                const glm::dvec3 d = world - c;
+                v += std::exp(-2.0 * glm::dot(d, d) / (radius * radius));
+            }
+            return value * v;
+        };
+    } else if (generator == "marschner-lobb") {
         const double fm = keys.number("fm", 6.0, 0.0, 1e3);
         const double alpha = keys.number("alpha", 0.25, 0.0, 1e3);
         field = [fm, alpha](const glm::dvec3& p) { return marschnerLobb(2.0 * p - 1.0, fm, alpha); };
@@ -253,7 +313,7 @@ core::Volume generate(const std::string& spec, const std::string& generator,
         throw InputError(spec + ": unknown synthetic volume '" + generator + "' (known: " + known + ")");
     }
     keys.rejectUnknown();
-    return sample(spec, settings, field);
+    return sample(spec, settings, field, indexToWorld);
 }
 
 }  // namespace cornrow::datasets

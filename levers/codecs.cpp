@@ -313,4 +313,22 @@ Codec<core::TransferFunction> transferFunction(std::string syntax)
     return c;
 }
 
+Codec<core::TransferFunction2D> transferFunction2D(std::string syntax)
+{
+    Codec<core::TransferFunction2D> c;
+    c.syntax = std::move(syntax);
+    c.parse = [](const std::string& flag, const std::string& spec) {
+        if (spec.starts_with("{"))
+            return core::TransferFunction2D::fromJson(spec, flag);
+        return core::TransferFunction2D::fromJsonFile(spec);
+    };
+    c.format = [](const core::TransferFunction2D& tf) { return tf.name().empty() ? tf.toJson() : tf.name(); };
+    c.toJson = [](const core::TransferFunction2D& tf) { return tf.name().empty() ? Json::parse(tf.toJson()) : Json(tf.name()); };
+    c.fromJson = [](const Json& v, const std::string& flag) {
+        return v.is_string() ? core::TransferFunction2D::fromJsonFile(v.get<std::string>())
+                             : core::TransferFunction2D::fromJson(v.dump(), flag);
+    };
+    return c;
+}
+
 }  // namespace cornrow::levers

@@ -8,6 +8,7 @@
 #include "core/scene/intensity_window.h"
 #include "core/scene/render_scale.h"
 #include "core/scene/transfer_function.h"
+#include "core/scene/transfer_function_2d.h"
 #include "levers/lever.h"
 
 #include <array>
@@ -55,6 +56,9 @@ Codec<glm::ivec2> imageSize();
 Codec<core::RenderScale> renderScale();
 // A preset or a .json file on the command line; in JSON the name and the points themselves.
 Codec<core::TransferFunction> transferFunction(std::string syntax);
+// A 2D transfer function: its file (read once, at parse) or its JSON inline; written back as the
+// file it came from, else inline.
+Codec<core::TransferFunction2D> transferFunction2D(std::string syntax);
 
 // One name a value; `aliases` are taken too but not shown.
 template <typename E>

@@ -20,6 +20,20 @@ std::vector<std::string> renderCommandLine(const FrameOptions& frame)
         // A lever the mode ignores is left out: render would only warn about it.
         if (!l.takes(Command::Render) || l.declaration().scope != Scope::Frame || !l.usedBy(frame.mode))
             continue;
+        if (l.repeated()) {
+            // Each item's head, then the levers that qualify it where they differ from their default.
+            if (!l.declaration().after.empty())
+                continue;
+            const auto heads = l.itemTexts(options);
+            for (std::size_t i = 0; i < heads.size(); ++i) {
+                args.insert(args.end(), {l.name(), heads[i].value_or("")});
+                for (const Lever& q : registry())
+                    if (q.declaration().after == l.name())
+                        if (const auto texts = q.itemTexts(options); i < texts.size() && texts[i])
+                            args.insert(args.end(), {q.name(), *texts[i]});
+            }
+            continue;
+        }
         if (l.declaration().copy == Copy::WhenChanged && l.sameValue(options, defaults))
             continue;
         const std::optional<std::string> value = l.text(options);

@@ -61,7 +61,10 @@ std::string helpText(Command command)
         if (command == Command::Bench && !d.benchName.empty())
             name = d.benchName + " (or " + d.name + ")";
         const bool list = !takesOneValue(l, command);
-        const std::string more = !list ? "" : l.compound() ? " (repeatable)" : ",...";
+        const std::string more = d.repeated ? (d.after.empty() ? " (repeatable)" : " (after " + d.after + ")")
+                                 : !list         ? ""
+                                 : l.compound()  ? " (repeatable)"
+                                                 : ",...";
         const std::string syntax = l.isSwitch() ? (list ? " [on|off,...]" : "") : " " + l.syntaxFor(command) + more;
         std::string text = d.help;
         if (command == Command::Bench && !d.benchDefault.empty())

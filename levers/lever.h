@@ -71,6 +71,20 @@ template <typename F> auto ref(F access)
                     [access](Options& o, T v) { access(o) = std::move(v); }};
 }
 
+// Where a repeated lever's values live: one per item of a list in Options (an overlay each).
+// The list's head lever (`--overlay FILE`) adds an item each time it is given; a lever that
+// qualifies it (`--overlay-op`, Declaration::after) sets the last item's. Each form carries the
+// whole list: the copied line writes each item's head and then its qualifiers, the state file a
+// JSON array per lever.
+template <typename T> struct Indexed {
+    std::function<std::size_t(const Options&)> count;
+    std::function<T(const Options&, std::size_t)> get;
+    std::function<void(Options&, std::size_t, T)> set;
+    // The head only: makes the list `n` items long (new items at their defaults).
+    std::function<void(Options&, std::size_t)> resize{};
+    T defaultValue{};  // an item's value when this lever is not given for it
+};
+
 // Which modes a lever changes anything for.
 using Modes = bool (*)(Mode);
 
@@ -96,12 +110,16 @@ struct Declaration {
     // The names a command takes of a choice where it takes fewer than all ("the viewer's modes").
     std::vector<std::pair<Command, std::vector<std::string>>> onlyChoices{};
     bool ownCommas = false;    // commas of its own in a value that is no list of numbers (a volume spec)
+    // A repeated lever (Indexed): the head of a list, or with `after` the head it qualifies.
+    bool repeated = false;
+    std::string after{};
 };
 
 // A lever as every front end sees it: the declaration and its codec's operations on Options.
 class Lever {
 public:
     template <typename T> Lever(Declaration d, Codec<T> codec, Field<T> field);
+    template <typename T> Lever(Declaration d, Codec<T> codec, Indexed<T> field);
 
     const Declaration& declaration() const { return d_; }
     const std::string& name() const { return d_.name; }
@@ -126,6 +144,9 @@ public:
     // The flag's text of the value in `options`; none for an optional field that is unset.
     std::optional<std::string> text(const Options& options) const;
     bool sameValue(const Options& a, const Options& b) const { return same_(a, b); }
+    // A repeated lever: its text for each item, none where an item has its default.
+    std::vector<std::optional<std::string>> itemTexts(const Options& options) const { return itemTexts_(options); }
+    bool repeated() const { return d_.repeated; }
     Json toJson(const Options& options) const { return toJson_(options); }
     // Reads the JSON form into `options`; throws InputError naming `key` as the flags would.
     void fromJson(Options& options, const Json& value, const std::string& key) const { fromJson_(options, value, key); }
@@ -143,6 +164,9 @@ private:
     std::function<bool(const Options&, const Options&)> same_;
     std::function<Json(const Options&)> toJson_;
     std::function<void(Options&, const Json&, const std::string&)> fromJson_;
+    std::function<std::vector<std::optional<std::string>>(const Options&)> itemTexts_ = [](const Options&) {
+        return std::vector<std::optional<std::string>>{};
+    };
 };
 
 // The text form of a JSON value, as a flag would carry it: a number exactly, a bool as on|off,
@@ -170,6 +194,70 @@ template <typename T> Lever::Lever(Declaration d, Codec<T> codec, Field<T> field
         return parse(flag, jsonText(v, flag));
     };
     fromJson_ = [fromJson, set = field.set](Options& o, const Json& v, const std::string& key) { set(o, fromJson(v, key)); };
+}
+
+template <typename T> Lever::Lever(Declaration d, Codec<T> codec, Indexed<T> field)
+    : d_(std::move(d)), syntax_(codec.syntax), choices_(codec.choices), sliders_(codec.sliders)
+{
+    d_.repeated = true;
+    d_.single = true;  // bench: one list, not a sweep
+    compound_ = true;
+    const bool head = d_.after.empty();
+    parse_ = [parse = codec.parse, field, head, after = d_.after](const std::string& flag, const std::string& text) -> Setter {
+        return [value = parse(flag, text), field, head, flag, after](Options& o) {
+            const std::size_t n = field.count(o);
+            if (head) {
+                field.resize(o, n + 1);
+                field.set(o, n, value);
+            } else if (n == 0) {
+                throw core::InputError(flag + ": qualifies the " + after + " given before it, and none was");
+            } else {
+                field.set(o, n - 1, value);
+            }
+        };
+    };
+    itemTexts_ = [format = codec.format, field](const Options& o) {
+        std::vector<std::optional<std::string>> texts;
+        for (std::size_t i = 0; i < field.count(o); ++i) {
+            const T value = field.get(o, i);
+            if constexpr (requires(T t) { t.has_value(); })
+                if (!value) {
+                    texts.emplace_back();
+                    continue;
+                }
+            texts.push_back(value == field.defaultValue ? std::nullopt : std::optional<std::string>(format(value)));
+        }
+        return texts;
+    };
+    text_ = [](const Options&) -> std::optional<std::string> { return std::nullopt; };
+    same_ = [field](const Options& a, const Options& b) {
+        if (field.count(a) != field.count(b))
+            return false;
+        for (std::size_t i = 0; i < field.count(a); ++i)
+            if (!(field.get(a, i) == field.get(b, i)))
+                return false;
+        return true;
+    };
+    toJson_ = [toJson = codec.toJson, field](const Options& o) {
+        Json items = Json::array();
+        for (std::size_t i = 0; i < field.count(o); ++i)
+            items.push_back(toJson(field.get(o, i)));
+        return items;
+    };
+    auto fromJson = codec.fromJson ? codec.fromJson : [parse = codec.parse](const Json& v, const std::string& flag) {
+        return parse(flag, jsonText(v, flag));
+    };
+    fromJson_ = [fromJson, field, head, after = d_.after](Options& o, const Json& v, const std::string& key) {
+        if (!v.is_array())
+            throw core::InputError(key + ": expected a list, one value per item");
+        if (head)
+            field.resize(o, v.size());
+        else if (v.size() > field.count(o))
+            throw core::InputError(key + ": " + std::to_string(v.size()) + " values for " + std::to_string(field.count(o)) +
+                                   " of " + after);
+        for (std::size_t i = 0; i < v.size(); ++i)
+            field.set(o, i, fromJson(v[i], key));
+    };
 }
 
 }  // namespace cornrow::levers

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace cornrow::levers {
 
@@ -26,9 +27,11 @@ enum class Command { Render, Bench, View };
 struct FrameOptions {
     std::string volume = datasets::kDefaultVolumeSpec;
     std::optional<int> volumeFrame;  // of a 4D file; none: the first
-    // The label layer's volume and its table (app/label_inputs.h); "none" for no layer even where
+    // The label layer's volume and its table (app/layer_inputs.h); "none" for no layer even where
     // the volume holds labels itself.
     std::optional<std::string> labelmap, labelTable;
+    // The overlays' volumes, one per entry of scene.overlays (app/layer_inputs.h).
+    std::vector<std::string> overlays;
     Mode mode = Mode::ViewAligned;
     renderer::SceneSettings scene;
     renderer::Sampling sampling;

@@ -81,7 +81,7 @@ ParsedArgs parseArgs(Command command, const std::vector<std::string>& args)
         if (!lever)
             throw InputError(name + ": unknown flag for " + std::string(commandName(command)) + " (see --help)");
         const bool list = !takesOneValue(*lever, command);
-        if (!list && p.given.contains(lever->name()))
+        if (!list && !lever->repeated() && p.given.contains(lever->name()))
             throw InputError(name + ": given twice");
         const std::string value = valueOf(*lever, list, name, inlineValue, args, i);
         if (list) {

@@ -175,6 +175,88 @@ void addLabels(std::vector<Lever>& r)
                    ref([](Options& o) -> auto& { return o.frame.scene.labels.context; }));
 }
 
+// The field of overlay i's settings that `access` names.
+template <typename T, typename F> Indexed<T> overlayField(F access)
+{
+    return {[](const Options& o) { return o.frame.overlays.size(); },
+            [access](const Options& o, std::size_t i) { return access(const_cast<Options&>(o).frame.scene.overlays[i]); },
+            [access](Options& o, std::size_t i, T v) { access(o.frame.scene.overlays[i]) = std::move(v); }, {},
+            [access] {
+                renderer::OverlaySettings defaults;
+                return T(access(defaults));
+            }()};
+}
+
+void addLayers(std::vector<Lever>& r)
+{
+    r.emplace_back(Declaration{.name = "--overlay", .help = "a further volume drawn with this one, on its own grid placed by "
+                               "its own orientation (a 2 mm map over a 1 mm T1), classified by its own window and transfer "
+                               "function and combined per sample by --overlay-op; repeat for several (up to 8), each "
+                               "followed by its own --overlay-* flags; any format --volume takes",
+                               .defaultText = "none", .commands = {R, B, V}, .usedBy = compositing, .picture = true,
+                               .copy = Copy::Always, .setting = Setting::Overlays, .example = "synthetic:sphere:n=8",
+                               .ownCommas = true},
+                   text("FILE"),
+                   Indexed<std::string>{[](const Options& o) { return o.frame.overlays.size(); },
+                                        [](const Options& o, std::size_t i) { return o.frame.overlays[i]; },
+                                        [](Options& o, std::size_t i, std::string v) { o.frame.overlays[i] = std::move(v); },
+                                        [](Options& o, std::size_t n) {
+                                            o.frame.overlays.resize(n);
+                                            o.frame.scene.overlays.resize(n);
+                                        }});
+    const auto after = [](Declaration d) {
+        d.after = "--overlay";
+        d.commands = {R, B, V};
+        d.usedBy = compositing;
+        d.picture = true;
+        d.setting = Setting::Overlays;
+        return d;
+    };
+    r.emplace_back(after({.name = "--overlay-window", .help = "the overlay given before it: its window, centre and width in its "
+                          "data units", .defaultText = "the 0.5th..99.5th percentile of the overlay", .example = "0.5,0.25"}),
+                   optional(window()), overlayField<std::optional<core::IntensityWindow>>([](auto& s) -> auto& { return s.window; }));
+    r.emplace_back(after({.name = "--overlay-tf", .help = "the overlay given before it: its transfer function (as --tf; heat: "
+                          "clear at the window's floor, red to yellow)", .defaultText = "heat", .example = "ramp"}),
+                   transferFunction("PRESET|FILE.json"),
+                   overlayField<core::TransferFunction>([](auto& s) -> auto& { return s.transferFunction; }));
+    r.emplace_back(after({.name = "--overlay-op", .help = "how the overlay given before it combines with what is below it, per "
+                          "sample: mix (emission-absorption: extinctions add, colours weighted by extinction), max (the "
+                          "larger, per premultiplied component), mask (what is below only where the overlay reaches "
+                          "--overlay-threshold), sum (plus --overlay-weight times the overlay), over (the overlay over it)",
+                          .defaultText = "mix", .example = "max"}),
+                   choice<core::OverlayOperator>({{"mix", core::OverlayOperator::Mix}, {"max", core::OverlayOperator::Max},
+                                                  {"mask", core::OverlayOperator::Mask}, {"sum", core::OverlayOperator::Sum},
+                                                  {"over", core::OverlayOperator::Over}}),
+                   overlayField<core::OverlayOperator>([](auto& s) -> auto& { return s.op; }));
+    r.emplace_back(after({.name = "--overlay-threshold", .help = "--overlay-op mask: the overlay's value (its data units) a "
+                          "sample must reach to be kept", .defaultText = "the overlay window's centre", .example = "0.25"}),
+                   optional(number("VALUE", -kFloatMax, kFloatMax, "a value within float's range (3.4e38)")),
+                   overlayField<std::optional<double>>([](auto& s) -> auto& { return s.threshold; }));
+    r.emplace_back(after({.name = "--overlay-weight", .help = "--overlay-op sum: the overlay's weight", .defaultText = "1",
+                          .example = "0.5"}),
+                   number("W", 0.0, 16.0, "a weight in [0, 16]", {{"weight", 0.0, 4.0}}),
+                   overlayField<double>([](auto& s) -> auto& { return s.weight; }));
+    r.emplace_back(after({.name = "--overlay-visible", .help = "the overlay given before it is drawn (off: loaded but left out "
+                          "of the frame, as the viewer's layer list hides it)", .defaultText = "on", .example = "off"}),
+                   onOff(), overlayField<bool>([](auto& s) -> auto& { return s.visible; }));
+    r.emplace_back(Declaration{.name = "--tf2d", .help = "DVR: a transfer function over the windowed value t and the gradient "
+                               "magnitude g (over its largest), both in [0, 1], in place of --tf: a file or inline JSON "
+                               "{\"boxes\": [{\"t\": [t0, t1], \"g\": [g0, g1], \"rgba\": [r, g, b, a], \"soft\": s}, ...]} (s in [0, 1]: "
+                               "the share of each box's width over which its weight falls to 0 at the edges); opacities hold "
+                               "for one voxel of the smallest spacing",
+                               .defaultText = "none (--tf)", .commands = {R, B, V}, .usedBy = compositing, .picture = true,
+                               .setting = Setting::TransferFunction2D,
+                               .example = R"({"boxes": [{"t": [0.3, 0.9], "g": [0.2, 1], "rgba": [1, 0.9, 0.8, 0.6], "soft": 0.5}]})",
+                               .ownCommas = true},
+                   optional(transferFunction2D("FILE.json|JSON")),
+                   ref([](Options& o) -> auto& { return o.frame.scene.transferFunction2D; }));
+    r.emplace_back(Declaration{.name = "--gradient-opacity", .help = "DVR: each sample's opacity times its gradient magnitude "
+                               "over the largest (Levoy 1988): boundaries kept, homogeneous tissue cleared",
+                               .defaultText = "off", .commands = {R, B, V}, .usedBy = compositing, .picture = true,
+                               .setting = Setting::GradientOpacity, .example = "on"},
+                   onOff(), ref([](Options& o) -> auto& { return o.frame.scene.gradientOpacity; }));
+}
+
 void addShading(std::vector<Lever>& r)
 {
     r.emplace_back(Declaration{.name = "--lighting", .help = "Blinn-Phong shading from the gradients, a headlight (not for MIP)",
@@ -429,6 +511,7 @@ std::vector<Lever> makeRegistry()
     std::vector<Lever> r;
     addScene(r);
     addLabels(r);
+    addLayers(r);
     addShading(r);
     addSampling(r);
     addSlice(r);

@@ -55,8 +55,8 @@ RayCaster::RaySpan RayCaster::raySpan(const core::Scene& scene, const core::Came
     // faces where those hug the visible part more tightly than the bounds do and the camera is in
     // front of the whole clip box (else a face cut by the near plane could hide a stretch of a ray).
     const core::Box clip = scene.worldClipBox();
-    // A label layer's regions lie where the intensity's classifier may show nothing.
-    if (!s.skipEmptySpace || scene.compositing == core::Compositing::Iso || scene.labels)
+    // A layered scene's regions and overlays lie where the intensity's classifier may show nothing.
+    if (!s.skipEmptySpace || scene.compositing == core::Compositing::Iso || scene.layered())
         return {clip, false};
     const core::EmptySpace& empty = textures_.emptySpace(scene.classifier, clip, scene.compositing == core::Compositing::Mip);
     bool inFront = true;
@@ -74,7 +74,8 @@ RayCaster::RaySpan RayCaster::raySpan(const core::Scene& scene, const core::Came
 
 const core::gl::Program& RayCaster::program(const core::Scene& scene, const RayCastSettings& s, bool proxy,
                                             const core::gl::ClassificationBinder& classification,
-                                            const core::gl::ShadingBinder& shading, const core::gl::LabelBinder& labels)
+                                            const core::gl::ShadingBinder& shading, const core::gl::LabelBinder& labels,
+                                            const core::gl::LayerBinder& layers)
 {
     using shaders::Feature;
     const bool bricked = s.brickSize > 0;
@@ -85,6 +86,7 @@ const core::gl::Program& RayCaster::program(const core::Scene& scene, const RayC
     classification.enable(features);
     shading.enable(features);
     labels.enable(features);
+    layers.enable(features);
     if (s.jitter)
         features.enable(Feature::Jitter);
     if (proxy)
@@ -200,8 +202,9 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     const core::gl::ClassificationBinder classification(scene, textures_, {.preclassifiedRatio = s.step, .segmentLength = s.step});
     const core::gl::ShadingBinder shading(scene, textures_, std::nullopt, bricked);
     const core::gl::LabelBinder labels(scene, textures_);
+    const core::gl::LayerBinder layers(scene, textures_);
     const RaySpan span = raySpan(scene, camera, s);
-    const core::gl::Program& caster = program(scene, s, span.proxy, classification, shading, labels);
+    const core::gl::Program& caster = program(scene, s, span.proxy, classification, shading, labels, layers);
 
     const core::gl::ScopedRenderState restore;
     if (countSamples_ && (!samples_ || samples_->size() != size))
@@ -237,6 +240,7 @@ void RayCaster::draw(const core::Scene& scene, const core::Camera& camera, const
     classification.bind(caster);
     shading.bind(caster);
     labels.bind(caster);
+    layers.bind(caster);
     setUniforms(caster, scene, camera, s, span.box, size);
     drawBricks(scene, camera, s, caster, target, framebuffer.name());
     core::gl::lap(clock_, core::gl::Stage::Sampling);

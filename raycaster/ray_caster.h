@@ -76,7 +76,7 @@ private:
     RaySpan raySpan(const core::Scene& scene, const core::Camera& camera, const RayCastSettings& settings);
     const core::gl::Program& program(const core::Scene& scene, const RayCastSettings& settings, bool proxy,
                                       const core::gl::ClassificationBinder& classification,
-                                      const core::gl::ShadingBinder& shading, const core::gl::LabelBinder& labels);
+                                      const core::gl::ShadingBinder& shading, const core::gl::LabelBinder& labels, const core::gl::LayerBinder& layers);
     // The entry and exit points: the nearest front face and the farthest back face of the proxy.
     void drawEntryAndExit(const core::Camera& camera, glm::ivec2 size);
     // The colour target, and the sample counter when counting.

@@ -8,7 +8,7 @@ void checkDrawable(const core::Scene& scene)
         throw core::SceneError({core::Setting::Mode, core::Setting::ShowGradients},
                                "the slicers show gradients as colours; the ray caster and the reference shade with them");
     scene.checkClassification();
-    scene.checkLabels();
+    scene.checkLayers();
 }
 
 }  // namespace cornrow::raycaster

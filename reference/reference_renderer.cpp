@@ -165,7 +165,7 @@ class RayIntegrator {
 public:
     RayIntegrator(const core::Scene& scene, const ReferenceSettings& settings)
         : scene_(scene), settings_(settings), volume_(*scene.volume), analytic_(settings.source == ReferenceSource::Analytic),
-          lit_(scene.lit()), grid_(volume_, lit_ ? scene.gradients : nullptr), box_(scene.worldBox()), boxSize_(box_.size()),
+          lit_(scene.lit()), grid_(volume_, lit_ || scene.classifiesByGradient() ? scene.gradients : nullptr), box_(scene.worldBox()), boxSize_(box_.size()),
           classifier_(scene.classifier), ds0_(classifier_.referenceDistance), ds_(settings.step * ds0_),
           threshold_(lit_ ? scene.lighting.gradientThreshold * scene.gradients->maxMagnitude : 0.0),
           integrator_(classifier_.transferFunction), bricks_(grid_.bricks()), dims_(volume_.dims())
@@ -175,20 +175,24 @@ public:
         // boundaries stay where they were: the image is the same to the bit, only sooner).
         if (exact() && !analytic_ && settings.skipEmptySpace)
             transparent_ = grid_.transparentBricks(classifier_);
+        for (const core::OverlayLayer& o : scene.overlays)
+            overlays_.emplace_back(*o.volume, nullptr);
+        if (scene.classifiesByGradient())
+            gradientScale_ = scene.gradients->maxMagnitude > 0.0 ? 1.0 / scene.gradients->maxMagnitude : 0.0;
     }
 
     // Opacity-corrected DVR is integrated exactly; MIP, isosurfaces and DVR without opacity
     // correction (whose model is the samples themselves) at their samples.
-    // A label layer's scenes at samples too: a tinted colour and a region's boundary are not
-    // pieces of the transfer function.
+    // A layered scene's at samples too: a tinted colour, a region's boundary, an overlay and a
+    // classification by gradient are not pieces of the 1D transfer function.
     bool exact() const
     {
-        return scene_.compositing == core::Compositing::Dvr && classifier_.opacityCorrection && !scene_.labels;
+        return scene_.compositing == core::Compositing::Dvr && classifier_.opacityCorrection && !scene_.layered();
     }
     glm::dvec4 integrate(const Ray& ray, double t0, double t1) const
     {
-        if (scene_.labels)
-            return integrateLabelled(ray, t0, t1 - t0);
+        if (scene_.layered())
+            return integrateLayered(ray, t0, t1 - t0);
         return exact() ? integrateExactly(ray, t0, t1 - t0) : integrateSamples(ray, t0, t1 - t0);
     }
 
@@ -226,7 +230,8 @@ private:
     void skipTransparent(const Ray& ray, const CellRay& cells, double t0, double length, int& k, Front& front) const;
     glm::dvec4 integrateExactly(const Ray& ray, double t0, double length) const;
     glm::dvec4 integrateSamples(const Ray& ray, double t0, double length) const;
-    glm::dvec4 integrateLabelled(const Ray& ray, double t0, double length) const;
+    glm::dvec4 integrateLayered(const Ray& ray, double t0, double length) const;
+    glm::dvec4 classifyLayers(const glm::dvec3& position) const;
     glm::dvec4 regionBoundary(const Ray& ray, double lo, double ilo, double hi) const;
     glm::dvec4 isosurface(const Ray& ray, double lo, double hi, double vlo) const;
 
@@ -242,6 +247,8 @@ private:
     const core::SegmentIntegrator integrator_;
     const glm::ivec3 bricks_, dims_;
     std::vector<bool> transparent_;
+    std::vector<GridField> overlays_;  // each overlay's values, as its texture reconstructs them
+    double gradientScale_ = 0.0;       // 1 / the largest gradient magnitude
 };
 
 void RayIntegrator::skipTransparent(const Ray& ray, const CellRay& cells, double t0, double length, int& k, Front& front) const
@@ -392,21 +399,45 @@ glm::dvec4 RayIntegrator::regionBoundary(const Ray& ray, double lo, double ilo, 
     return glm::dvec4(colour * label.a, label.a);
 }
 
-// A label layer's scene: at the middle of each step of ds from the entry, the intensity's
-// classification (tinted by the sample's label where it is shown) with opacity correction for the
-// step's length; the surface style's boundaries found between consecutive samples (and the entry
-// and exit) and composited in their place. First order in ds where a tinted colour jumps; the
-// reference's error estimate measures it.
-glm::dvec4 RayIntegrator::integrateLabelled(const Ray& ray, double t0, double length) const
+// A layered sample's straight colour and opacity at ds0, as common_layers.glsl's classifySample
+// before its opacity correction: the intensity (its 1D or 2D function, its gradient opacity), the
+// label layer's tint, then each overlay in order.
+glm::dvec4 RayIntegrator::classifyLayers(const glm::dvec3& position) const
 {
-    const core::LabelLayer& layer = *scene_.labels;
-    const bool surface = layer.style == core::LabelStyle::Surface;
+    const glm::dvec3 p = toBox(position);
+    const double g = classifier_.readsGradient() ? glm::length(gradient(position)) * gradientScale_ : 0.0;
+    glm::dvec4 c = core::classifyValue(classifier_, value(position), g);
+    if (scene_.labels && scene_.labels->style == core::LabelStyle::Tint) {
+        const glm::dvec4 label(scene_.labels->entry(scene_.labels->idAt(p)));
+        if (label.a > 0.0)
+            c = glm::dvec4(glm::dvec3(label), c.a * label.a);
+    }
+    for (std::size_t i = 0; i < overlays_.size(); ++i) {
+        const core::OverlayLayer& o = scene_.overlays[i];
+        const glm::dvec3 q = core::overlayCoordinate(o, p);
+        if (glm::any(glm::lessThan(q, glm::dvec3(0.0))) || glm::any(glm::greaterThan(q, glm::dvec3(1.0))))
+            c = o.op == core::OverlayOperator::Mask ? glm::dvec4(glm::dvec3(c), 0.0) : c;
+        else
+            c = core::applyOverlay(o, c, overlays_[i].value(q));
+    }
+    return c;
+}
+
+// A layered scene: at the middle of each step of ds from the entry, the sample's classification
+// (classifyLayers) with opacity correction for the step's length; a label layer's surface style's
+// boundaries found between consecutive samples (and the entry and exit) and composited in their
+// place. First order in ds where a tinted colour, a box's edge or a mask jumps; the reference's
+// error estimate measures it.
+glm::dvec4 RayIntegrator::integrateLayered(const Ray& ray, double t0, double length) const
+{
+    const core::LabelLayer* layer = scene_.labels;
+    const bool surface = layer && layer->style == core::LabelStyle::Surface;
     const int steps = std::max(static_cast<int>(std::ceil(length / ds_ - 1e-4)), 1);
     glm::dvec4 sum(0.0);
     double tested = t0;
-    double inside = surface ? layer.indicatorAt(toBox(ray.origin + ray.direction * t0)) : 0.0;
+    double inside = surface ? layer->indicatorAt(toBox(ray.origin + ray.direction * t0)) : 0.0;
     const auto boundaryTo = [&](double t) {
-        const double next = layer.indicatorAt(toBox(ray.origin + ray.direction * t));
+        const double next = layer->indicatorAt(toBox(ray.origin + ray.direction * t));
         if (core::crossesBoundary(inside, next))
             sum += (1.0 - sum.a) * regionBoundary(ray, tested, inside, t);
         tested = t;
@@ -418,16 +449,11 @@ glm::dvec4 RayIntegrator::integrateLabelled(const Ray& ray, double t0, double le
         const glm::dvec3 position = ray.origin + ray.direction * t;
         if (surface)
             boundaryTo(t);
-        glm::dvec4 tf = classifier_.transferFunction.evaluate(classifier_.window.apply(value(position)));
-        if (!surface) {
-            const glm::dvec4 label(layer.entry(layer.idAt(toBox(position))));
-            if (label.a > 0.0)
-                tf = glm::dvec4(glm::dvec3(label), tf.a * label.a);
-        }
+        const glm::dvec4 c = classifyLayers(position);
         const double ratio = (a1 - a0) / ds0_;
-        const double alpha = classifier_.opacityCorrection ? core::correctOpacity(tf.a, ratio) : std::clamp(tf.a, 0.0, 1.0);
+        const double alpha = classifier_.opacityCorrection ? core::correctOpacity(c.a, ratio) : std::clamp(c.a, 0.0, 1.0);
         if (alpha > 0.0) {
-            glm::dvec3 colour(tf);
+            glm::dvec3 colour(c);
             if (lit_)
                 colour = shade(scene_.lighting, colour, gradient(position), -ray.direction, threshold_);
             sum += (1.0 - sum.a) * glm::dvec4(colour * alpha, alpha);

@@ -15,6 +15,13 @@ namespace cornrow::renderer {
 using core::SceneError;
 using core::Setting;
 
+SceneCache::SceneCache(const core::Volume& volume, const core::LabelData* labels, std::vector<const core::Volume*> overlays)
+    : volume_(volume), labels_(labels)
+{
+    for (const core::Volume* o : overlays)
+        overlays_.push_back(std::make_unique<SceneCache>(*o));
+}
+
 const core::IntensityWindow& SceneCache::dataRange()
 {
     if (!range_) {
@@ -121,6 +128,37 @@ void checkDrawable(Mode mode, const core::Scene& scene)
         raycaster::checkDrawable(scene);
 }
 
+// The overlays shown, each placed on the intensity's box and classified by its own settings.
+std::vector<core::OverlayLayer> overlayLayers(SceneCache& data, const SceneSettings& s)
+{
+    if (s.overlays.size() != data.overlayCount())
+        throw core::InternalError("overlay settings for " + std::to_string(s.overlays.size()) + " overlays, volumes for " +
+                                  std::to_string(data.overlayCount()));
+    std::vector<core::OverlayLayer> layers;
+    for (std::size_t i = 0; i < s.overlays.size(); ++i) {
+        const OverlaySettings& o = s.overlays[i];
+        if (!o.visible)
+            continue;
+        SceneCache& cache = data.overlay(i);
+        if (o.window && o.transferFunction.dataWindow())
+            throw SceneError({Setting::Overlays, Setting::TransferFunction},
+                             "overlay " + std::to_string(i + 1) + ": its transfer function is given in data units and brings its own window");
+        core::OverlayLayer layer;
+        layer.volume = &cache.volume();
+        layer.boxToOverlay = core::boxToGrid(data.volume(), cache.volume().dims(), cache.volume().indexToWorld());
+        layer.window = o.window.value_or(o.transferFunction.dataWindow().value_or(cache.defaultWindow()));
+        layer.transferFunction = o.transferFunction;
+        layer.op = o.op;
+        layer.threshold = o.threshold.value_or(layer.window.centre);
+        layer.weight = o.weight;
+        layers.push_back(std::move(layer));
+    }
+    if (layers.size() > static_cast<std::size_t>(core::kMaxOverlays))
+        throw SceneError({Setting::Overlays}, std::to_string(layers.size()) + " overlays shown, more than the " +
+                                                  std::to_string(core::kMaxOverlays) + " a frame takes");
+    return layers;
+}
+
 }  // namespace
 
 core::Scene buildScene(SceneCache& data, Mode mode, const SceneSettings& s, const Sampling& sampling)
@@ -136,6 +174,8 @@ core::Scene buildScene(SceneCache& data, Mode mode, const SceneSettings& s, cons
     scene.classifier.transferFunction = s.transferFunction;
     scene.classifier.opacityCorrection = s.opacityCorrection;
     scene.classifier.classification = s.classification;
+    scene.classifier.transferFunction2D = s.transferFunction2D;
+    scene.classifier.gradientOpacity = s.gradientOpacity;
     const glm::dvec3 spacing = volume.spacing();
     scene.classifier.referenceDistance = std::min({spacing.x, spacing.y, spacing.z});
     scene.lighting = s.lighting;
@@ -150,9 +190,10 @@ core::Scene buildScene(SceneCache& data, Mode mode, const SceneSettings& s, cons
         if (s.labels.style == core::LabelStyle::Surface)
             scene.classifier.transferFunction =
                 s.transferFunction.withOpacityScaled(data.labels()->ofTheVolume ? 0.0 : s.labels.context);
-        if (composites(mode))
-            scene.checkLabels();
     }
+    scene.overlays = overlayLayers(data, s);
+    if (composites(mode))
+        scene.checkLayers();
     // The reference always shades from the gradient volume (a slicer asked for on-the-fly
     // gradients refuses them below).
     scene.gradientsOnTheFly = mode != Mode::Reference && s.gradientSource == GradientSource::OnTheFly;

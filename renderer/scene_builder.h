@@ -44,6 +44,18 @@ struct LabelSettings {
     bool operator==(const LabelSettings&) const = default;
 };
 
+// An overlay as the user sets it; its volume comes with the SceneCache (core/scene/overlay_layer.h).
+struct OverlaySettings {
+    // Data units of the overlay; default: its transfer function's own where that is in data
+    // units, else the 0.5th..99.5th percentile of its values.
+    std::optional<core::IntensityWindow> window;
+    core::TransferFunction transferFunction = core::TransferFunction::preset("heat");
+    core::OverlayOperator op = core::OverlayOperator::Mix;
+    std::optional<double> threshold;  // mask, data units; default: the window's centre
+    double weight = 1.0;              // sum
+    bool visible = true;              // a hidden overlay is left out of the scene (the viewer's layer list)
+    bool operator==(const OverlaySettings&) const = default;
+};
 
 // What the frame shows, as the user sets it.
 struct SceneSettings {
@@ -61,6 +73,11 @@ struct SceneSettings {
     std::optional<double> iso;  // data units; default: the window's centre
     core::Box clip{glm::dvec3(0.0), glm::dvec3(1.0)};  // normalised box coordinates
     LabelSettings labels;  // read where the cache has label data
+    std::vector<OverlaySettings> overlays;  // one per overlay volume of the cache, in order
+    // Classification by boundary (core/scene/transfer_function_2d.h): in place of the 1D function,
+    // and Levoy's gradient-magnitude opacity.
+    std::optional<core::TransferFunction2D> transferFunction2D;
+    bool gradientOpacity = false;
     bool operator==(const SceneSettings&) const = default;
 };
 
@@ -72,9 +89,13 @@ inline constexpr std::pair<double, double> kDefaultWindowPercentiles{0.005, 0.99
 // must outlive this object; the gradient volumes stay where they are while it lives.
 class SceneCache {
 public:
-    // `labels`, where given, must outlive this object too.
-    explicit SceneCache(const core::Volume& volume, const core::LabelData* labels = nullptr) : volume_(volume), labels_(labels) {}
+    // `labels` and `overlays`, where given, must outlive this object too.
+    explicit SceneCache(const core::Volume& volume, const core::LabelData* labels = nullptr,
+                        std::vector<const core::Volume*> overlays = {});
     const core::Volume& volume() const { return volume_; }
+    std::size_t overlayCount() const { return overlays_.size(); }
+    // The cache of overlay i's own volume (its window and range).
+    SceneCache& overlay(std::size_t i) { return *overlays_.at(i); }
     const core::LabelData* labels() const { return labels_; }
     // The layer these settings make of the label data, kept (with the surface style's derived
     // volumes) for the last few settings asked: the scenes that point to it stay valid while
@@ -94,6 +115,7 @@ private:
     std::optional<core::IntensityWindow> defaultWindow_;
     std::map<gradients::GradientMethod, core::GradientVolume> gradients_;
     const core::LabelData* labels_ = nullptr;
+    std::vector<std::unique_ptr<SceneCache>> overlays_;
     struct Layer {
         LabelSettings settings;
         std::unique_ptr<core::LabelLayer> layer;

@@ -91,15 +91,3 @@ vec4 labelSurface(vec3 hit, vec3 toEye)
     return vec4((label.rgb * light.x + vec3(light.y)) * label.a, label.a);
 }
 #endif
-
-// Classification of the sample at p (box coordinates) of `value`: the label layer's tint where
-// the scene has one (before opacity correction: the label's opacity is per sample at ds0, as the
-// transfer function's), else classify() alone.
-vec4 classifySample(vec3 p, float value, float distanceRatio)
-{
-#ifdef LABELS_TINT
-    return correctOpacity(labelTint(p, transferFunction(applyWindow(value))), distanceRatio);
-#else
-    return classify(value, distanceRatio);
-#endif
-}

@@ -2,9 +2,14 @@
 // a step at c, never a division by zero. Twin of core/scene/intensity_window.h.
 uniform vec2 uWindow;  // (centre, width) in normalised texture units
 
+float applyWindowOf(float value, vec2 window)
+{
+    if (window.y <= 0.0)
+        return value >= window.x ? 1.0 : 0.0;
+    return clamp((value - (window.x - 0.5 * window.y)) / window.y, 0.0, 1.0);
+}
+
 float applyWindow(float value)
 {
-    if (uWindow.y <= 0.0)
-        return value >= uWindow.x ? 1.0 : 0.0;
-    return clamp((value - (uWindow.x - 0.5 * uWindow.y)) / uWindow.y, 0.0, 1.0);
+    return applyWindowOf(value, uWindow);
 }

@@ -28,6 +28,7 @@ namespace cornrow::shaders {
     X(GradientOnTheFly, "GRADIENT_ONTHEFLY")/* central differences of the scalar texture */         \
     X(GradientRgb8, "GRADIENT_RGB8")        /* gradients from an 8-bit texture */                   \
     X(GradientRgb16F, "GRADIENT_RGB16F")    /* gradients from a half-float texture */               \
+    X(GradientOpacity, "GRADIENT_OPACITY")  /* opacity times the gradient magnitude (Levoy) */       \
     X(Intermediate, "INTERMEDIATE")         /* axis2d: blends the two layers around a plane */      \
     X(Jitter, "JITTER")                     /* a per-pixel offset of the first sample */            \
     X(LabelsSurface, "LABELS_SURFACE")      /* a label layer's shown regions as lit surfaces */     \
@@ -36,12 +37,15 @@ namespace cornrow::shaders {
     X(Lighting, "LIGHTING")                 /* Blinn-Phong */                                       \
     X(OpacityCorrection, "OPACITY_CORRECTION")                                                      \
     X(Ortho, "ORTHO")                       /* every ray parallel */                                \
+    X(Overlays, "OVERLAYS")                 /* with a value: the overlays combined per sample */    \
+    X(OverlayOps, "OVERLAY_OPS")            /* with a value: their operators, a digit each */       \
     X(Preclassified, "PRECLASSIFIED")       /* a table classified for one sample distance */        \
     X(Preintegrated, "PREINTEGRATED")       /* segments from the pre-integration table */           \
     X(ShowGradients, "SHOW_GRADIENTS")      /* colour by the gradient's direction */                \
     X(Source3D, "SOURCE_3D")                /* the slicers sample the 3D texture */                 \
     X(SourceStacks, "SOURCE_STACKS")        /* axis2d: a stack of 2D layers */                      \
-    X(StackAxis, "STACK_AXIS")              /* with a value: the stack's axis, 0, 1 or 2 */
+    X(StackAxis, "STACK_AXIS")              /* with a value: the stack's axis, 0, 1 or 2 */         \
+    X(TransferFunction2D, "TF2D")           /* a 2D function over value and gradient magnitude */
 
 enum class Feature {
 #define CORNROW_FEATURE_ENUM(name, define) name,

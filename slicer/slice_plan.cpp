@@ -176,7 +176,7 @@ void checkDrawable(const core::Scene& scene)
                                "the slicers shade with precomputed gradient textures (RGB8 or RGB16F); on-the-fly "
                                "gradients are the ray caster's");
     scene.checkClassification();
-    scene.checkLabels();
+    scene.checkLayers();
 }
 
 }  // namespace cornrow::slicer

@@ -218,6 +218,7 @@ SliceRenderer::Programs SliceRenderer::setUpPrograms(const core::Scene& scene, c
     const core::gl::ShadingBinder shading(scene, textures_, stacks ? std::optional<int>(plan.stackAxis) : std::nullopt,
                                           bricked);
     const core::gl::LabelBinder labels(scene, textures_);
+    const core::gl::LayerBinder layers(scene, textures_);
     using shaders::Feature;
     shaders::Features features;
     if (stacks) {
@@ -232,6 +233,7 @@ SliceRenderer::Programs SliceRenderer::setUpPrograms(const core::Scene& scene, c
         features.enable(Feature::CompositeMip);
     shading.enable(features);
     labels.enable(features);
+    layers.enable(features);
     if (scene.showsGradients())
         features.enable(Feature::ShowGradients);
     if (ortho)
@@ -269,6 +271,7 @@ SliceRenderer::Programs SliceRenderer::setUpPrograms(const core::Scene& scene, c
         (each == programs.planes ? classification : interiorClassification).bind(p);
         shading.bind(p);
         labels.bind(p);
+        layers.bind(p);
         if (preintegrated) {
             p.set("uFirstPlane", static_cast<float>(plan.firstOffset));
             p.set("uPlaneCount", static_cast<float>(plan.count()));
@@ -522,9 +525,9 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     const bool mip = scene.compositing == core::Compositing::Mip;
     const bool preintegrated = scene.classifier.classification == core::Classification::Preintegrated;
     // Empty space is skipped: planes are cut to the bricks the classifier can show (DVR) or the
-    // window leaves above 0 (MIP). Not with a label layer, whose regions lie where the
-    // intensity's classifier may show nothing.
-    const core::EmptySpace* empty = settings.skipEmptySpace && !scene.labels
+    // window leaves above 0 (MIP). Not in a layered scene, whose regions and overlays lie where
+    // the intensity's classifier may show nothing.
+    const core::EmptySpace* empty = settings.skipEmptySpace && !scene.layered()
                                         ? &textures_.emptySpace(scene.classifier, scene.worldClipBox(), mip)
                                         : nullptr;
     const bool bricked = settings.brickSize > 0;

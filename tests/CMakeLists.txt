@@ -89,6 +89,7 @@ cornrow_add_test(quality/stiff_test.cpp LABELS quality slow LIBS cornrow_context
 cornrow_add_test(renderer/orientation_test.cpp LABELS gl LIBS cornrow_context_osmesa cornrow_renderer cornrow_datasets)
 cornrow_add_test(renderer/input_formats_test.cpp LABELS gl LIBS cornrow_context_osmesa cornrow_renderer cornrow_datasets)
 cornrow_add_test(renderer/labels_test.cpp LABELS gl LIBS cornrow_context_osmesa cornrow_renderer cornrow_datasets)
+cornrow_add_test(renderer/layers_test.cpp LABELS gl LIBS cornrow_context_osmesa cornrow_renderer cornrow_datasets)
 cornrow_add_test(renderer/shader_features_test.cpp LABELS gl LIBS cornrow_context_osmesa cornrow_renderer cornrow_datasets)
 cornrow_add_test(renderer/bricked_test.cpp LABELS gl LIBS cornrow_context_osmesa cornrow_renderer cornrow_datasets)
 cornrow_add_test(stability/stability_test.cpp LABELS stability LIBS cornrow_context_osmesa cornrow_renderer cornrow_datasets)

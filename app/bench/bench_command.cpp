@@ -9,7 +9,7 @@
 #include "app/bench/reference_cache.h"
 #include "app/bench/sampling_roofline.h"
 #include "app/commands.h"
-#include "app/label_inputs.h"
+#include "app/layer_inputs.h"
 #include "app/options.h"
 
 #include "core/error.h"
@@ -139,7 +139,7 @@ std::string varying(const std::vector<Sweep>& sweeps, const std::vector<const Va
 std::string pictureKey(const Options& picture, const core::Volume& volume, std::uint64_t contentHash,
                        renderer::SceneCache& data, double referenceStep)
 {
-    levers::Json key{{"key", 7}, {"reference-step", referenceStep}, {"content", bench::hexHash(std::to_string(contentHash))}};
+    levers::Json key{{"key", 8}, {"reference-step", referenceStep}, {"content", bench::hexHash(std::to_string(contentHash))}};
     // A label layer's ids and table, by content: the same file names with other labels are
     // another picture.
     if (const core::LabelData* labels = data.labels()) {
@@ -151,6 +151,9 @@ std::string pictureKey(const Options& picture, const core::Volume& volume, std::
         key["labels"] = {bench::hexHash(std::string(reinterpret_cast<const char*>(ids.data()), ids.size() * sizeof(ids[0]))),
                          bench::hexHash(table), labels->ofTheVolume};
     }
+    // The overlays' voxels and geometry by content, as the volume's.
+    for (std::size_t i = 0; i < data.overlayCount(); ++i)
+        key["overlays"].push_back(bench::hexHash(std::to_string(core::contentHash(data.overlay(i).volume()))));
     const core::IntensityWindow& range = data.dataRange();
     const core::IntensityWindow& window = data.defaultWindow();
     key["volume"] = {volume.name(),       volume.dims().x, volume.dims().y, volume.dims().z, volume.spacing().x,
@@ -200,11 +203,12 @@ struct Progress {
 // One volume's part of the run: its pictures, each with its reference, and their rows.
 class VolumeBench {
 public:
-    VolumeBench(const BenchPlan& plan, const core::Volume& volume, const core::LabelData* labels, const core::gl::GlInfo& gl,
+    VolumeBench(const BenchPlan& plan, const core::Volume& volume, const core::LabelData* labels,
+                const std::vector<const core::Volume*>& overlays, const core::gl::GlInfo& gl,
                 Progress& progress, std::vector<bench::Row>& rows, std::vector<bench::SceneFacts>& scenes,
                 std::map<std::string, std::size_t>& refusals)
         : plan_(plan), volume_(volume), gl_(gl), progress_(progress), rows_(rows), scenes_(scenes), refusals_(refusals),
-          data_(volume, labels), renderer_(volume), dir_(plan.base.bench.out), contentHash_(core::contentHash(volume))
+          data_(volume, labels, overlays), renderer_(volume), dir_(plan.base.bench.out), contentHash_(core::contentHash(volume))
     {
     }
 
@@ -408,7 +412,8 @@ std::vector<std::pair<std::string, std::vector<std::string>>> leverValues(const 
 
 // The run once its volumes are loaded and its folders made.
 int runBenchInto(const BenchPlan& plan, const ParsedArgs& parsed, const std::vector<core::Volume>& volumes,
-                 const std::vector<std::optional<core::LabelData>>& labels, Progress& progress)
+                 const std::vector<std::optional<core::LabelData>>& labels, const std::vector<core::Volume>& overlays,
+                 Progress& progress)
 {
     const fs::path dir(plan.base.bench.out);
     const auto context = core::gl::HeadlessContext::create();
@@ -418,7 +423,8 @@ int runBenchInto(const BenchPlan& plan, const ParsedArgs& parsed, const std::vec
     std::map<std::string, std::size_t> refusals;
     for (std::size_t i = 0; i < volumes.size(); ++i) {
         const core::Volume& volume = volumes[i];
-        VolumeBench(plan, volume, labels[i] ? &*labels[i] : nullptr, gl, progress, rows, scenes, refusals).run();
+        VolumeBench(plan, volume, labels[i] ? &*labels[i] : nullptr, pointersTo(overlays), gl, progress, rows, scenes, refusals)
+            .run();
         volume.checkIntact();  // a mapped file that shrank under the run: its rows measured zeros
     }
     for (const auto& [why, count] : refusals)
@@ -474,6 +480,8 @@ int runBench(const std::vector<std::string>& args)
                                       (volumes.size() == 2 ? "" : "s") + " loaded before it",
                                   heldBytes);
     }
+    // The overlays are the frame's, drawn with every volume.
+    const std::vector<core::Volume> overlays = loadOverlays(plan.base.frame);
     std::error_code ec;
     // A run that fails (a full disk, a refused scene) takes away the folder it made, not one that
     // was there before (its cache holds earlier runs' references).
@@ -484,7 +492,7 @@ int runBench(const std::vector<std::string>& args)
     if (!fs::is_directory(dir / "cache", ec) || (plan.base.bench.images && !fs::is_directory(dir / "images", ec)))
         throw InputError(plan.base.bench.out + ": cannot create the output folder");
     try {
-        return runBenchInto(plan, parsed, volumes, labels, progress);
+        return runBenchInto(plan, parsed, volumes, labels, overlays, progress);
     } catch (...) {
         if (madeFolder)
             fs::remove_all(dir, ec);

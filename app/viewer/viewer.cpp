@@ -9,7 +9,7 @@
 
 #include "app/viewer/viewer.h"
 
-#include "app/label_inputs.h"
+#include "app/layer_inputs.h"
 #include "app/viewer/label_pick.h"
 #include "app/viewer/viewer_internal.h"
 #include "core/error.h"
@@ -82,6 +82,7 @@ Viewer::Viewer(const ViewState& options) : screenshotDir_(options.viewer.screens
     // The volume and its labels before the window: a bad file is said without a window flashing up.
     auto volume = datasets::loadVolume(frame.volume, frame.volumeFrame);
     auto labels = loadLabels(frame, volume);
+    auto overlays = loadOverlays(frame);
     if (!glfwInit()) {
         const char* why = nullptr;
         glfwGetError(&why);
@@ -101,6 +102,7 @@ Viewer::Viewer(const ViewState& options) : screenshotDir_(options.viewer.screens
     glfwSwapInterval(1);
     core::gl::loadGlFunctions("glx");
     loaded_ = std::make_unique<Loaded>(std::move(volume), frame.volume, std::move(labels), frame);
+    loaded_->adoptOverlays(std::move(overlays), frame.overlays);
 
     // The frame as the flags describe it, with the step and the window made explicit for the panel.
     frame.sampling.step = frame.sampling.stepFor(frame.mode);
@@ -223,6 +225,54 @@ bool Viewer::load(const std::string& spec)
     referencePsnr_.reset();
     changed();
     return true;
+}
+
+void Viewer::Loaded::adoptOverlays(std::vector<core::Volume> volumes, const std::vector<std::string>& files)
+{
+    overlays.clear();
+    for (core::Volume& v : volumes)
+        overlays.push_back(std::make_unique<core::Volume>(std::move(v)));
+    overlayFiles = files;
+    remakeData();
+}
+
+void Viewer::Loaded::setOverlays(const std::vector<std::string>& files)
+{
+    std::vector<std::unique_ptr<core::Volume>> next;
+    for (const std::string& file : files) {
+        const auto kept = std::find(overlayFiles.begin(), overlayFiles.end(), file);
+        if (kept != overlayFiles.end() && overlays[kept - overlayFiles.begin()]) {
+            next.push_back(std::move(overlays[kept - overlayFiles.begin()]));
+            continue;
+        }
+        levers::FrameOptions one;
+        one.overlays = {file};
+        next.push_back(std::make_unique<core::Volume>(std::move(loadOverlays(one).front())));
+    }
+    // Textures are kept by a volume's address: those of the volumes let go go with them.
+    renderer.textures().dropOverlays();
+    overlays = std::move(next);
+    overlayFiles = files;
+    remakeData();
+}
+
+void Viewer::followOverlayLevers()
+{
+    Loaded& l = *loaded_;
+    FrameOptions& f = state_.frame;
+    if (f.overlays == l.overlayFiles)
+        return;
+    try {
+        waitForPsnr();  // it reads the old scene data's overlays
+        l.setOverlays(f.overlays);
+    } catch (const std::exception& e) {
+        // Said as a volume that does not load is; the levers go back to the overlays shown.
+        error_ = e.what();
+        std::cerr << "cornrow-view: " << error_ << "\n";
+        const std::size_t n = l.overlayFiles.size();
+        f.overlays = l.overlayFiles;
+        f.scene.overlays.resize(n);
+    }
 }
 
 void Viewer::followLabelLevers()

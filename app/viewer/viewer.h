@@ -65,7 +65,7 @@ public:
 
     // Replaces the volume (a volume spec, as --volume takes it): its scene data, renderer,
     // statistics, histogram, data range and default window, and its label data (the levers'
-    // --labelmap and --lut, app/label_inputs.h). A spec that fails to load, or whose label data
+    // --labelmap and --lut, app/layer_inputs.h). A spec that fails to load, or whose label data
     // does not, keeps the current volume and shows the one-line error in the panel: false, with
     // error(). Where --labelmap or --lut change otherwise (setState, a view file), the next frame
     // loads the label data they name, with the same report where it fails.
@@ -178,6 +178,7 @@ private:
     void writeRequestedScreenshots(glm::ivec2 framebuffer);
     void updatePsnr();  // starts a requested PSNR job, collects a finished one
     void followLabelLevers();  // the label data the levers name, where they changed since it was loaded
+    void followOverlayLevers();  // the same for the overlays' volumes
     void changed() { dirty_ = true; }
     void attempt(const std::function<void()>& action);  // an InputError goes to error_
     void measureLabel(const char* label, float extra);  // the sidebar's widest item label

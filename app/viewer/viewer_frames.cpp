@@ -23,6 +23,7 @@ namespace cornrow::app::viewer {
 void Viewer::render(glm::ivec2 paneSize)
 {
     followLabelLevers();
+    followOverlayLevers();
     ViewState& s = state_;
     if (s.frame.scene.compositing == core::Compositing::Iso && s.frame.mode != Mode::Ray)
         s.frame.mode = Mode::Ray;  // isosurfaces are the ray caster's

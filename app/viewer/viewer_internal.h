@@ -36,28 +36,45 @@ struct Viewer::Loaded {
             histogram.push_back(std::log1p(static_cast<float>(count)));
         histogramMax = histogram.empty() ? 1.0f : std::max(*std::max_element(histogram.begin(), histogram.end()), 1e-6f);
     }
-    // Other label data (the levers name another label volume or table), or this data with
-    // another table (a label recoloured): the scene data keeps the layers it made of the old, so
-    // it is made again (and with it the gradients, when a lit frame next asks). The caller waits
-    // for the PSNR job first: its scene points into the old scene data.
-    void setLabels(std::optional<core::LabelData> next, const FrameOptions& frame)
+    // The scene data again, for the layers held now; the scenes made of the old are gone with it
+    // (the caller waits for the PSNR job first: its scene points into the old scene data).
+    void remakeData()
     {
         data.reset();
+        std::vector<const core::Volume*> shown;
+        for (const auto& o : overlays)
+            shown.push_back(o.get());
+        data.emplace(volume, labels ? &*labels : nullptr, std::move(shown));
+    }
+    // Other label data (the levers name another label volume or table), or this data with
+    // another table (a label recoloured): the scene data keeps the layers it made of the old, so
+    // it is made again (and with it the gradients, when a lit frame next asks).
+    void setLabels(std::optional<core::LabelData> next, const FrameOptions& frame)
+    {
         labels = std::move(next);
         labelmap = frame.labelmap;
         labelTable = frame.labelTable;
-        data.emplace(volume, labels ? &*labels : nullptr);
+        remakeData();
     }
     void setLabelTable(core::LabelTable table, const std::string& file)
     {
-        data.reset();
         labels->table = std::move(table);
         labelTable = file;
-        data.emplace(volume, &*labels);
+        remakeData();
     }
+    // The overlays the levers name, in their order: a volume already loaded is kept (moved to its
+    // new place), the others loaded (app/layer_inputs.h). Throws InputError as loadOverlays does,
+    // leaving the overlays as they were.
+    void setOverlays(const std::vector<std::string>& files);
+    // Volumes loaded already, for `files`.
+    void adoptOverlays(std::vector<core::Volume> volumes, const std::vector<std::string>& files);
     core::Volume volume;
-    std::optional<core::LabelData> labels;  // where the frame has a label layer (app/label_inputs.h)
+    std::optional<core::LabelData> labels;  // where the frame has a label layer (app/layer_inputs.h)
     std::optional<std::string> labelmap, labelTable;  // the --labelmap and --lut they were loaded for
+    // The overlays' volumes (each at its own address while loaded: the GPU keeps their textures by
+    // it), and the --overlay files they were loaded for, in order.
+    std::vector<std::unique_ptr<core::Volume>> overlays;
+    std::vector<std::string> overlayFiles;
     std::optional<renderer::SceneCache> data;  // always set: optional only to be made again (setLabels)
     core::VolumeStatistics stats;
     std::vector<float> histogram;  // log counts over [stats.min, stats.max], for the editor

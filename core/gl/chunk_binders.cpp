@@ -18,7 +18,9 @@ ClassificationBinder::ClassificationBinder(const Scene& scene, SceneTextures& te
     correction_ = dvr && scene.classifier.opacityCorrection && !preintegrated_;
     // A zero-width window is a step, which no interpolated table reproduces: classified per sample.
     // A tinted sample's colour is its label's: classified per sample.
-    const bool tinted = scene.labels && scene.labels->style == LabelStyle::Tint;
+    // So is a layered scene's (overlays, gradient classification).
+    const bool tinted = (scene.labels && scene.labels->style == LabelStyle::Tint) || !scene.overlays.empty() ||
+                        scene.classifiesByGradient();
     preclassified_ = dvr && !preintegrated_ && !tinted && options.preclassifiedRatio && textures.textureMapping().window(scene.classifier.window.centre, scene.classifier.window.width).y > 0.0f;
     transferFunction_ = scene.compositing != Compositing::Mip && !preintegrated_;
 }
@@ -127,6 +129,73 @@ void LabelBinder::bind(const Program& program) const
         program.set("uLabelDistance", static_cast<float>(layer.gradientDistance));
         const Lighting& l = scene_.lighting;
         program.set("uLightTerms", glm::vec4(l.ambient, l.diffuse, l.specular, l.shininess));
+    }
+}
+
+LayerBinder::LayerBinder(const Scene& scene, SceneTextures& textures) : scene_(scene), textures_(textures)
+{
+    if (scene.overlays.empty())
+        return;
+    GLint units = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
+    const int needed = kFirstOverlayUnit + 2 * static_cast<int>(scene.overlays.size());
+    if (needed > units)
+        throw InputError(std::to_string(scene.overlays.size()) + " overlays need " + std::to_string(needed) +
+                         " texture units; this driver has " + std::to_string(units) + " (--overlay)");
+}
+
+void LayerBinder::enable(shaders::Features& features) const
+{
+    if (scene_.classifiesByGradient() && scene_.classifier.transferFunction2D)
+        features.enable(shaders::Feature::TransferFunction2D);
+    if (scene_.classifiesByGradient() && scene_.classifier.gradientOpacity)
+        features.enable(shaders::Feature::GradientOpacity);
+    if (scene_.overlays.empty() || scene_.compositing != Compositing::Dvr)
+        return;
+    int ops = 0;
+    for (std::size_t i = scene_.overlays.size(); i-- > 0;)
+        ops = ops * 10 + static_cast<int>(scene_.overlays[i].op);
+    features.enable(shaders::Feature::Overlays, static_cast<int>(scene_.overlays.size()));
+    features.enable(shaders::Feature::OverlayOps, ops);
+}
+
+void LayerBinder::bind(const Program& program) const
+{
+    if (scene_.classifiesByGradient()) {
+        if (!scene_.gradients)
+            throw InternalError("a gradient classification without a gradient volume");
+        const double largest = scene_.gradients->maxMagnitude;
+        program.set("uGradientMagnitudeScale", largest > 0.0 ? static_cast<float>(1.0 / largest) : 0.0f);
+        if (const auto& tf = scene_.classifier.transferFunction2D) {
+            const auto& boxes = tf->boxes();
+            program.set("uBoxCount", static_cast<int>(boxes.size()));
+            for (std::size_t i = 0; i < boxes.size(); ++i) {
+                const std::string at = "[" + std::to_string(i) + "]";
+                const TransferBox& b = boxes[i];
+                program.set(("uBoxRange" + at).c_str(), glm::vec4(b.t.x, b.t.y, b.g.x, b.g.y));
+                program.set(("uBoxColour" + at).c_str(), glm::vec4(b.rgba));
+                program.set(("uBoxSoft" + at).c_str(), static_cast<float>(b.soft));
+            }
+        }
+    }
+    if (scene_.compositing != Compositing::Dvr)
+        return;
+    for (std::size_t i = 0; i < scene_.overlays.size(); ++i) {
+        const OverlayLayer& o = scene_.overlays[i];
+        SceneTextures& own = textures_.overlay(*o.volume);
+        const int unit = kFirstOverlayUnit + 2 * static_cast<int>(i);
+        const std::string at = "[" + std::to_string(i) + "]";
+        glActiveTexture(GL_TEXTURE0 + unit);
+        glBindTexture(GL_TEXTURE_3D, own.scalar3D().name());
+        glActiveTexture(GL_TEXTURE0 + unit + 1);
+        glBindTexture(GL_TEXTURE_1D, own.transferFunction(o.transferFunction));
+        const TextureMapping& mapping = own.textureMapping();
+        program.set(("uOverlay" + at).c_str(), unit);
+        program.set(("uOverlayTf" + at).c_str(), unit + 1);
+        program.set(("uBoxToOverlay" + at).c_str(), glm::mat4(o.boxToOverlay));
+        program.set(("uOverlayWindow" + at).c_str(), mapping.window(o.window.centre, o.window.width));
+        program.set(("uOverlayThreshold" + at).c_str(), static_cast<float>(mapping.toTexture(o.threshold)));
+        program.set(("uOverlayWeight" + at).c_str(), static_cast<float>(o.weight));
     }
 }
 

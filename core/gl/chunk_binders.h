@@ -24,14 +24,18 @@ enum TextureUnit : int {
     kLabelIdsUnit = 4,          // common_labels.glsl: uLabelIds
     kLabelTableUnit = 5,        // common_labels.glsl: uLabelTable
     kLabelInsideUnit = 6,       // common_labels.glsl, LABELS_SURFACE: uLabelInside
-    kFirstRendererUnit = 7,
+    kFirstRendererUnit = 7,     // a renderer's own: kRendererUnits of them
+    kRendererUnits = 3,
+    kFirstOverlayUnit = kFirstRendererUnit + kRendererUnits,  // common_layers.glsl: overlay i's
+                                                              // volume at +2i, its function at +2i+1
 };
 
 // The shader chunks every GPU renderer composes, in order.
 inline const std::vector<std::string>& sharedChunks()
 {
     static const std::vector<std::string> chunks{"common_box.glsl", "common_window.glsl", "common_classify.glsl",
-                                                 "common_preintegrate.glsl", "common_shade.glsl", "common_labels.glsl"};
+                                                 "common_preintegrate.glsl", "common_shade.glsl", "common_labels.glsl",
+                                                 "common_layers.glsl"};
     return chunks;
 }
 
@@ -88,6 +92,23 @@ private:
 class LabelBinder {
 public:
     LabelBinder(const Scene& scene, SceneTextures& textures) : scene_(scene), textures_(textures) {}
+    void enable(shaders::Features& features) const;
+    void bind(const Program& program) const;
+
+private:
+    const Scene& scene_;
+    SceneTextures& textures_;
+};
+
+// common_layers.glsl: TF2D and GRADIENT_OPACITY where the scene classifies by gradient magnitude
+// (the boxes, the magnitude's scale), OVERLAYS and OVERLAY_OPS where it has overlays (each one's
+// texture, function, placement, window, threshold and weight, in its own texture units). CPU
+// twins: core::classifyValue (core/scene/classifier.h), core::TransferFunction2D, core::applyOverlay
+// (core/scene/overlay_layer.h). Throws InputError when the driver has too few texture units for
+// the overlays.
+class LayerBinder {
+public:
+    LayerBinder(const Scene& scene, SceneTextures& textures);
     void enable(shaders::Features& features) const;
     void bind(const Program& program) const;
 

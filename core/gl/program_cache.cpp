@@ -15,7 +15,9 @@ const Program& ProgramCache::get(const ProgramDescription& d)
     const std::string key = d.key();
     auto it = programs_.find(key);
     if (it == programs_.end()) {
-        Entry entry{d, shaders::compose(d.vertexStage, d.chunks, d.features, d.sources),
+        // The chunks are the fragment stage's: a chunk may call a function its stage defines after
+        // it (common_layers.glsl: sampleGradient), which no vertex stage does.
+        Entry entry{d, shaders::compose(d.vertexStage, {}, d.features, d.sources),
                     shaders::compose(d.fragmentStage, d.chunks, d.features, d.sources), nullptr};
         entry.program = std::make_unique<Program>(entry.vertex, entry.fragment, d.fragmentStage + " [" + d.features.key() + "]");
         it = programs_.emplace(key, std::move(entry)).first;

@@ -16,7 +16,7 @@ namespace cornrow::core::gl {
 struct ProgramDescription {
     std::string vertexStage;    // e.g. "common_fullscreen.vert"
     std::string fragmentStage;  // e.g. "slicer_slice_view.frag"
-    std::vector<std::string> chunks;  // shared chunks included by both stages, in order
+    std::vector<std::string> chunks;  // shared chunks included by the fragment stage, in order
     shaders::Features features;
     shaders::SourceLookup sources = &shaders::source;  // where the files above come from
 

@@ -10,6 +10,22 @@
 
 namespace cornrow::core::gl {
 
+std::size_t SceneTextures::bytesUploaded() const
+{
+    std::size_t bytes = bytesUploaded_ + labels_.bytesUploaded();
+    for (const auto& [volume, textures] : overlays_)
+        bytes += textures->bytesUploaded();
+    return bytes;
+}
+
+SceneTextures& SceneTextures::overlay(const Volume& volume)
+{
+    auto& textures = overlays_[&volume];
+    if (!textures)
+        textures = std::make_unique<SceneTextures>(volume);
+    return *textures;
+}
+
 namespace {
 
 TexelLayout gradientLayout(GradientPacking packing)

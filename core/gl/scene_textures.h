@@ -66,9 +66,14 @@ public:
     // The largest gradient magnitude the packed textures are scaled by.
     float gradientScale(const GradientVolume& gradients, GradientPacking packing);
 
-    std::size_t bytesUploaded() const { return bytesUploaded_ + labels_.bytesUploaded(); }
+    std::size_t bytesUploaded() const;
     // The label layer's textures (each scene has at most one layer).
     LabelTextures& labels() { return labels_; }
+    // An overlay volume's own textures (its 3D texture, its transfer function), made on first use
+    // and kept by the volume's address: a front end that drops an overlay volume calls
+    // dropOverlays() before another may take its place.
+    SceneTextures& overlay(const Volume& volume);
+    void dropOverlays() { overlays_.clear(); }
 
     // Bricked rendering (core/bricks/brick_layout.h): per brick a texture of the scalar and one of the
     // gradients, cut from the volume (and the packed gradients) on first use and kept within the
@@ -142,6 +147,7 @@ private:
     bool preintegrationHalf_ = true;  // RGBA16F: the error and frame time of RGBA32F at half the memory (stiff_test)
     std::size_t bytesUploaded_ = 0;
     LabelTextures labels_;
+    std::map<const Volume*, std::unique_ptr<SceneTextures>> overlays_;
     std::optional<TexelConversion> conversion_;
     std::optional<BrickLayout> brickLayout_;
     BrickCache bricks_;

@@ -7,9 +7,11 @@
 
 #include "core/scene/intensity_window.h"
 #include "core/scene/transfer_function.h"
+#include "core/scene/transfer_function_2d.h"
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 namespace cornrow::core {
@@ -34,10 +36,27 @@ struct Classifier {
     Classification classification = Classification::Post;
     TransferFunction transferFunction = TransferFunction::preset("ramp");
     bool opacityCorrection = true;
+    // Classification by boundary: a function of (t, g) in place of the 1D one, and Levoy's
+    // modulation of the opacity by g (g: the gradient magnitude over the gradient volume's largest).
+    std::optional<TransferFunction2D> transferFunction2D;
+    bool gradientOpacity = false;
+    bool readsGradient() const { return transferFunction2D.has_value() || gradientOpacity; }
     // ds0, the distance at which the transfer function's opacities hold: one voxel of the
     // smallest spacing, in world units (mm).
     double referenceDistance = 1.0;
 };
+
+// One sample's straight colour and opacity at ds0 from its value and its gradient magnitude
+// g in [0, 1] (read only where the classifier reads it): the twin of classifyValue in
+// shaders/common_layers.glsl.
+inline glm::dvec4 classifyValue(const Classifier& c, double value, double g)
+{
+    const double t = c.window.apply(value);
+    glm::dvec4 rgba = c.transferFunction2D ? c.transferFunction2D->evaluate(t, g) : c.transferFunction.evaluate(t);
+    if (c.gradientOpacity)
+        rgba.a *= std::clamp(g, 0.0, 1.0);
+    return rgba;
+}
 
 // The transfer function classified for one fixed sample distance: `size` entries at
 // t = i / (size - 1), premultiplied colour and opacity corrected for `distanceRatio` (when

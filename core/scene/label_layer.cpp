@@ -209,10 +209,10 @@ glm::dvec3 LabelLayer::indicatorGradient(const glm::dvec3& p) const
     return g;
 }
 
-glm::dmat4 boxToLabel(const Volume& intensity, const LabelMap& map)
+glm::dmat4 boxToGrid(const Volume& intensity, glm::ivec3 dims, const glm::dmat4& indexToWorld)
 {
-    // p -> intensity voxel index (p n - 1/2) -> world -> label voxel index -> its (j + 1/2) / m.
-    const glm::dvec3 n(intensity.dims()), m(map.dims());
+    // p -> intensity voxel index (p n - 1/2) -> world -> the grid's voxel index -> its (j + 1/2) / m.
+    const glm::dvec3 n(intensity.dims()), m(dims);
     glm::dmat4 toIndex(1.0);
     for (int a = 0; a < 3; ++a) {
         toIndex[a][a] = n[a];
@@ -223,7 +223,12 @@ glm::dmat4 boxToLabel(const Volume& intensity, const LabelMap& map)
         toBox[a][a] = 1.0 / m[a];
         toBox[3][a] = 0.5 / m[a];
     }
-    return toBox * glm::inverse(map.indexToWorld()) * intensity.indexToWorld() * toIndex;
+    return toBox * glm::inverse(indexToWorld) * intensity.indexToWorld() * toIndex;
+}
+
+glm::dmat4 boxToLabel(const Volume& intensity, const LabelMap& map)
+{
+    return boxToGrid(intensity, map.dims(), map.indexToWorld());
 }
 
 }  // namespace cornrow::core

@@ -94,7 +94,9 @@ struct LabelLayer {
 // the indicator crosses 1/2: both the GPU and the reference refine the crossing by bisection.
 inline bool crossesBoundary(double a, double b) { return (a - 0.5) * (b - 0.5) < 0.0; }
 
-// The transform from the intensity volume's normalised box coordinates to the label volume's.
+// The transform from the intensity volume's normalised box coordinates to those of another grid
+// (dims voxels placed by indexToWorld): a label volume's, an overlay's.
+glm::dmat4 boxToGrid(const Volume& intensity, glm::ivec3 dims, const glm::dmat4& indexToWorld);
 glm::dmat4 boxToLabel(const Volume& intensity, const LabelMap& map);
 
 }  // namespace cornrow::core

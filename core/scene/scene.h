@@ -6,10 +6,13 @@
 #include "core/box.h"
 #include "core/scene/classifier.h"
 #include "core/scene/label_layer.h"
+#include "core/scene/overlay_layer.h"
 #include "core/error.h"
 #include "core/volume/gradient_volume.h"
 #include "core/scene/lighting.h"
 #include "core/volume/volume.h"
+
+#include <vector>
 
 namespace cornrow::core {
 
@@ -29,6 +32,8 @@ struct Scene {
     Classifier classifier;
     // A label volume with its table and selection, where the frame shows one.
     const LabelLayer* labels = nullptr;
+    // Further volumes combined with the intensity per sample, in order (core/scene/overlay_layer.h).
+    std::vector<OverlayLayer> overlays;
     Lighting lighting;
     Compositing compositing = Compositing::Dvr;
     double iso = 0.5;  // data units, for Compositing::Iso
@@ -40,8 +45,16 @@ struct Scene {
     // neither lit nor coloured by gradients, whatever the lighting says.
     bool lit() const { return lighting.enabled && compositing != Compositing::Mip; }
     bool showsGradients() const { return showGradients && compositing != Compositing::Mip; }
-    bool needsGradients() const { return lit() || showsGradients(); }
-    bool needsGradientVolume() const { return needsGradients() && !gradientsOnTheFly; }
+    // A 2D transfer function or gradient-magnitude opacity reads |gradient| at every sample.
+    bool classifiesByGradient() const { return compositing == Compositing::Dvr && classifier.readsGradient(); }
+    bool needsGradients() const { return lit() || showsGradients() || classifiesByGradient(); }
+    // On the fly too, a gradient classification takes its scale (the largest magnitude) from the
+    // gradient volume.
+    bool needsGradientVolume() const { return needsGradients() && (!gradientsOnTheFly || classifiesByGradient()); }
+    // Whether a sample's classification reads more than its value: a label layer, overlays or the
+    // gradient. Such a scene skips no empty space (the transfer function over a brick's values no
+    // longer bounds its opacity), is drawn from whole textures and is classified per sample.
+    bool layered() const { return labels || !overlays.empty() || classifiesByGradient(); }
     // Pre-integration classifies the segments of DVR over their real length: MIP and isosurfaces
     // take samples, and opacity correction cannot be off. Throws SceneError otherwise.
     void checkClassification() const
@@ -74,6 +87,28 @@ struct Scene {
         if (showsGradients())
             throw SceneError({Setting::Labels, Setting::ShowGradients},
                              "a label layer colours by region, not by the gradient's direction");
+    }
+    // Overlays and a gradient classification are drawn in DVR with post-classification, as a
+    // label layer is. Throws SceneError otherwise.
+    void checkLayers() const
+    {
+        checkLabels();
+        const bool gradient = classifier.readsGradient();
+        const Setting what = !overlays.empty() ? Setting::Overlays
+                             : classifier.transferFunction2D ? Setting::TransferFunction2D
+                                                             : Setting::GradientOpacity;
+        if (overlays.empty() && !gradient)
+            return;
+        if (compositing != Compositing::Dvr)
+            throw SceneError({what, Setting::Compositing},
+                             "overlays and gradient-magnitude classification are drawn in DVR; MIP and isosurfaces show the "
+                             "intensity alone");
+        if (classifier.classification == Classification::Preintegrated)
+            throw SceneError({what, Setting::Classification},
+                             "overlays and gradient-magnitude classification classify each sample (post-classification): the "
+                             "pre-integration table holds the 1D transfer function of one volume alone");
+        if (!overlays.empty() && showsGradients())
+            throw SceneError({Setting::Overlays, Setting::ShowGradients}, "overlays colour by layer, not by the gradient's direction");
     }
     Box worldBox() const { return Box::centred(volume->extent()); }
     Box worldClipBox() const

@@ -92,6 +92,11 @@ std::vector<TransferPoint> presetPoints(std::string_view name)
                 {0.5, {0.95, 0.78, 0.68, 0.35}},
                 {0.7, {1.0, 0.92, 0.85, 0.5}},
                 {1.0, {1.0, 1.0, 1.0, 0.6}}};
+    if (name == "heat")  // an overlay's statistical map: clear at the window's floor, red to yellow as it rises
+        return {{0.0, {0.5, 0.0, 0.0, 0.0}},
+                {0.25, {0.85, 0.1, 0.0, 0.3}},
+                {0.6, {1.0, 0.55, 0.0, 0.6}},
+                {1.0, {1.0, 1.0, 0.4, 0.9}}};
     // Stiff functions, where post-classification misses what lies between its samples.
     if (name == "narrow-band")  // a tent 0.04 of the window wide, opacity 0.6 per voxel at its peak
         return {{0.0, {1, 0.95, 0.85, 0}}, {0.40, {1, 0.95, 0.85, 0}}, {0.42, {1, 0.95, 0.85, 0.6}},
@@ -163,7 +168,7 @@ TransferFunction TransferFunction::preset(std::string_view name)
 std::vector<std::string> TransferFunction::presetNames()
 {
     return {"ramp",        "mid-band",   "mr-default", "mr-angio", "mr-t2-brain", "mri-brain",    "brain-surface",
-            "ct-bone",     "ct-soft-tissue", "ct-lung",  "ct-skin",  "narrow-band", "step",         "surface-band"};
+            "ct-bone",     "ct-soft-tissue", "ct-lung",  "ct-skin",  "narrow-band", "step",         "surface-band", "heat"};
 }
 
 bool TransferFunction::presetInDataUnits(std::string_view name) { return !hounsfieldPresetPoints(name).empty(); }

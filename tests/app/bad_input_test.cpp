@@ -168,6 +168,31 @@ const std::vector<Row>& rows()
              test::writeNifti(d / "float.nii", v, false, false);
          },
          {"a.png"}},
+        {"files", "overlay: a volume with a dimension of 0", "cornrow render --overlay empty.nii --out a.png",
+         "--overlay empty.nii: ",
+         [](const fs::path& d) {
+             const auto v = test::makeTestVolume(VoxelType::UInt8, {4, 4, 4});
+             test::NiftiHeader h = test::niftiHeaderFor(v);
+             h.dim[2] = 0;
+             test::writeNiftiFile(d / "empty.nii", h, {}, false, false);
+         },
+         {"a.png"}},
+        {"files", "overlay: a 4D file (an overlay is one volume)", "cornrow render --overlay bold.nii --out a.png",
+         "--overlay bold.nii: holds 2 volumes (a 4D file); an overlay is one volume",
+         [](const fs::path& d) {
+             const auto v = test::makeTestVolume(VoxelType::UInt8, {4, 4, 4});
+             test::NiftiHeader h = test::niftiHeaderFor(v);
+             h.dim[0] = 4;
+             h.dim[4] = 2;
+             std::vector<std::byte> two(128, std::byte{7});
+             test::writeNiftiFile(d / "bold.nii", h, two, false, false);
+         },
+         {"a.png"}},
+        {"files", "overlay: a label volume (ids are never interpolated)",
+         "cornrow render --overlay /usr/share/mricron/templates/aal.nii.gz --out a.png",
+         "--overlay /usr/share/mricron/templates/aal.nii.gz: holds labels (NIfTI intent label), ids that are never interpolated: "
+         "give it as --labelmap",
+         {}, {"a.png"}},
         {"files", "RAW: the file shrinks while it is read (another program truncates it, a share drops it)",
          "cornrow render --volume v_1024x1024x1024_uint16.raw --mode ray --brick-size 32 --gpu-budget 2 --out a.png & sleep 0.5; "
          "truncate -s 1000 v_1024x1024x1024_uint16.raw; wait $!",
@@ -211,6 +236,12 @@ const std::vector<Row>& rows()
          "more than the 16 MiB such a file may have",
          [](const fs::path& d) { text(d / "huge.json", R"({"points": [[0, 1, 1, 1, 1]]})" + std::string(17u << 20, ' ')); },
          {"a.png"}},
+        {"JSON", "a 2D transfer function with a box outside its axes", "cornrow render --tf2d box.json --out a.png",
+         "box.json: box 0 spans t [0.5, 1.5], outside its axis: expected 0 <= t0 < t1 <= 1",
+         [](const fs::path& d) { text(d / "box.json", R"({"boxes": [{"t": [0.5, 1.5], "g": [0, 1], "rgba": [1, 1, 1, 1]}]})"); },
+         {"a.png"}},
+        {"JSON", "a 2D transfer function without boxes", "cornrow render --tf2d '{\"boxes\": []}' --out a.png",
+         "--tf2d: a 2D transfer function needs at least one box", {}, {"a.png"}},
         {"JSON", "a transfer-function preset that does not exist", "cornrow render --tf rainbow",
          "'rainbow': unknown transfer-function preset"},
         // Flags and specs
@@ -225,6 +256,18 @@ const std::vector<Row>& rows()
          "--lut two.txt: a colour table needs a label volume (--labelmap FILE)",
          [](const fs::path& d) { text(d / "two.txt", "1 One\n2 Two\n"); },
          {"a.png"}},
+        {"flags", "--overlay-op before any --overlay", "cornrow render --overlay-op max --out a.png",
+         "--overlay-op: qualifies the --overlay given before it, and none was", {}, {"a.png"}},
+        {"flags", "an operator a mode cannot do: overlays in MIP", "cornrow render --overlay synthetic:sphere:n=8 --compositing mip --out a.png",
+         "--overlay synthetic:sphere:n=8 with --compositing mip: overlays and gradient-magnitude classification are drawn in DVR", {},
+         {"a.png"}},
+        {"flags", "a 2D transfer function pre-integrated", "cornrow render --tf2d '{\"boxes\": [{\"t\": [0, 1], \"g\": [0, 1], "
+         "\"rgba\": [1, 1, 1, 1]}]}' --classification preintegrated --out a.png",
+         "with --classification preintegrated: overlays and gradient-magnitude classification classify each sample", {}, {"a.png"}},
+        {"flags", "more overlays than a frame takes", "cornrow render --overlay synthetic:sphere:n=4 --overlay synthetic:sphere:n=4 "
+         "--overlay synthetic:sphere:n=4 --overlay synthetic:sphere:n=4 --overlay synthetic:sphere:n=4 --overlay synthetic:sphere:n=4 "
+         "--overlay synthetic:sphere:n=4 --overlay synthetic:sphere:n=4 --overlay synthetic:sphere:n=4 --out a.png",
+         "9 overlays shown, more than the 8 a frame takes", {}, {"a.png"}},
         {"flags", "an argument holding control characters (written escaped, on one line)", "cornrow render $'--fr\\names'",
          "--fr\\names: unknown flag"},
         {"flags", "a combination a mode cannot render", "cornrow render --mode axis2d --compositing iso",

@@ -35,6 +35,9 @@ std::vector<std::string> args(Command command, const Lever& l, Mode mode)
 {
     const std::string name = command == Command::Bench && !l.declaration().benchName.empty() ? l.declaration().benchName : l.name();
     std::vector<std::string> a{name, l.declaration().example};
+    // A lever that qualifies a repeated one (--overlay-op) follows an item of it.
+    if (const std::string& head = l.declaration().after; !head.empty())
+        a.insert(a.begin(), {head, lever(command, head).declaration().example});
     if (l.name() != "--mode" && findLever(command, "--mode"))
         a.insert(a.begin(), {"--mode", std::string(renderer::toString(mode))});
     return a;
@@ -67,7 +70,10 @@ TEST_CASE("every lever's example is taken by every command that takes it, and ch
             if (!l.takes(c))
                 continue;
             INFO(l.name() << " " << l.declaration().example << " (command " << static_cast<int>(c) << ")");
-            const ParsedArgs parsed = parseArgs(c, {l.name(), l.declaration().example});
+            std::vector<std::string> given{l.name(), l.declaration().example};
+            if (const std::string& head = l.declaration().after; !head.empty())
+                given.insert(given.begin(), {head, lever(c, head).declaration().example});
+            const ParsedArgs parsed = parseArgs(c, given);
             if (!takesOneValue(l, c)) {
                 // Bench keeps a list lever's values for its sweep: applied, they change the options.
                 REQUIRE(parsed.lists.size() == 1);
@@ -119,6 +125,10 @@ TEST_CASE("all of the viewer's levers at once go through its state file and the 
     std::vector<std::string> all{"--mode", "ray"};
     for (const Lever& l : registry())
         if (l.takes(Command::View) && l.name() != "--mode" && l.declaration().scope != Scope::Output)
+            all.insert(all.end(), {l.name(), l.declaration().example});
+    // A second overlay, with every qualifier.
+    for (const Lever& l : registry())
+        if (l.declaration().repeated)
             all.insert(all.end(), {l.name(), l.declaration().example});
     const Options options = parseArgs(Command::View, all).options;
     CHECK(readLeversJson(leversJson(options, Command::View).dump(), "s", Command::View, Options{}) == options);

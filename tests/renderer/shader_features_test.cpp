@@ -144,6 +144,33 @@ TEST_CASE("every feature a program is compiled with is read by one of its stages
         }
         checkPrograms(renderer);
     }
+    // Overlays (every operator) and a classification by gradient magnitude, in every GPU mode.
+    {
+        const core::Volume overlay = datasets::loadVolume("synthetic:blobs:n=12,spacing=2,2,2,at=10,10,10,radius=6");
+        renderer::SceneCache data(sphere, nullptr, {&overlay, &overlay});
+        renderer::Renderer renderer(sphere);
+        for (const renderer::Mode mode : renderer::kAllModes) {
+            if (!renderer::onGpu(mode) || !renderer::composites(mode))
+                continue;
+            for (const bool twoD : {false, true}) {
+                renderer::SceneSettings s;
+                s.overlays.resize(2);
+                s.overlays[0].op = twoD ? core::OverlayOperator::Max : core::OverlayOperator::Mask;
+                s.overlays[1].op = twoD ? core::OverlayOperator::Sum : core::OverlayOperator::Over;
+                if (twoD)
+                    s.transferFunction2D = core::TransferFunction2D({{{0.2, 1.0}, {0.1, 1.0}, {1, 1, 1, 0.5}, 0.5}}, "test");
+                else
+                    s.gradientOpacity = true;
+                renderer::Sampling sampling;
+                sampling.step = 0.5;
+                const core::Scene scene = renderer::buildScene(data, mode, s, sampling);
+                const core::Camera camera = core::makeCamera({persp, 30.0, 20.0, 1.0, core::View::Superior}, sphere.extent(), {24, 24});
+                renderer.render(mode, scene, camera, sampling, {24, 24});
+                ++frames;
+            }
+        }
+        checkPrograms(renderer);
+    }
     REQUIRE(frames > 80);
     // And the frames above set every feature there is, so the check covers them all.
     for (const shaders::Feature f : shaders::kAllFeatures) {
