@@ -31,10 +31,12 @@ if(IMGUI_FOUND AND EXISTS ${imgui_backends}/imgui_impl_glfw.cpp)
   target_compile_options(cornrow_imgui_backends PRIVATE -w)
   target_link_libraries(cornrow_imgui_backends PUBLIC PkgConfig::IMGUI glfw OpenGL::GL ${CMAKE_DL_LIBS})
   # The viewer's logic as a library, so that tests drive it without an event loop; the GL-free
-  # parts (view_state, view_layout, transfer_editor, split_view) are tested without a display.
+  # parts (view_state, view_layout, transfer_editor, box_editor, histogram_2d, layer_list,
+  # split_view) are tested without a display.
   add_library(cornrow_viewer STATIC
-    viewer/viewer.cpp viewer/viewer_input.cpp viewer/viewer_panel.cpp viewer/transfer_canvas.cpp viewer/viewer_frames.cpp
-    viewer/picture_labels.cpp viewer/view_state.cpp viewer/view_layout.cpp viewer/transfer_editor.cpp viewer/split_view.cpp viewer/label_pick.cpp)
+    viewer/viewer.cpp viewer/viewer_input.cpp viewer/viewer_panel.cpp viewer/layer_panel.cpp viewer/transfer_canvas.cpp
+    viewer/viewer_frames.cpp viewer/picture_labels.cpp viewer/view_state.cpp viewer/view_layout.cpp viewer/transfer_editor.cpp
+    viewer/box_editor.cpp viewer/histogram_2d.cpp viewer/layer_list.cpp viewer/split_view.cpp viewer/label_pick.cpp)
   target_link_libraries(cornrow_viewer PUBLIC cornrow_app cornrow_imgui_backends PRIVATE nlohmann_json::nlohmann_json)
   add_executable(cornrow-view viewer/viewer_main.cpp)
   target_link_libraries(cornrow-view PRIVATE cornrow_viewer)

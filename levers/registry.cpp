@@ -157,10 +157,11 @@ void addLabels(std::vector<Lever>& r)
                    text("LIST"), ref([](Options& o) -> auto& { return o.frame.scene.labels.show; }));
     r.emplace_back(Declaration{.name = "--label-style", .help = "surface: the shown regions as lit surfaces (smooth, from "
                                "their interpolated indicator) within the intensity; tint: the intensity's transfer "
-                               "function coloured by region",
+                               "function coloured by region; mask: the intensity's transfer function only within the shown regions",
                                .defaultText = "surface", .commands = {R, B, V}, .usedBy = composited, .picture = true,
                                .example = "tint"},
-                   choice<core::LabelStyle>({{"surface", core::LabelStyle::Surface}, {"tint", core::LabelStyle::Tint}}),
+                   choice<core::LabelStyle>({{"surface", core::LabelStyle::Surface}, {"tint", core::LabelStyle::Tint},
+                                             {"mask", core::LabelStyle::Mask}}),
                    ref([](Options& o) -> auto& { return o.frame.scene.labels.style; }));
     r.emplace_back(Declaration{.name = "--label-opacity", .help = "per-label opacities over the table's: NAME=A, comma "
                                "separated, NAME an id, name or pattern ('Cerebelum*=0.5')",

@@ -55,8 +55,8 @@ RayCaster::RaySpan RayCaster::raySpan(const core::Scene& scene, const core::Came
     // faces where those hug the visible part more tightly than the bounds do and the camera is in
     // front of the whole clip box (else a face cut by the near plane could hide a stretch of a ray).
     const core::Box clip = scene.worldClipBox();
-    // A layered scene's regions and overlays lie where the intensity's classifier may show nothing.
-    if (!s.skipEmptySpace || scene.compositing == core::Compositing::Iso || scene.layered())
+    // Labels' regions and overlays' maps lie where the intensity's classifier may show nothing.
+    if (!s.skipEmptySpace || scene.compositing == core::Compositing::Iso || !scene.skipsEmptySpace())
         return {clip, false};
     const core::EmptySpace& empty = textures_.emptySpace(scene.classifier, clip, scene.compositing == core::Compositing::Mip);
     bool inFront = true;

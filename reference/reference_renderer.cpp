@@ -412,6 +412,8 @@ glm::dvec4 RayIntegrator::classifyLayers(const glm::dvec3& position) const
         if (label.a > 0.0)
             c = glm::dvec4(glm::dvec3(label), c.a * label.a);
     }
+    if (scene_.labels && scene_.labels->style == core::LabelStyle::Mask && !(scene_.labels->entry(scene_.labels->idAt(p)).a > 0.0f))
+        c.a = 0.0;
     for (std::size_t i = 0; i < overlays_.size(); ++i) {
         const core::OverlayLayer& o = scene_.overlays[i];
         const glm::dvec3 q = core::overlayCoordinate(o, p);

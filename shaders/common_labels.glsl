@@ -5,11 +5,12 @@
 // Features:
 //   LABELS_TINT     labelTint: a sample's colour is its label's where that is shown, its opacity
 //                   the transfer function's times the label's
+//   LABELS_MASK     labelMask: the transfer function's sample kept only where its label is shown
 //   LABELS_SURFACE  the shown set's indicator (uLabelInside, trilinear) crosses 1/2 at the
 //                   regions' boundary: labelCrossing refines a crossing between two samples by
 //                   bisection and labelSurface colours (the nearest shown label, uLabelIds holds
 //                   it for the surface style) and lights it (always: a flat surface shows no shape)
-#if defined(LABELS_TINT) || defined(LABELS_SURFACE)
+#if defined(LABELS_TINT) || defined(LABELS_SURFACE) || defined(LABELS_MASK)
 uniform usampler3D uLabelIds;
 uniform sampler2D uLabelTable;
 uniform mat4 uBoxToLabel;
@@ -41,6 +42,13 @@ vec4 labelTint(vec3 p, vec4 c)
 {
     vec4 label = labelEntry(labelIdAt(p));
     return label.a > 0.0 ? vec4(label.rgb, c.a * label.a) : c;
+}
+#endif
+
+#ifdef LABELS_MASK
+vec4 labelMask(vec3 p, vec4 c)
+{
+    return labelEntry(labelIdAt(p)).a > 0.0 ? c : vec4(c.rgb, 0.0);
 }
 #endif
 

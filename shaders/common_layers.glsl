@@ -1,12 +1,12 @@
 // A sample's classification from every layer of the scene (core/scene/overlay_layer.h and
 // core/scene/transfer_function_2d.h, its CPU twins): the intensity's value through its window
 // and its 1D function, or a 2D function of (t, g) with g the gradient magnitude over the largest;
-// Levoy's gradient-magnitude opacity; the label layer's tint (common_labels.glsl); then each
+// Levoy's gradient-magnitude opacity; the label layer's tint or mask (common_labels.glsl); then each
 // overlay, sampled in its own coordinates through uBoxToOverlay[i], classified by its own window
 // and function, and combined with what is below by its operator. Opacity correction comes last,
 // once, for the combined sample.
 // Features:
-//   TF2D              the 2D function's boxes (uniform arrays) in place of uTransferFunction
+//   TF2D N            the 2D function's N boxes (uniform arrays, loops unrolled) in place of uTransferFunction
 //   GRADIENT_OPACITY  opacity times g
 //   OVERLAYS N        N overlays (unrolled; their samplers indexed by constants)
 //   OVERLAY_OPS D     digit i (from the right) the operator of overlay i: 0 mix, 1 max, 2 mask,
@@ -22,11 +22,9 @@ float gradientMagnitude(vec3 p)
 #endif
 
 #ifdef TF2D
-#define MAX_TRANSFER_BOXES 16
-uniform int uBoxCount;
-uniform vec4 uBoxRange[MAX_TRANSFER_BOXES];   // t0, t1, g0, g1
-uniform vec4 uBoxColour[MAX_TRANSFER_BOXES];  // straight colour, opacity at ds0
-uniform float uBoxSoft[MAX_TRANSFER_BOXES];
+uniform vec4 uBoxRange[TF2D];   // t0, t1, g0, g1
+uniform vec4 uBoxColour[TF2D];  // straight colour, opacity at ds0
+uniform float uBoxSoft[TF2D];
 
 float boxWeight(float x, vec2 range, float soft)
 {
@@ -41,7 +39,7 @@ vec4 transferFunction2D(float t, float g)
 {
     vec3 colour = vec3(0.0);
     float weights = 0.0, clear = 1.0;
-    for (int i = 0; i < uBoxCount; ++i) {
+    for (int i = 0; i < TF2D; ++i) {
         float a = uBoxColour[i].a * boxWeight(t, uBoxRange[i].xy, uBoxSoft[i]) * boxWeight(g, uBoxRange[i].zw, uBoxSoft[i]);
         colour += uBoxColour[i].rgb * a;
         weights += a;
@@ -51,19 +49,29 @@ vec4 transferFunction2D(float t, float g)
 }
 #endif
 
-// The intensity's straight colour and opacity at ds0 (core::classifyValue).
+// The intensity's straight colour and opacity at ds0 (core::classifyValue). A sample that no box
+// covers, or whose 1D opacity is 0 before the gradient's modulation, is transparent without the
+// gradient's fetch.
 vec4 classifyValue(vec3 p, float value)
 {
     float t = applyWindow(value);
-#if defined(TF2D) || defined(GRADIENT_OPACITY)
-    float g = gradientMagnitude(p);
-#endif
 #ifdef TF2D
+    bool covered = false;
+    for (int i = 0; i < TF2D; ++i)
+        covered = covered || (t >= uBoxRange[i].x && t <= uBoxRange[i].y);
+    if (!covered)
+        return vec4(0.0);
+    float g = gradientMagnitude(p);
     vec4 c = transferFunction2D(t, g);
 #else
     vec4 c = transferFunction(t);
 #endif
 #ifdef GRADIENT_OPACITY
+#ifndef TF2D
+    if (!(c.a > 0.0))
+        return c;
+    float g = gradientMagnitude(p);
+#endif
     c.a *= clamp(g, 0.0, 1.0);
 #endif
     return c;
@@ -161,6 +169,9 @@ vec4 classifySample(vec3 p, float value, float distanceRatio)
     vec4 c = classifyValue(p, value);
 #ifdef LABELS_TINT
     c = labelTint(p, c);
+#endif
+#ifdef LABELS_MASK
+    c = labelMask(p, c);
 #endif
     return correctOpacity(withOverlays(p, c), distanceRatio);
 }

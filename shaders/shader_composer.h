@@ -33,6 +33,7 @@ namespace cornrow::shaders {
     X(Jitter, "JITTER")                     /* a per-pixel offset of the first sample */            \
     X(LabelsSurface, "LABELS_SURFACE")      /* a label layer's shown regions as lit surfaces */     \
     X(LabelsTint, "LABELS_TINT")            /* a label layer colours the intensity by region */     \
+    X(LabelsMask, "LABELS_MASK")            /* the intensity only within the shown regions */       \
     X(KnownLength, "KNOWN_LENGTH")          /* a slice polygon away from the clip box's faces */    \
     X(Lighting, "LIGHTING")                 /* Blinn-Phong */                                       \
     X(OpacityCorrection, "OPACITY_CORRECTION")                                                      \
@@ -45,7 +46,7 @@ namespace cornrow::shaders {
     X(Source3D, "SOURCE_3D")                /* the slicers sample the 3D texture */                 \
     X(SourceStacks, "SOURCE_STACKS")        /* axis2d: a stack of 2D layers */                      \
     X(StackAxis, "STACK_AXIS")              /* with a value: the stack's axis, 0, 1 or 2 */         \
-    X(TransferFunction2D, "TF2D")           /* a 2D function over value and gradient magnitude */
+    X(TransferFunction2D, "TF2D")           /* with a value: a 2D function's boxes (value, |gradient|) */
 
 enum class Feature {
 #define CORNROW_FEATURE_ENUM(name, define) name,

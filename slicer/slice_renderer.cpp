@@ -525,9 +525,10 @@ SlicePlan SliceRenderer::draw(const core::Scene& scene, const core::Camera& came
     const bool mip = scene.compositing == core::Compositing::Mip;
     const bool preintegrated = scene.classifier.classification == core::Classification::Preintegrated;
     // Empty space is skipped: planes are cut to the bricks the classifier can show (DVR) or the
-    // window leaves above 0 (MIP). Not in a layered scene, whose regions and overlays lie where
-    // the intensity's classifier may show nothing.
-    const core::EmptySpace* empty = settings.skipEmptySpace && !scene.layered()
+    // window leaves above 0 (MIP). Not with labels or overlays, whose regions and maps lie where
+    // the intensity's classifier may show nothing (a gradient classification skips it: its opacity
+    // is bounded by the value's, core::Classifier::maxOpacity).
+    const core::EmptySpace* empty = settings.skipEmptySpace && scene.skipsEmptySpace()
                                         ? &textures_.emptySpace(scene.classifier, scene.worldClipBox(), mip)
                                         : nullptr;
     const bool bricked = settings.brickSize > 0;

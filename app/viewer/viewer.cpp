@@ -1,11 +1,13 @@
 // cornrow-view's window (app/viewer/viewer.h): the GLFW window, its loop and the panel's actions
 // (volumes, transfer functions and view states to and from files, the copied render command). The
 // other parts: viewer_input.cpp (keys and the mouse), viewer_panel.cpp (the sidebar),
-// transfer_canvas.cpp (the curve editor), viewer_frames.cpp (the panes' frames, the PSNR job,
-// screenshots), picture_labels.cpp (what is drawn over the panes). The logic that needs no GL
-// lives beside them: view_state (the frames drawn, the JSON), view_layout (where things go),
-// transfer_editor (the curve editor's hit testing and dragging), split_view (the heat map),
-// label_pick (the label under a click, the legend's edits as levers).
+// layer_panel.cpp (its layer list and 2D transfer function), transfer_canvas.cpp (the curve and
+// box editors), viewer_frames.cpp (the panes' frames, the PSNR job, screenshots),
+// picture_labels.cpp (what is drawn over the panes). The logic that needs no GL lives beside
+// them: view_state (the frames drawn, the JSON), view_layout (where things go), transfer_editor
+// and box_editor (the editors' hit testing and dragging), histogram_2d (what the box editor
+// shows), layer_list (the overlays' list), split_view (the heat map), label_pick (the label under
+// a click, the legend's edits as levers).
 
 #include "app/viewer/viewer.h"
 
@@ -15,6 +17,7 @@
 #include "core/error.h"
 #include "core/gl/gl_info.h"
 #include "datasets/volume_spec.h"
+#include "levers/codecs.h"
 
 #include <GL/glew.h>
 #include <GLFW/glfw3.h>
@@ -28,6 +31,31 @@
 #include <iostream>
 
 namespace cornrow::app::viewer {
+
+namespace {
+
+// `tf`'s points through `editor`: true, with `tf` the edited points, where `edit` changed them.
+bool editPoints(core::TransferFunction& tf, TransferEditor& editor, const Viewer::PointEdit& edit)
+{
+    auto points = tf.points();
+    if (!edit(editor, points))
+        return false;
+    tf = core::TransferFunction(points, "edited");
+    return true;
+}
+
+// Whether a --tf names these points (a preset's, or a file's), as the copied line writes them.
+bool namedByFlag(const core::TransferFunction& tf)
+{
+    try {
+        levers::transferFunction("").format(tf);
+        return true;
+    } catch (const core::InputError&) {
+        return false;
+    }
+}
+
+}  // namespace
 
 std::filesystem::path nextFree(const std::filesystem::path& dir, const char* prefix, const char* extension)
 {
@@ -173,6 +201,8 @@ void Viewer::setState(const ViewState& state)
 {
     state_ = state;
     editor_.reset();
+    overlayEditors_.clear();
+    boxEditor_.reset();
     changed();
 }
 
@@ -230,28 +260,50 @@ bool Viewer::load(const std::string& spec)
 void Viewer::Loaded::adoptOverlays(std::vector<core::Volume> volumes, const std::vector<std::string>& files)
 {
     overlays.clear();
-    for (core::Volume& v : volumes)
+    overlayHistograms.clear();
+    for (core::Volume& v : volumes) {
         overlays.push_back(std::make_unique<core::Volume>(std::move(v)));
+        overlayHistograms.emplace_back(*overlays.back());
+    }
     overlayFiles = files;
     remakeData();
 }
 
 void Viewer::Loaded::setOverlays(const std::vector<std::string>& files)
 {
-    std::vector<std::unique_ptr<core::Volume>> next;
-    for (const std::string& file : files) {
-        const auto kept = std::find(overlayFiles.begin(), overlayFiles.end(), file);
-        if (kept != overlayFiles.end() && overlays[kept - overlayFiles.begin()]) {
-            next.push_back(std::move(overlays[kept - overlayFiles.begin()]));
+    // Each file's volume: one loaded already and not yet taken (a file may be listed twice), else
+    // loaded now. Nothing is moved until all have loaded, so a file that does not load leaves the
+    // overlays as they were.
+    struct Next {
+        std::optional<std::size_t> kept;
+        std::unique_ptr<core::Volume> volume;
+        std::optional<ValueHistogram> histogram;
+    };
+    std::vector<Next> next(files.size());
+    std::vector<bool> taken(overlays.size(), false);
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        for (std::size_t k = 0; k < overlayFiles.size() && !next[i].kept; ++k)
+            if (!taken[k] && overlayFiles[k] == files[i]) {
+                taken[k] = true;
+                next[i].kept = k;
+            }
+        if (next[i].kept)
             continue;
-        }
         levers::FrameOptions one;
-        one.overlays = {file};
-        next.push_back(std::make_unique<core::Volume>(std::move(loadOverlays(one).front())));
+        one.overlays = {files[i]};
+        next[i].volume = std::make_unique<core::Volume>(std::move(loadOverlays(one).front()));
+        next[i].histogram.emplace(*next[i].volume);
+    }
+    std::vector<std::unique_ptr<core::Volume>> volumes;
+    std::vector<ValueHistogram> histograms;
+    for (Next& n : next) {
+        volumes.push_back(n.kept ? std::move(overlays[*n.kept]) : std::move(n.volume));
+        histograms.push_back(n.kept ? std::move(overlayHistograms[*n.kept]) : std::move(*n.histogram));
     }
     // Textures are kept by a volume's address: those of the volumes let go go with them.
     renderer.textures().dropOverlays();
-    overlays = std::move(next);
+    overlays = std::move(volumes);
+    overlayHistograms = std::move(histograms);
     overlayFiles = files;
     remakeData();
 }
@@ -312,14 +364,74 @@ void Viewer::recolourLabel(int id, glm::dvec3 colour)
     changed();
 }
 
-bool Viewer::editTransferFunction(const std::function<bool(TransferEditor&, TransferEditor::Points&)>& edit)
+bool Viewer::editTransferFunction(const PointEdit& edit)
 {
-    auto points = state_.frame.scene.transferFunction.points();
-    if (!edit(editor_, points))
+    if (!editPoints(state_.frame.scene.transferFunction, editor_, edit))
         return false;
-    state_.frame.scene.transferFunction = core::TransferFunction(points, "edited");
     changed();
     return true;
+}
+
+TransferEditor& Viewer::overlayEditor(std::size_t i)
+{
+    if (overlayEditors_.size() <= i)
+        overlayEditors_.resize(i + 1);
+    return overlayEditors_[i];
+}
+
+bool Viewer::editOverlayTransferFunction(std::size_t i, const PointEdit& edit)
+{
+    if (i >= state_.frame.scene.overlays.size())
+        return false;
+    renderer::OverlaySettings& o = state_.frame.scene.overlays[i];
+    const std::optional<core::IntensityWindow> own = o.transferFunction.dataWindow();
+    if (!editPoints(o.transferFunction, overlayEditor(i), edit))
+        return false;
+    if (own && !o.window)
+        o.window = own;  // the edited points have no window of their own
+    changed();
+    return true;
+}
+
+bool Viewer::editTransferFunction2D(const BoxEdit& edit)
+{
+    std::optional<core::TransferFunction2D>& tf = state_.frame.scene.transferFunction2D;
+    BoxEditor::Boxes boxes = tf ? tf->boxes() : BoxEditor::Boxes{};
+    if (!edit(boxEditor_, boxes))
+        return false;
+    if (boxes.empty()) {
+        tf.reset();
+        boxEditor_.reset();
+    } else {
+        // The editor keeps every box valid, so this does not throw.
+        tf = core::TransferFunction2D(std::move(boxes), "the edited boxes");
+    }
+    changed();
+    return true;
+}
+
+void Viewer::useTransferFunction2D(bool on)
+{
+    std::optional<core::TransferFunction2D>& tf = state_.frame.scene.transferFunction2D;
+    if (on == tf.has_value())
+        return;
+    boxEditor_.reset();
+    if (on)
+        tf = core::TransferFunction2D({firstBox(state_.frame.scene.transferFunction)}, "the first box");
+    else
+        tf.reset();
+    changed();
+}
+
+const Histogram2D& Viewer::histogram2D()
+{
+    Loaded& l = *loaded_;
+    const auto key = std::pair(*state_.frame.scene.window, state_.frame.scene.gradientFilter);
+    if (l.histogram2DFor != key) {
+        l.histogram2D = valueGradientHistogram(l.volume, key.first, l.data->gradients(key.second));
+        l.histogram2DFor = key;
+    }
+    return l.histogram2D;
 }
 
 void Viewer::setTransferFunction(core::TransferFunction tf)
@@ -364,18 +476,22 @@ std::vector<std::string> Viewer::copyRenderCommand()
     for (std::optional<std::string>* file : {&frame.labelmap, &frame.labelTable})
         if (*file && std::filesystem::exists(**file, ec))
             *file = std::filesystem::absolute(**file).lexically_normal().string();
+    for (std::string& file : frame.overlays)
+        if (std::filesystem::exists(file, ec))
+            file = std::filesystem::absolute(file).lexically_normal().string();
     const auto out = std::filesystem::absolute(nextFree(screenshotDir_, "cornrow-command", "png")).lexically_normal();
-    std::vector<std::string> args;
-    try {
-        args = levers::renderCommandLine(frame);
-    } catch (const core::InputError&) {
-        // No --tf names these points (they were edited): they go to a file beside the picture.
-        auto tfFile = out;
-        tfFile.replace_extension(".json");
-        frame.scene.transferFunction.writeJsonFile(tfFile);
-        frame.scene.transferFunction = core::TransferFunction(frame.scene.transferFunction.points(), tfFile.string());
-        args = levers::renderCommandLine(frame);
-    }
+    // Points no --tf or --overlay-tf names (they were edited) go to files beside the picture.
+    const auto writeBeside = [&](core::TransferFunction& tf, const std::string& suffix) {
+        if (namedByFlag(tf))
+            return;
+        const auto file = out.parent_path() / (out.stem().string() + suffix + ".json");
+        tf.writeJsonFile(file);
+        tf = core::TransferFunction(tf.points(), file.string());
+    };
+    writeBeside(frame.scene.transferFunction, "");
+    for (std::size_t i = 0; i < frame.scene.overlays.size(); ++i)
+        writeBeside(frame.scene.overlays[i].transferFunction, "-overlay-" + std::to_string(i + 1));
+    std::vector<std::string> args = levers::renderCommandLine(frame);
     args.insert(args.end(), {"--out", out.string()});
     const std::string line = "cornrow render " + levers::shellLine(args);
     std::cout << line << "\n";

@@ -3,7 +3,10 @@
 // with any of the four GPU modes into float framebuffers and shows them in the area the sidebar
 // leaves; switching modes keeps the uploaded textures, and a new volume (dropped on the window or
 // opened from the panel) replaces the old one as a whole. Everything it shows is a ViewState
-// (view_state.h); the transfer-function editor is a GL-free model (transfer_editor.h).
+// (view_state.h); the editors are GL-free models: the transfer function's points
+// (transfer_editor.h), one editor for the intensity's and one for each overlay's, the 2D
+// function's boxes (box_editor.h) over the histogram of value against gradient magnitude
+// (histogram_2d.h), and the layer list (layer_list.h).
 //
 // Mouse: left-drag orbits, wheel zooms, right-drag adjusts the window (horizontal: width,
 // vertical: centre), middle-drag pans; a left click without a drag picks the label under it
@@ -20,6 +23,7 @@
 // public interface is what the panel's buttons do.
 
 #include "app/options.h"
+#include "app/viewer/box_editor.h"
 #include "app/viewer/transfer_editor.h"
 #include "app/viewer/view_layout.h"
 #include "app/viewer/view_state.h"
@@ -41,6 +45,9 @@
 struct GLFWwindow;
 
 namespace cornrow::app::viewer {
+
+struct Histogram2D;
+struct ValueHistogram;
 
 class Viewer {
 public:
@@ -79,8 +86,21 @@ public:
 
     // The transfer function's points through the editor's model; the frame renders again when
     // `edit` reports a change.
-    bool editTransferFunction(const std::function<bool(TransferEditor&, TransferEditor::Points&)>& edit);
+    using PointEdit = std::function<bool(TransferEditor&, TransferEditor::Points&)>;
+    bool editTransferFunction(const PointEdit& edit);
     const TransferEditor& transferEditor() const { return editor_; }
+    // The same for overlay i's function, through its own editor (false for no overlay i). Points
+    // in data units keep standing over their window, which the overlay's --overlay-window then
+    // holds.
+    bool editOverlayTransferFunction(std::size_t i, const PointEdit& edit);
+    // The 2D function's boxes through theirs; the last box deleted leaves the frame its 1D
+    // function (no --tf2d). An edited function has no file: the copied line writes it inline.
+    using BoxEdit = std::function<bool(BoxEditor&, BoxEditor::Boxes&)>;
+    bool editTransferFunction2D(const BoxEdit& edit);
+    const BoxEditor& boxEditor() const { return boxEditor_; }
+    // The panel's "by gradient magnitude (2D)": on, a 2D function of one box (firstBox, in
+    // box_editor.h) where the frame has none; off, none.
+    void useTransferFunction2D(bool on);
 
     // What the panel's buttons do; each throws InputError naming the file.
     void saveTransferFunction(const std::filesystem::path& path) const;
@@ -98,9 +118,9 @@ public:
     void selectLabelAt(glm::dvec2 cursor);
     const std::optional<int>& selectedLabel() const { return selectedLabel_; }
 
-    // C: the `cornrow render` arguments that reproduce the first pane (its transfer function
-    // written to a file in the screenshot folder where no preset names it, and an --out beside
-    // it), printed on stdout as one shell line and put on the clipboard.
+    // C: the `cornrow render` arguments that reproduce the first pane (its transfer function and
+    // each overlay's written to files in the screenshot folder where no preset names them, and an
+    // --out beside them), printed on stdout as one shell line and put on the clipboard.
     std::vector<std::string> copyRenderCommand();
 
     // The first pane as last rendered, read back from the GPU; and its size.
@@ -148,6 +168,10 @@ private:
     void panelVolume();
     bool panelSampling();
     void panelTransferFunction();
+    bool panelTransferFunction2D();  // layer_panel.cpp, as the two below
+    bool panelLayers();
+    // Overlay i's row; a button that changes the list sets `reorder`, done after the rows.
+    bool panelOverlay(std::size_t i, std::function<bool()>& reorder);
     bool panelShading();
     bool panelSplit();
     bool panelCamera();
@@ -162,7 +186,16 @@ private:
     bool checkbox(const char* label, bool* value);
     bool button(const char* label);
     void line(const std::string& text);
-    void transferCanvas();
+    bool windowSliders(core::IntensityWindow& window, const core::IntensityWindow& range);
+    // A transfer function's canvas (transfer_canvas.cpp): `tf` over `window` on its volume's
+    // histogram, the mouse through `edit` to `editor`; the intensity's and each overlay's.
+    void transferCanvas(const core::TransferFunction& tf, const core::IntensityWindow& window, const ValueHistogram& histogram,
+                        TransferEditor& editor, const std::function<bool(const PointEdit&)>& edit);
+    void boxCanvas();  // the 2D function's boxes over histogram2D()
+    // The histogram of the intensity through the window against its gradient magnitude, made
+    // again when the window or the gradient filter changes.
+    const Histogram2D& histogram2D();
+    TransferEditor& overlayEditor(std::size_t i);
     void fileRow(const char* label, char* path, std::size_t size, const char* save, const char* load,
                  const std::function<void(const std::filesystem::path&)>& onSave,
                  const std::function<void(const std::filesystem::path&)>& onLoad);
@@ -192,6 +225,8 @@ private:
     std::unique_ptr<Gpu> gpu_;
     ViewState state_, initial_;
     TransferEditor editor_;
+    std::vector<TransferEditor> overlayEditors_;  // by overlay index; forgotten when the list changes
+    BoxEditor boxEditor_;
     Input input_;
     bool dirty_ = true, dragging_ = false;
     glm::ivec2 renderSize_{0}, renderedPane_{0};
@@ -208,7 +243,7 @@ private:
     bool psnrRequested_ = false;
     std::optional<double> referencePsnr_;
     // The panel's text fields.
-    char volumePath_[1024] = "", tfPath_[1024] = "", viewPath_[1024] = "", labelFilter_[128] = "";
+    char volumePath_[1024] = "", tfPath_[1024] = "", viewPath_[1024] = "", labelFilter_[128] = "", overlayPath_[1024] = "";
     // The label picked last, and whether the legend is yet to scroll to it.
     std::optional<int> selectedLabel_;
     bool scrollToSelected_ = false;

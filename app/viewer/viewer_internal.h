@@ -1,9 +1,11 @@
 #pragma once
 // What the parts of the Viewer share (viewer.cpp, viewer_input.cpp, viewer_panel.cpp,
-// transfer_canvas.cpp, viewer_frames.cpp, picture_labels.cpp): what one volume brings, the GL side
-// of the panes, and a few helpers. Not for use outside app/viewer/.
+// layer_panel.cpp, transfer_canvas.cpp, viewer_frames.cpp, picture_labels.cpp): what one volume
+// brings, the GL side of the panes, and a few helpers. Not for use outside app/viewer/.
 
 #include "app/viewer/viewer.h"
+
+#include "app/viewer/histogram_2d.h"
 #include "core/gl/framebuffer.h"
 #include "core/scene/camera.h"
 #include "core/scene/label_layer.h"
@@ -13,28 +15,43 @@
 
 #include <imgui.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <future>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cornrow::app::viewer {
 
 inline constexpr std::size_t kFrameTimesKept = 30;
 
+// Log counts of a volume's values over its range [lo, hi], under a transfer-function canvas.
+struct ValueHistogram {
+    explicit ValueHistogram(const core::Volume& volume)
+    {
+        const core::VolumeStatistics stats = core::computeStatistics(volume, 256);
+        lo = stats.min;
+        hi = stats.max;
+        for (std::size_t count : stats.histogram)
+            counts.push_back(std::log1p(static_cast<float>(count)));
+        max = counts.empty() ? 1.0f : std::max(*std::max_element(counts.begin(), counts.end()), 1e-6f);
+    }
+    std::vector<float> counts;
+    float max = 1.0f;
+    double lo = 0.0, hi = 0.0;
+};
+
 // What one volume brings: everything a new volume replaces. The scene data and the renderer
 // refer to the volume, and the scene data to the label data, so they live and die together.
 struct Viewer::Loaded {
     Loaded(core::Volume v, std::string spec, std::optional<core::LabelData> l, const FrameOptions& frame)
         : volume(std::move(v)), labels(std::move(l)), labelmap(frame.labelmap), labelTable(frame.labelTable),
-          data(std::in_place, volume, labels ? &*labels : nullptr), stats(core::computeStatistics(volume, 256)),
-          spec(std::move(spec)), renderer(volume)
+          data(std::in_place, volume, labels ? &*labels : nullptr), histogram(volume), spec(std::move(spec)), renderer(volume)
     {
-        for (std::size_t count : stats.histogram)
-            histogram.push_back(std::log1p(static_cast<float>(count)));
-        histogramMax = histogram.empty() ? 1.0f : std::max(*std::max_element(histogram.begin(), histogram.end()), 1e-6f);
     }
     // The scene data again, for the layers held now; the scenes made of the old are gone with it
     // (the caller waits for the PSNR job first: its scene points into the old scene data).
@@ -66,19 +83,22 @@ struct Viewer::Loaded {
     // new place), the others loaded (app/layer_inputs.h). Throws InputError as loadOverlays does,
     // leaving the overlays as they were.
     void setOverlays(const std::vector<std::string>& files);
-    // Volumes loaded already, for `files`.
+    // Volumes loaded already, for `files` (before the window opened).
     void adoptOverlays(std::vector<core::Volume> volumes, const std::vector<std::string>& files);
     core::Volume volume;
     std::optional<core::LabelData> labels;  // where the frame has a label layer (app/layer_inputs.h)
     std::optional<std::string> labelmap, labelTable;  // the --labelmap and --lut they were loaded for
     // The overlays' volumes (each at its own address while loaded: the GPU keeps their textures by
-    // it), and the --overlay files they were loaded for, in order.
+    // it), the --overlay files they were loaded for and their histograms, in order.
     std::vector<std::unique_ptr<core::Volume>> overlays;
     std::vector<std::string> overlayFiles;
+    std::vector<ValueHistogram> overlayHistograms;
     std::optional<renderer::SceneCache> data;  // always set: optional only to be made again (setLabels)
-    core::VolumeStatistics stats;
-    std::vector<float> histogram;  // log counts over [stats.min, stats.max], for the editor
-    float histogramMax = 1.0f;
+    ValueHistogram histogram;  // for the transfer function's canvas
+    // For the 2D function's canvas, and the window and gradient filter it was made for (the
+    // gradients are the volume's own, whenever the scene data is made again).
+    Histogram2D histogram2D;
+    std::optional<std::pair<core::IntensityWindow, gradients::GradientMethod>> histogram2DFor;
     std::string spec;
     renderer::Renderer renderer;
 };
@@ -98,6 +118,11 @@ std::filesystem::path nextFree(const std::filesystem::path& dir, const char* pre
 std::string modeLabel(Mode mode, const FrameOptions& frame);
 void copyInto(char* buffer, std::size_t size, const std::string& text);
 ImU32 colour(glm::vec3 c, float alpha = 1.0f);
+
+// The sidebar's widths of a text, a checkbox with its label and a button (viewer_panel.cpp).
+float textWidth(const char* text);
+float checkboxWidth(const char* label);
+float buttonWidth(const char* label);
 
 // The viewer's levers, from the registry: a slider's range, the next of a choice's values.
 const levers::Slider& sliderOf(const std::string& flag, std::size_t component = 0);

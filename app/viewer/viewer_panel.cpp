@@ -1,8 +1,8 @@
 // cornrow-view's sidebar (app/viewer/viewer.h): the volume, the levers of the frame (their
 // choices and slider ranges from the registry, read and set through each lever's own codec, so a
 // widget holds what the flag would), the label layer's legend, the files, the measurements and
-// the help. Each widget measures what it needs, so that the next frame's sidebar fits its widest
-// row.
+// the help; the layer list and the 2D transfer function are layer_panel.cpp's. Each widget
+// measures what it needs, so that the next frame's sidebar fits its widest row.
 
 #include "app/viewer/viewer.h"
 
@@ -20,8 +20,6 @@
 
 namespace cornrow::app::viewer {
 
-namespace {
-
 // A label's width is ImGui's own measure of it, so no label is ever cut off.
 float textWidth(const char* text) { return ImGui::CalcTextSize(text, nullptr, true).x; }
 float checkboxWidth(const char* label)
@@ -29,6 +27,8 @@ float checkboxWidth(const char* label)
     return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + textWidth(label);
 }
 float buttonWidth(const char* label) { return textWidth(label) + 2.0f * ImGui::GetStyle().FramePadding.x; }
+
+namespace {
 
 // The legend shows this many rows and scrolls the rest (aal has 116 labels, some atlases hundreds).
 constexpr int kLegendRows = 12;
@@ -146,6 +146,7 @@ void Viewer::fileRow(const char* label, char* path, std::size_t size, const char
 
 void Viewer::panel()
 {
+    followOverlayLevers();  // the volumes of the layer list as it is now, before its rows read them
     const ImGuiStyle& style = ImGui::GetStyle();
     metrics_.itemInnerSpacing = style.ItemInnerSpacing.x;
     metrics_.windowPadding = style.WindowPadding.x;
@@ -183,6 +184,11 @@ void Viewer::panel()
     change |= panelSplit();
     if (refusal_)
         ImGui::TextWrapped("cannot draw this frame: %s", refusal_->c_str());
+    ImGui::Separator();
+    // The layers' sections open by themselves where the frame uses them.
+    change |= panelTransferFunction2D();
+    ImGui::Separator();
+    change |= panelLayers();
     ImGui::Separator();
     if (labels()) {
         change |= panelLabels();
@@ -227,9 +233,24 @@ bool Viewer::panelSampling()
     change |= leverCombo("compositing", "--compositing");
     change |= leverSliders("--step", 0.0f);
     const core::IntensityWindow range = dataRange();
-    core::IntensityWindow& window = *f.scene.window;
+    change |= windowSliders(*f.scene.window, range);
+    if (f.scene.compositing == core::Compositing::Iso) {
+        float iso = static_cast<float>(f.scene.iso.value_or(f.scene.window->centre));
+        measureLabel("iso value", 0.0f);
+        if (ImGui::SliderFloat("iso value", &iso, static_cast<float>(range.lower()), static_cast<float>(range.upper()))) {
+            f.scene.iso = iso;
+            change = true;
+        }
+    }
+    return change;
+}
+
+// A window's centre and width, over a volume's range of values.
+bool Viewer::windowSliders(core::IntensityWindow& window, const core::IntensityWindow& range)
+{
     float centre = static_cast<float>(window.centre), width = static_cast<float>(window.width);
     const float lo = static_cast<float>(range.lower()), hi = static_cast<float>(range.upper());
+    bool change = false;
     measureLabel("window centre", 0.0f);
     if (ImGui::SliderFloat("window centre", &centre, lo, hi)) {
         window.centre = centre;
@@ -239,14 +260,6 @@ bool Viewer::panelSampling()
     if (ImGui::SliderFloat("window width", &width, 0.0f, hi - lo)) {
         window.width = width;
         change = true;
-    }
-    if (f.scene.compositing == core::Compositing::Iso) {
-        float iso = static_cast<float>(f.scene.iso.value_or(window.centre));
-        measureLabel("iso value", 0.0f);
-        if (ImGui::SliderFloat("iso value", &iso, lo, hi)) {
-            f.scene.iso = iso;
-            change = true;
-        }
     }
     return change;
 }
@@ -264,7 +277,8 @@ void Viewer::panelTransferFunction()
                 setTransferFunction(core::TransferFunction::preset(name));
         ImGui::EndCombo();
     }
-    transferCanvas();
+    transferCanvas(state_.frame.scene.transferFunction, *state_.frame.scene.window, loaded_->histogram, editor_,
+                   [&](const PointEdit& edit) { return editTransferFunction(edit); });
     fileRow("tf file", tfPath_, sizeof tfPath_, "save tf", "load tf", [&](const auto& p) { saveTransferFunction(p); },
             [&](const auto& p) { loadTransferFunction(p); });
 }

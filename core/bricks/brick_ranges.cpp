@@ -115,7 +115,7 @@ std::vector<bool> visibleBricks(const BrickRanges& ranges, const Classifier& cla
         const glm::vec2 r = ranges.range[i];
         const double t0 = classifier.window.apply(ranges.mapping.toData(r.x)) - margin;
         const double t1 = classifier.window.apply(ranges.mapping.toData(r.y)) + margin;
-        visible[i] = classifier.transferFunction.maxOpacity(t0, t1) > 0.0;
+        visible[i] = classifier.maxOpacity(t0, t1) > 0.0;
     }
     return visible;
 }

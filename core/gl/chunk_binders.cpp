@@ -19,7 +19,7 @@ ClassificationBinder::ClassificationBinder(const Scene& scene, SceneTextures& te
     // A zero-width window is a step, which no interpolated table reproduces: classified per sample.
     // A tinted sample's colour is its label's: classified per sample.
     // So is a layered scene's (overlays, gradient classification).
-    const bool tinted = (scene.labels && scene.labels->style == LabelStyle::Tint) || !scene.overlays.empty() ||
+    const bool tinted = (scene.labels && scene.labels->style != LabelStyle::Surface) || !scene.overlays.empty() ||
                         scene.classifiesByGradient();
     preclassified_ = dvr && !preintegrated_ && !tinted && options.preclassifiedRatio && textures.textureMapping().window(scene.classifier.window.centre, scene.classifier.window.width).y > 0.0f;
     transferFunction_ = scene.compositing != Compositing::Mip && !preintegrated_;
@@ -105,7 +105,9 @@ void LabelBinder::enable(shaders::Features& features) const
 {
     if (!scene_.labels)
         return;
-    features.enable(scene_.labels->style == LabelStyle::Surface ? shaders::Feature::LabelsSurface : shaders::Feature::LabelsTint);
+    features.enable(scene_.labels->style == LabelStyle::Surface ? shaders::Feature::LabelsSurface
+                    : scene_.labels->style == LabelStyle::Tint  ? shaders::Feature::LabelsTint
+                                                                : shaders::Feature::LabelsMask);
 }
 
 void LabelBinder::bind(const Program& program) const
@@ -147,7 +149,7 @@ LayerBinder::LayerBinder(const Scene& scene, SceneTextures& textures) : scene_(s
 void LayerBinder::enable(shaders::Features& features) const
 {
     if (scene_.classifiesByGradient() && scene_.classifier.transferFunction2D)
-        features.enable(shaders::Feature::TransferFunction2D);
+        features.enable(shaders::Feature::TransferFunction2D, static_cast<int>(scene_.classifier.transferFunction2D->boxes().size()));
     if (scene_.classifiesByGradient() && scene_.classifier.gradientOpacity)
         features.enable(shaders::Feature::GradientOpacity);
     if (scene_.overlays.empty() || scene_.compositing != Compositing::Dvr)
@@ -168,7 +170,6 @@ void LayerBinder::bind(const Program& program) const
         program.set("uGradientMagnitudeScale", largest > 0.0 ? static_cast<float>(1.0 / largest) : 0.0f);
         if (const auto& tf = scene_.classifier.transferFunction2D) {
             const auto& boxes = tf->boxes();
-            program.set("uBoxCount", static_cast<int>(boxes.size()));
             for (std::size_t i = 0; i < boxes.size(); ++i) {
                 const std::string at = "[" + std::to_string(i) + "]";
                 const TransferBox& b = boxes[i];

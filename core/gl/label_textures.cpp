@@ -15,7 +15,7 @@ template <typename T> std::span<const std::byte> bytesOf(const std::vector<T>& v
 
 GLuint LabelTextures::ids(const LabelLayer& layer)
 {
-    if (layer.style == LabelStyle::Tint)
+    if (layer.style != LabelStyle::Surface)
         return labels(*layer.map);
     if (!nearestShown_.name() || layer.surface->generation != nearestSource_) {
         nearestShown_ = upload3D(layer.map->name() + ": label ids", layer.map->dims(), bytesOf(layer.surface->nearestShown),

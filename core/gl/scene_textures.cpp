@@ -56,7 +56,7 @@ const EmptySpace& SceneTextures::emptySpace(const Classifier& classifier, const 
     const auto& k = emptySpaceKey_;
     const bool same = k && samePoints(k->points, classifier.transferFunction.points()) &&
                       k->window.centre == classifier.window.centre && k->window.width == classifier.window.width &&
-                      k->classification == classifier.classification &&
+                      k->classification == classifier.classification && k->transferFunction2D == classifier.transferFunction2D &&
                       k->clip.min == clip.min && k->clip.max == clip.max && k->mip == mip;
     if (!same) {
         const BrickRanges& ranges = brickRanges();
@@ -73,7 +73,8 @@ const EmptySpace& SceneTextures::emptySpace(const Classifier& classifier, const 
         emptySpace_.grid = visibleGrid(ranges, emptySpace_.visible, box, volume_.spacing(), clip);
         emptySpace_.fillsBounds = fillsBounds(ranges, emptySpace_.visible, box, volume_.spacing(), emptySpace_.bounds);
         ++emptySpace_.generation;
-        emptySpaceKey_ = EmptySpaceKey{classifier.transferFunction.points(), classifier.window, classifier.classification, clip, mip};
+        emptySpaceKey_ = EmptySpaceKey{classifier.transferFunction.points(), classifier.window, classifier.classification,
+                                       classifier.transferFunction2D, clip, mip};
     }
     return emptySpace_;
 }

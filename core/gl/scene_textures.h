@@ -110,6 +110,7 @@ private:
         std::vector<TransferPoint> points;
         IntensityWindow window;
         Classification classification;
+        std::optional<TransferFunction2D> transferFunction2D;
         Box clip;
         bool mip;
     };

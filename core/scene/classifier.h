@@ -41,6 +41,12 @@ struct Classifier {
     std::optional<TransferFunction2D> transferFunction2D;
     bool gradientOpacity = false;
     bool readsGradient() const { return transferFunction2D.has_value() || gradientOpacity; }
+    // The largest opacity a sample whose t lies in [t0, t1] may have, whatever its gradient
+    // (gradient opacity only lowers it): what empty-space skipping asks.
+    double maxOpacity(double t0, double t1) const
+    {
+        return transferFunction2D ? transferFunction2D->maxOpacity(t0, t1) : transferFunction.maxOpacity(t0, t1);
+    }
     // ds0, the distance at which the transfer function's opacities hold: one voxel of the
     // smallest spacing, in world units (mm).
     double referenceDistance = 1.0;

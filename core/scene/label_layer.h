@@ -1,6 +1,6 @@
 #pragma once
 // A label layer: a label volume on its own grid, its colour table and which labels it shows, and
-// how the shown labels meet the intensity volume. Two styles:
+// how the shown labels meet the intensity volume. Three styles:
 // - Surface: the shown labels as one set whose indicator (1 inside, 0 outside) is interpolated
 //   trilinearly (never the ids); the set's boundary is the indicator's 0.5 crossing, drawn as a
 //   lit surface of the region's table colour and opacity, normal from the indicator's gradient
@@ -9,6 +9,8 @@
 // - Tint: each sample's label (the nearest voxel's id) colours it where that label is shown; the
 //   opacity is the intensity transfer function's times the label's. Elsewhere the transfer
 //   function's own colour.
+// - Mask: the intensity drawn by its own transfer function only where the sample's label is
+//   shown (the nearest voxel's id; "A where B is one of these regions").
 // This header is the CPU twin of shaders/common_labels.glsl: the reference calls these functions,
 // the GPU renderers the chunk. GL-free.
 
@@ -23,7 +25,7 @@
 
 namespace cornrow::core {
 
-enum class LabelStyle { Surface, Tint };
+enum class LabelStyle { Surface, Tint, Mask };
 
 // A label volume and its colour table, as a front end loads them (datasets/label_volume.h), every
 // id of the volume in the table. `ofTheVolume`: the intensity volume is itself the label volume

@@ -52,9 +52,12 @@ struct Scene {
     // gradient volume.
     bool needsGradientVolume() const { return needsGradients() && (!gradientsOnTheFly || classifiesByGradient()); }
     // Whether a sample's classification reads more than its value: a label layer, overlays or the
-    // gradient. Such a scene skips no empty space (the transfer function over a brick's values no
-    // longer bounds its opacity), is drawn from whole textures and is classified per sample.
+    // gradient. Such a scene is drawn from whole textures and is classified per sample.
     bool layered() const { return labels || !overlays.empty() || classifiesByGradient(); }
+    // Whether the classifier over a brick's values bounds its opacity (Classifier::maxOpacity,
+    // which holds whatever the gradient): not where labels or overlays may show what the intensity
+    // does not.
+    bool skipsEmptySpace() const { return !labels && overlays.empty(); }
     // Pre-integration classifies the segments of DVR over their real length: MIP and isosurfaces
     // take samples, and opacity correction cannot be off. Throws SceneError otherwise.
     void checkClassification() const

@@ -1,17 +1,25 @@
-// The viewer's GL-free parts, without a display: the transfer-function editor's model, the view
-// state's frames and JSON, the layout, the split view's difference.
+// The viewer's GL-free parts, without a display: the transfer-function editor's model, the 2D
+// function's box editor and its histogram, the layer list, the view state's frames and JSON, the
+// layout, the split view's difference.
 
+#include "app/viewer/box_editor.h"
+#include "app/viewer/histogram_2d.h"
+#include "app/viewer/layer_list.h"
 #include "app/viewer/split_view.h"
 #include "app/viewer/transfer_editor.h"
 #include "app/viewer/view_layout.h"
 #include "app/viewer/view_state.h"
+#include "datasets/volume_spec.h"
+#include "gradients/gradient_filter.h"
 
 #include "support/input_error.h"
 #include "support/temp_dir.h"
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 
 using namespace cornrow;
 using namespace cornrow::app;
@@ -22,6 +30,41 @@ namespace {
 const glm::dvec2 kRadius{0.02, 0.05};
 
 TransferEditor::Points ramp() { return core::TransferFunction::preset("ramp").points(); }
+
+core::TransferBox box(glm::dvec2 t, glm::dvec2 g)
+{
+    core::TransferBox b;
+    b.t = t;
+    b.g = g;
+    b.rgba = glm::dvec4(0.5);
+    return b;
+}
+
+// Inside the canvas, in order, at least the smallest size: what TransferFunction2D takes.
+void checkValid(const BoxEditor::Boxes& boxes)
+{
+    for (const core::TransferBox& b : boxes) {
+        CHECK(b.t.x >= 0.0);
+        CHECK(b.t.y <= 1.0);
+        CHECK(b.g.x >= 0.0);
+        CHECK(b.g.y <= 1.0);
+        CHECK(b.t.y - b.t.x >= BoxEditor::kMinBoxSize - 1e-12);
+        CHECK(b.g.y - b.g.x >= BoxEditor::kMinBoxSize - 1e-12);
+    }
+    CHECK_NOTHROW(core::TransferFunction2D(boxes, "edited"));
+}
+
+// The counts of a 2D histogram, back from their log1p.
+double countAt(const Histogram2D& h, int t, int g) { return std::expm1(static_cast<double>(h.at(t, g))); }
+
+double total(const Histogram2D& h)
+{
+    double sum = 0.0;
+    for (int g = 0; g < h.bins; ++g)
+        for (int t = 0; t < h.bins; ++t)
+            sum += countAt(h, t, g);
+    return sum;
+}
 
 }  // namespace
 
@@ -83,6 +126,277 @@ TEST_CASE("editor: the selected point's colour is set, its opacity kept, and the
     // An ellipse: 0.015 off in t is inside a radius of 0.02, 0.06 off in opacity is outside 0.05.
     CHECK(TransferEditor::hit(points, {0.015, 0.0}, kRadius) == 0u);
     CHECK_FALSE(TransferEditor::hit(points, {0.0, 0.06}, kRadius));
+}
+
+TEST_CASE("box editor: a press on empty canvas adds a small white box there, and a drag pulls its far corner", "[viewer]")
+{
+    BoxEditor editor;
+    BoxEditor::Boxes boxes;
+    REQUIRE(editor.press(boxes, {0.2, 0.3}, kRadius));
+    REQUIRE(boxes.size() == 1);
+    CHECK(boxes[0].t.x == 0.2);
+    CHECK(boxes[0].t.y == Approx(0.2 + BoxEditor::kNewBoxSize));
+    CHECK(boxes[0].g.x == 0.3);
+    CHECK(boxes[0].g.y == Approx(0.3 + BoxEditor::kNewBoxSize));
+    CHECK(boxes[0].rgba == glm::dvec4(1.0, 1.0, 1.0, 0.5));
+    CHECK(boxes[0].soft == 0.3);
+    CHECK(editor.selected() == 0u);
+    CHECK(editor.dragging());
+    CHECK(editor.drag(boxes, {0.5, 0.6}));  // the far corner follows the mouse's offset
+    CHECK(boxes[0].t.x == 0.2);
+    CHECK(boxes[0].t.y == Approx(0.6));
+    CHECK(boxes[0].g.x == 0.3);
+    CHECK(boxes[0].g.y == Approx(0.7));
+    checkValid(boxes);
+    editor.release();
+    CHECK_FALSE(editor.drag(boxes, {0.1, 0.1}));  // no drag without a press
+    // Near the top right it is placed to fit.
+    REQUIRE(editor.press(boxes, {0.97, 0.99}, kRadius));
+    CHECK(boxes[1].t == glm::dvec2(1.0 - BoxEditor::kNewBoxSize, 1.0));
+    CHECK(boxes[1].g == glm::dvec2(1.0 - BoxEditor::kNewBoxSize, 1.0));
+    checkValid(boxes);
+}
+
+TEST_CASE("box editor: a box dragged from inside moves as the mouse does and stays inside the canvas, its size kept", "[viewer]")
+{
+    BoxEditor editor;
+    BoxEditor::Boxes boxes{box({0.2, 0.4}, {0.5, 0.7})};
+    CHECK_FALSE(editor.press(boxes, {0.3, 0.6}, kRadius));  // inside, away from its corners: selects, adds nothing
+    REQUIRE(boxes.size() == 1);
+    CHECK(editor.selected() == 0u);
+    CHECK(editor.drag(boxes, {0.35, 0.5}));
+    CHECK(boxes[0].t.x == Approx(0.25));
+    CHECK(boxes[0].t.y == Approx(0.45));
+    CHECK(boxes[0].g.x == Approx(0.4));
+    CHECK(boxes[0].g.y == Approx(0.6));
+    CHECK(editor.drag(boxes, {5.0, -5.0}));  // far outside: against the right and bottom edges
+    CHECK(boxes[0].t.x == Approx(0.8));
+    CHECK(boxes[0].t.y == 1.0);
+    CHECK(boxes[0].g.x == 0.0);
+    CHECK(boxes[0].g.y == Approx(0.2));
+    checkValid(boxes);
+    CHECK(editor.drag(boxes, {-5.0, 5.0}));
+    CHECK(boxes[0].t.x == 0.0);
+    CHECK(boxes[0].t.y == Approx(0.2));
+    CHECK(boxes[0].g.x == Approx(0.8));
+    CHECK(boxes[0].g.y == 1.0);
+    checkValid(boxes);
+}
+
+TEST_CASE("box editor: a corner resizes its box, keeping t0 < t1 and g0 < g1 past the opposite corner", "[viewer]")
+{
+    BoxEditor editor;
+    BoxEditor::Boxes boxes{box({0.2, 0.4}, {0.5, 0.7})};
+    const auto grip = BoxEditor::hit(boxes, {0.405, 0.69}, kRadius);
+    REQUIRE(grip);
+    CHECK(grip->corner == glm::ivec2(1, 1));
+    CHECK_FALSE(editor.press(boxes, {0.4, 0.7}, kRadius));
+    CHECK(editor.drag(boxes, {0.5, 0.9}));  // the (t1, g1) corner out; (t0, g0) stays
+    CHECK(boxes[0].t.x == 0.2);
+    CHECK(boxes[0].t.y == Approx(0.5));
+    CHECK(boxes[0].g.x == 0.5);
+    CHECK(boxes[0].g.y == Approx(0.9));
+    CHECK(editor.drag(boxes, {0.1, 0.3}));  // past the corner that stays: the box turns over
+    CHECK(boxes[0].t.x == Approx(0.1));
+    CHECK(boxes[0].t.y == 0.2);
+    CHECK(boxes[0].g.x == Approx(0.3));
+    CHECK(boxes[0].g.y == 0.5);
+    checkValid(boxes);
+    CHECK(editor.drag(boxes, {0.2, 0.5}));  // onto it: the smallest box
+    CHECK(boxes[0].t.x == 0.2);
+    CHECK(boxes[0].t.y == Approx(0.2 + BoxEditor::kMinBoxSize));
+    CHECK(boxes[0].g.y == Approx(0.5 + BoxEditor::kMinBoxSize));
+    checkValid(boxes);
+    CHECK(editor.drag(boxes, {3.0, 3.0}));  // beyond the canvas: up to its edges
+    CHECK(boxes[0].t == glm::dvec2(0.2, 1.0));
+    CHECK(boxes[0].g == glm::dvec2(0.5, 1.0));
+    checkValid(boxes);
+    // A box against an edge resized onto it keeps the smallest size inside.
+    BoxEditor::Boxes edge{box({0.5, 1.0}, {0.0, 0.5})};
+    editor.press(edge, {0.5, 0.5}, kRadius);  // its (t0, g1) corner
+    CHECK(editor.drag(edge, {1.0, 0.0}));
+    checkValid(edge);
+}
+
+TEST_CASE("box editor: a corner wins over the inside, the box on top over the one under it", "[viewer]")
+{
+    const BoxEditor::Boxes boxes{box({0.1, 0.6}, {0.1, 0.6}), box({0.4, 0.9}, {0.4, 0.9})};
+    const auto corner = BoxEditor::hit(boxes, {0.6, 0.6}, kRadius);  // the first's corner, inside the second
+    REQUIRE(corner);
+    CHECK(corner->box == 0u);
+    CHECK(corner->corner == glm::ivec2(1, 1));
+    const auto overlap = BoxEditor::hit(boxes, {0.5, 0.5}, kRadius);
+    REQUIRE(overlap);
+    CHECK(overlap->box == 1u);
+    CHECK_FALSE(overlap->corner);
+    CHECK_FALSE(BoxEditor::hit(boxes, {0.95, 0.05}, kRadius));
+}
+
+TEST_CASE("box editor: no more than kMaxTransferBoxes boxes are added", "[viewer]")
+{
+    BoxEditor editor;
+    BoxEditor::Boxes boxes;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+            CHECK(editor.press(boxes, {0.05 + 0.25 * i, 0.05 + 0.25 * j}, kRadius));
+            editor.release();
+        }
+    REQUIRE(boxes.size() == core::kMaxTransferBoxes);
+    CHECK_FALSE(editor.press(boxes, {0.2, 0.2}, kRadius));  // empty canvas, but the function is full
+    CHECK(boxes.size() == core::kMaxTransferBoxes);
+    CHECK_FALSE(editor.selected());
+    CHECK_FALSE(editor.dragging());
+    checkValid(boxes);
+    CHECK_FALSE(editor.press(boxes, {0.1, 0.1}, kRadius));  // a box still selects
+    CHECK(editor.selected() == 0u);
+}
+
+TEST_CASE("box editor: a right-click deletes the box under it, down to none", "[viewer]")
+{
+    BoxEditor editor;
+    BoxEditor::Boxes boxes{box({0.1, 0.3}, {0.1, 0.3}), box({0.5, 0.7}, {0.5, 0.7})};
+    editor.press(boxes, {0.6, 0.6}, kRadius);
+    editor.release();
+    CHECK_FALSE(editor.remove(boxes, {0.4, 0.4}));  // nothing there
+    CHECK(editor.remove(boxes, {0.2, 0.2}));
+    REQUIRE(boxes.size() == 1);
+    CHECK(boxes[0].t == glm::dvec2(0.5, 0.7));
+    CHECK(editor.selected() == 0u);  // the selection follows its box
+    CHECK(editor.remove(boxes, {0.6, 0.6}));
+    CHECK(boxes.empty());  // the viewer then drops the 2D function
+    CHECK_FALSE(editor.selected());
+}
+
+TEST_CASE("box editor: the selected box's colour, opacity and softness are set, clamped", "[viewer]")
+{
+    BoxEditor editor;
+    BoxEditor::Boxes boxes{box({0.1, 0.5}, {0.1, 0.5})};
+    CHECK_FALSE(editor.setColour(boxes, {1, 0, 0}));  // nothing selected
+    CHECK_FALSE(editor.setOpacity(boxes, 0.2));
+    editor.press(boxes, {0.3, 0.3}, kRadius);
+    CHECK(editor.setColour(boxes, {1, 0, 2}));
+    CHECK(boxes[0].rgba == glm::dvec4(1, 0, 1, 0.5));
+    CHECK(editor.setOpacity(boxes, 1.5));
+    CHECK(boxes[0].rgba.a == 1.0);
+    CHECK(editor.setSoft(boxes, 0.25));
+    CHECK(boxes[0].soft == 0.25);
+    CHECK_FALSE(editor.setSoft(boxes, 0.25));  // unchanged
+    checkValid(boxes);
+}
+
+TEST_CASE("box editor: the first box takes the upper values' boundaries, coloured as the 1D function there", "[viewer]")
+{
+    const core::TransferBox b = firstBox(core::TransferFunction::preset("ramp"));
+    CHECK(b.t == glm::dvec2(0.3, 1.0));
+    CHECK(b.g == glm::dvec2(0.2, 1.0));
+    CHECK(b.rgba.r == Approx(0.65));  // the ramp's colour at t = 0.65
+    CHECK(b.rgba.a == 0.5);
+    CHECK(b.soft == 0.3);
+    CHECK_NOTHROW(core::TransferFunction2D({b}, "first"));
+}
+
+TEST_CASE("layer list: overlays added, moved, shown and removed, their files and settings in step", "[viewer]")
+{
+    FrameOptions f;
+    CHECK_FALSE(addOverlay(f, ""));
+    REQUIRE(addOverlay(f, "a.nii"));
+    REQUIRE(addOverlay(f, "b.nii"));
+    CHECK(f.overlays == std::vector<std::string>{"a.nii", "b.nii"});
+    REQUIRE(f.scene.overlays.size() == 2);
+    CHECK(setOverlayOperator(f, 1, core::OverlayOperator::Max));
+    CHECK_FALSE(setOverlayOperator(f, 1, core::OverlayOperator::Max));  // unchanged
+    CHECK(setOverlayVisible(f, 0, false));
+    CHECK_FALSE(setOverlayVisible(f, 2, false));  // no overlay 2
+    CHECK_FALSE(moveOverlayUp(f, 0));
+    CHECK_FALSE(moveOverlayDown(f, 1));
+    REQUIRE(moveOverlayDown(f, 0));
+    CHECK(f.overlays == std::vector<std::string>{"b.nii", "a.nii"});
+    CHECK(f.scene.overlays[0].op == core::OverlayOperator::Max);
+    CHECK(f.scene.overlays[0].visible);
+    CHECK(f.scene.overlays[1].op == core::OverlayOperator::Mix);
+    CHECK_FALSE(f.scene.overlays[1].visible);
+    REQUIRE(moveOverlayUp(f, 1));
+    CHECK(f.overlays == std::vector<std::string>{"a.nii", "b.nii"});
+    CHECK_FALSE(f.scene.overlays[0].visible);
+    REQUIRE(removeOverlay(f, 0));
+    CHECK(f.overlays == std::vector<std::string>{"b.nii"});
+    REQUIRE(f.scene.overlays.size() == 1);
+    CHECK(f.scene.overlays[0].op == core::OverlayOperator::Max);
+    CHECK_FALSE(removeOverlay(f, 1));
+    // A frame draws at most kMaxOverlays.
+    while (f.overlays.size() < static_cast<std::size_t>(core::kMaxOverlays))
+        REQUIRE(addOverlay(f, "c.nii"));
+    CHECK_FALSE(addOverlay(f, "d.nii"));
+    CHECK(f.overlays.size() == f.scene.overlays.size());
+}
+
+TEST_CASE("2D histogram: a ramp's voxels fall in one row of gradient magnitude, spread over t by the window", "[viewer]")
+{
+    // Values (i + 0.5) / 16 along x, exact in float: the gradient is 1/16 per mm everywhere.
+    const core::Volume ramp = datasets::loadVolume("synthetic:ramp:n=16");
+    const core::GradientVolume g = gradients::computeGradients(ramp);
+    const Histogram2D h = valueGradientHistogram(ramp, core::IntensityWindow::fromRange(0.0, 1.0), g);
+    REQUIRE(h.bins == kHistogram2DBins);
+    CHECK(total(h) == Approx(16 * 16 * 16));
+    const int top = kHistogram2DBins - 1;
+    for (int i = 0; i < 16; ++i)
+        CHECK(countAt(h, 4 * i + 2, top) == Approx(16 * 16));  // t = (i + 0.5) / 16 in bin 4i + 2
+    double belowTop = 0.0;
+    for (int row = 0; row < top; ++row)
+        for (int t = 0; t < h.bins; ++t)
+            belowTop += countAt(h, t, row);
+    CHECK(belowTop == 0.0);
+    CHECK(h.max == Approx(std::log1p(256.0f)));
+    // Through [0, 0.5]: the upper half clamped to t = 1.
+    const Histogram2D half = valueGradientHistogram(ramp, core::IntensityWindow::fromRange(0.0, 0.5), g);
+    CHECK(countAt(half, top, top) == Approx(8 * 16 * 16));
+    CHECK(countAt(half, 4, top) == Approx(16 * 16));  // (0.5 / 16) / 0.5 = 1/16: bin 4
+    CHECK(total(half) == Approx(16 * 16 * 16));
+}
+
+TEST_CASE("2D histogram: non-finite values and gradients are left out; gradients made by region give none", "[viewer]")
+{
+    core::Volume v("nan", glm::ivec3(4), glm::dvec3(1.0), core::VoxelType::Float32);
+    auto voxels = v.voxels<float>();
+    std::fill(voxels.begin(), voxels.end(), 0.25f);
+    voxels[3] = std::numeric_limits<float>::quiet_NaN();
+    voxels[7] = std::numeric_limits<float>::infinity();
+    core::GradientVolume g;
+    g.dims = v.dims();
+    g.gradients.assign(v.voxelCount(), glm::vec3(0.5f, 0.0f, 0.0f));
+    g.gradients[11] = glm::vec3(std::numeric_limits<float>::quiet_NaN());
+    g.maxMagnitude = 0.5f;
+    const Histogram2D h = valueGradientHistogram(v, core::IntensityWindow{0.5, 1.0}, g, 8);
+    REQUIRE(h.bins == 8);
+    CHECK(countAt(h, 2, 7) == Approx(61));  // t = 0.25, g = 1
+    CHECK(total(h) == Approx(61));
+    g.region = [](glm::ivec3, glm::ivec3) { return core::GradientVolume{}; };
+    CHECK(valueGradientHistogram(v, core::IntensityWindow{0.5, 1.0}, g).empty());
+}
+
+TEST_CASE("view state: the overlays and the 2D function go through the JSON file and back", "[viewer]")
+{
+    ViewState s;
+    REQUIRE(addOverlay(s.frame, "synthetic:sphere:n=8"));
+    REQUIRE(addOverlay(s.frame, "synthetic:ramp:n=8"));
+    renderer::OverlaySettings& o = s.frame.scene.overlays[1];
+    o.window = core::IntensityWindow{0.4, 0.3};
+    o.transferFunction = core::TransferFunction({{0.0, {1, 0, 0, 0}}, {0.7, {0.25, 1, 1.0 / 3, 0.5}}}, "edited");
+    o.op = core::OverlayOperator::Sum;
+    o.weight = 0.5;
+    o.visible = false;
+    s.frame.scene.overlays[0].op = core::OverlayOperator::Mask;
+    s.frame.scene.overlays[0].threshold = 0.125;
+    s.frame.scene.transferFunction2D =
+        core::TransferFunction2D({firstBox(s.frame.scene.transferFunction), box({0.1, 0.2}, {0.0, 1.0 / 3})}, "edited");
+    s.frame.scene.gradientOpacity = true;
+    test::TempDir dir;
+    writeViewState(dir / "view.json", s);
+    const ViewState r = readViewState(dir / "view.json", ViewState{});
+    CHECK(r.frame.overlays == s.frame.overlays);
+    CHECK(r.frame.scene.overlays == s.frame.scene.overlays);
+    CHECK(r.frame.scene.transferFunction2D == s.frame.scene.transferFunction2D);
+    CHECK(r == s);
 }
 
 TEST_CASE("view state: the split view's second mode differs from the first by default, and equal modes are said", "[viewer]")

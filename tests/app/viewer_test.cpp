@@ -1,10 +1,12 @@
 // The Viewer class under a real X server (tests/app/xvfb_run.sh starts one), driven without an
 // event loop: renderFrame() is one turn of it. Files dropped on the window, the transfer-function
 // editor, the TF and view-state files, the split view and the sidebar, the window screenshot,
-// and the "copy render command" line run through `cornrow render` against the viewer's own frame.
+// the layers and the 2D transfer function, and the "copy render command" line run through
+// `cornrow render` against the viewer's own frame.
 
 #include "app/viewer/viewer.h"
 
+#include "app/viewer/layer_list.h"
 #include "core/image/image_io.h"
 #include "core/image/image_metrics.h"
 #include "support/run_command.h"
@@ -304,6 +306,63 @@ TEST_CASE("copy render command: cornrow render with that line draws the viewer's
     const std::string line = levers::shellLine(v.copyRenderCommand());
     CHECK(line.find("--shading 0.5,") != std::string::npos);
     CHECK(line.find("--gradient-threshold 0.04") != std::string::npos);
+}
+
+TEST_CASE("an overlay and the 2D function are drawn, and the copied render command carries them", "[viewer][gl]")
+{
+    test::TempDir dir;
+    Viewer v(options(dir.path()));
+    settle(v);
+    const core::Image plain = v.frameImage();
+    ViewState s = v.state();
+    REQUIRE(addOverlay(s.frame, "synthetic:sphere:n=8"));
+    REQUIRE(setOverlayOperator(s.frame, 0, core::OverlayOperator::Max));
+    s.frame.scene.overlays[0].transferFunction = core::TransferFunction::preset("ramp");
+    v.setState(s);
+    v.useTransferFunction2D(true);
+    REQUIRE(v.state().frame.scene.transferFunction2D);
+    // An edited overlay function (no preset names it) and a second box.
+    CHECK(v.editOverlayTransferFunction(0, [&](TransferEditor& e, auto& p) { return e.press(p, {0.5, 0.8}, {0.02, 0.05}); }));
+    CHECK(v.editTransferFunction2D([&](BoxEditor& e, auto& b) { return e.press(b, {0.05, 0.05}, {0.02, 0.05}); }));
+    REQUIRE(v.state().frame.scene.transferFunction2D->boxes().size() == 2);
+    settle(v);
+    CHECK(v.error().empty());
+    CHECK(difference(v.frameImage(), plain) > 0.001);
+
+    const auto args = v.copyRenderCommand();
+    const std::string line = levers::shellLine(args);
+    CAPTURE(line);
+    CHECK(line.find("--overlay synthetic:sphere:n=8") != std::string::npos);
+    CHECK(line.find("--overlay-op max") != std::string::npos);
+    CHECK(line.find("--tf2d ") != std::string::npos);
+    const auto overlayTf = std::find(args.begin(), args.end(), "--overlay-tf");
+    REQUIRE(overlayTf + 1 < args.end());
+    CHECK((overlayTf + 1)->ends_with("-overlay-1.json"));
+    CHECK(std::filesystem::exists(*(overlayTf + 1)));
+    // The line parses back to the frame shown, its edited function named by the file it went to.
+    FrameOptions expected = renderedFrame(v.state(), v.state().frame.mode, v.renderSize());
+    expected.scene.overlays[0].transferFunction =
+        core::TransferFunction(expected.scene.overlays[0].transferFunction.points(), *(overlayTf + 1));
+    const FrameOptions parsed = levers::parseArgs(Command::Render, args).options.frame;
+    CHECK(parsed.overlays == expected.overlays);
+    CHECK(parsed.scene.overlays == expected.scene.overlays);
+    CHECK(parsed.scene.transferFunction2D == expected.scene.transferFunction2D);
+    CHECK(parsed == expected);
+    // And render draws it as the viewer did (both llvmpipe, the same shaders: see above).
+    const auto out = std::find(args.begin(), args.end(), "--out");
+    REQUIRE(out + 1 < args.end());
+    const auto result = test::runCommand(CORNROW_EXE, "render " + line);
+    INFO(result.err);
+    REQUIRE(result.exitCode == 0);
+    core::writePng(dir / "viewer.png", v.frameImage());
+    CHECK(core::rmse(core::readImage(*(out + 1)), core::readImage(dir / "viewer.png")) < 1e-3);
+
+    // The last box deleted: the frame's 1D function again; the view file keeps the rest.
+    for (const glm::dvec2 at : {glm::dvec2(0.07, 0.07), glm::dvec2(0.9, 0.9)})
+        CHECK(v.editTransferFunction2D([&](BoxEditor& e, auto& b) { return e.remove(b, at); }));
+    CHECK_FALSE(v.state().frame.scene.transferFunction2D);
+    v.saveViewState(dir / "view.json");
+    CHECK(readViewState(dir / "view.json", ViewState{}).frame.scene.overlays == v.state().frame.scene.overlays);
 }
 
 TEST_CASE("the split view: three labelled panes, a PSNR between two different modes, and equal modes said", "[viewer][gl]")

@@ -89,7 +89,7 @@ TEST_CASE("a slice through an atlas shows each voxel's label in its table's colo
     }
 }
 
-TEST_CASE("every 3D mode draws the cerebellum's regions within 35 dB of the reference", "[gl][labels][quality]")
+TEST_CASE("every 3D mode draws the cerebellum's regions (surfaces, tint, mask) within 35 dB of the reference", "[gl][labels][quality]")
 {
     const auto context = core::gl::HeadlessContext::create();
     const core::Volume ch2 = datasets::loadVolume(test::mricronFile("ch2.nii.gz"));
@@ -100,12 +100,12 @@ TEST_CASE("every 3D mode draws the cerebellum's regions within 35 dB of the refe
     const core::Camera camera = core::makeCamera({core::Projection::Perspective, 0.0, -25.0, 1.0, core::View::Posterior},
                                                  ch2.extent(), size, ch2.boxAxes().axes);
     renderer::Renderer r(ch2);
-    for (const core::LabelStyle style : {core::LabelStyle::Surface, core::LabelStyle::Tint}) {
+    for (const core::LabelStyle style : {core::LabelStyle::Surface, core::LabelStyle::Tint, core::LabelStyle::Mask}) {
         renderer::SceneSettings settings;
         settings.labels.show = "Cerebelum*";
         settings.labels.style = style;
         settings.lighting.enabled = true;
-        if (style == core::LabelStyle::Tint)
+        if (style != core::LabelStyle::Surface)
             settings.transferFunction = core::TransferFunction::preset("mri-brain");
         const renderer::Sampling defaults;
         const core::Image reference =
@@ -117,7 +117,8 @@ TEST_CASE("every 3D mode draws the cerebellum's regions within 35 dB of the refe
         for (const Mode mode : {Mode::Axis2D, Mode::Axis3D, Mode::ViewAligned, Mode::Ray}) {
             const core::Image image = r.render(mode, renderer::buildScene(data, mode, settings, defaults), camera, defaults, size);
             const double psnr = core::psnr(core::rmse(image, reference));
-            INFO((style == core::LabelStyle::Surface ? "surface, " : "tint, ") << test::name(mode) << ": " << psnr << " dB");
+            INFO((style == core::LabelStyle::Surface ? "surface, " : style == core::LabelStyle::Tint ? "tint, " : "mask, ")
+                 << test::name(mode) << ": " << psnr << " dB");
             CHECK(psnr > 35.0);
         }
     }

@@ -2,8 +2,8 @@
 // where its world coordinates say in every mode; each operator agrees with its CPU twin; a 2D
 // function keeps its mean opacity when the step halves (opacity corrected) in every mode; a frame
 // without layers compiles and uploads nothing of them; and, on Colin27, every mode is within
-// 35 dB of the reference with a 2 mm activation map mixed and masked, and with a 2D function
-// that picks ch2bet's surface by its gradient magnitude.
+// 35 dB of the reference with a 2 mm activation map mixed and masked, with a 2D function that
+// picks ch2bet's surface by its gradient magnitude, and with gradient-magnitude opacity.
 
 #include "core/gl/headless_context.h"
 #include "core/image/image_metrics.h"
@@ -286,17 +286,24 @@ TEST_CASE("Colin27 with a 2 mm activation map, mixed and masked, and ch2bet's su
         renderer::Renderer r(ch2bet);
         const core::Camera camera = core::makeCamera({core::Projection::Perspective, 30.0, 20.0, 1.0, core::View::Left},
                                                      ch2bet.extent(), size, ch2bet.boxAxes().axes);
-        renderer::SceneSettings settings;
-        settings.transferFunction2D = core::TransferFunction2D({{{0.25, 1.0}, {0.15, 1.0}, {0.95, 0.8, 0.7, 0.5}, 0.3}}, "surface");
-        settings.lighting.enabled = true;
-        const renderer::Sampling defaults;
-        const core::Image reference =
-            r.render(Mode::Reference, renderer::buildScene(data, Mode::Reference, settings, defaults), camera, defaults, size);
-        for (const Mode mode : {Mode::Axis2D, Mode::Axis3D, Mode::ViewAligned, Mode::Ray}) {
-            const core::Image image = r.render(mode, renderer::buildScene(data, mode, settings, defaults), camera, defaults, size);
-            const double psnr = core::psnr(core::rmse(image, reference));
-            INFO("ch2bet by gradient magnitude, " << test::name(mode) << ": " << psnr << " dB");
-            CHECK(psnr > 35.0);
+        // A 2D function's box, and Levoy's modulation of the brain-surface preset.
+        for (const bool twoD : {true, false}) {
+            renderer::SceneSettings settings;
+            if (twoD)
+                settings.transferFunction2D = core::TransferFunction2D({{{0.25, 1.0}, {0.15, 1.0}, {0.95, 0.8, 0.7, 0.5}, 0.3}}, "surface");
+            else
+                settings.transferFunction = core::TransferFunction::preset("brain-surface");
+            settings.gradientOpacity = !twoD;
+            settings.lighting.enabled = true;
+            const renderer::Sampling defaults;
+            const core::Image reference =
+                r.render(Mode::Reference, renderer::buildScene(data, Mode::Reference, settings, defaults), camera, defaults, size);
+            for (const Mode mode : {Mode::Axis2D, Mode::Axis3D, Mode::ViewAligned, Mode::Ray}) {
+                const core::Image image = r.render(mode, renderer::buildScene(data, mode, settings, defaults), camera, defaults, size);
+                const double psnr = core::psnr(core::rmse(image, reference));
+                INFO("ch2bet " << (twoD ? "by a 2D function, " : "with gradient opacity, ") << test::name(mode) << ": " << psnr << " dB");
+                CHECK(psnr > 35.0);
+            }
         }
     }
 }

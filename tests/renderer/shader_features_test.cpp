@@ -131,7 +131,7 @@ TEST_CASE("every feature a program is compiled with is read by one of its stages
         for (const renderer::Mode mode : renderer::kAllModes) {
             if (!renderer::onGpu(mode))
                 continue;
-            for (const core::LabelStyle style : {core::LabelStyle::Surface, core::LabelStyle::Tint}) {
+            for (const core::LabelStyle style : {core::LabelStyle::Surface, core::LabelStyle::Tint, core::LabelStyle::Mask}) {
                 renderer::SceneSettings s;
                 s.labels.style = style;
                 renderer::Sampling sampling;
