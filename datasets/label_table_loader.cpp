@@ -1,6 +1,7 @@
 #include "datasets/label_table_loader.h"
 
 #include "core/error.h"
+#include "core/json_text.h"
 #include "core/text_file.h"
 #include "datasets/message_text.h"
 
@@ -299,13 +300,7 @@ Parsed parseText(std::string_view text, const std::string& file)
 
 Parsed parseJson(const std::string& text, const std::string& file)
 {
-    nlohmann::json json;
-    try {
-        core::checkJsonDepth(text, file);
-        json = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::exception& e) {
-        throw core::InputError(file + ": not valid JSON (" + std::string(e.what()) + ")");
-    }
+    nlohmann::json json = core::parseJsonText(text, file);
     if (!json.is_object() || !json.contains("labels") || !(json["labels"].is_array() || json["labels"].is_object()))
         throw core::InputError(file + ": expected {\"labels\": [{\"id\": 1, \"name\": \"...\", \"colour\": [r, g, b], "
                                       "\"opacity\": 1}, ...]} or {\"labels\": {\"1\": {\"name\": ...}, ...}}");

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/input_path.h"
+#include "core/json_text.h"
 #include "core/text_file.h"
 #include "datasets/byte_order.h"
 
@@ -32,14 +33,7 @@ RawLayout layoutFromSidecar(const std::filesystem::path& sidecar)
 {
     const std::string name = sidecar.string();
     const std::string text = core::readTextFile(sidecar, "sidecar");
-    nlohmann::json json;
-    try {
-        // The whole file is one JSON value: text after it is an error, not ignored.
-        core::checkJsonDepth(text, name);
-        json = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::exception& e) {
-        throw core::InputError(name + ": not valid JSON (" + std::string(e.what()) + ")");
-    }
+    nlohmann::json json = core::parseJsonText(text, name);
     if (!json.is_object())
         throw core::InputError(name + ": expected a JSON object with dims and type");
     RawLayout layout;

@@ -2,6 +2,7 @@
 
 #include "levers/state_json.h"
 
+#include "core/json_text.h"
 #include "core/text_file.h"
 #include "levers/registry.h"
 
@@ -34,13 +35,7 @@ Json leversJson(const Options& options, Command command)
 
 Options readLeversJson(const std::string& text, const std::string& source, Command command, const Options& base)
 {
-    Json json;
-    try {
-        core::checkJsonDepth(text, source);
-        json = Json::parse(text);
-    } catch (const Json::exception& e) {
-        throw core::InputError(source + ": not valid JSON (" + std::string(e.what()) + ")");
-    }
+    Json json = core::parseJsonText(text, source);
     if (!json.is_object())
         throw core::InputError(source + ": expected a JSON object");
     if (!json.contains("version") || json["version"] != kStateVersion)

@@ -407,6 +407,20 @@ std::vector<std::pair<std::string, std::vector<std::string>>> leverValues(const 
                 values.push_back(l.declaration().defaultText);
             levers.emplace_back(l.declaration().benchName.empty() ? l.name() : l.declaration().benchName, values);
         }
+    // The frame's own layers, where given: each overlay with its settings, the label volume.
+    for (const Lever& l : levers::registry())
+        if (l.takes(Command::Bench) && l.declaration().single && l.declaration().scope == levers::Scope::Frame &&
+            parsed.given.contains(l.name())) {
+            std::vector<std::string> values;
+            if (l.repeated()) {
+                for (const auto& text : l.itemTexts(parsed.options))
+                    values.push_back(text.value_or("(default)"));
+            } else if (const auto text = l.text(parsed.options)) {
+                values.push_back(*text);
+            }
+            if (!values.empty())
+                levers.emplace_back(l.name(), values);
+        }
     return levers;
 }
 

@@ -2,6 +2,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/json_text.h"
 #include "core/text_file.h"
 
 #include <nlohmann/json.hpp>
@@ -203,14 +204,7 @@ TransferFunction TransferFunction::fromJsonFile(const std::filesystem::path& pat
 
 TransferFunction TransferFunction::fromJson(const std::string& text, const std::string& source)
 {
-    nlohmann::json json;
-    try {
-        // The whole text is one JSON value: text after it is an error, not ignored.
-        checkJsonDepth(text, source);
-        json = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::exception& e) {
-        throw InputError(source + ": not valid JSON (" + std::string(e.what()) + ")");
-    }
+    nlohmann::json json = parseJsonText(text, source);
     if (!json.is_object() || !json.contains("points") || !json["points"].is_array())
         throw InputError(source + ": expected {\"points\": [[t, r, g, b, a], ...]}");
     const std::string units = json.contains("units") && json["units"].is_string() ? json["units"].get<std::string>() : "window";

@@ -1,6 +1,7 @@
 #include "core/scene/transfer_function_2d.h"
 
 #include "core/error.h"
+#include "core/json_text.h"
 #include "core/text_file.h"
 
 #include <nlohmann/json.hpp>
@@ -56,13 +57,7 @@ TransferFunction2D TransferFunction2D::fromJsonFile(const std::filesystem::path&
 
 TransferFunction2D TransferFunction2D::fromJson(const std::string& text, const std::string& source)
 {
-    nlohmann::json json;
-    try {
-        checkJsonDepth(text, source);
-        json = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::exception& e) {
-        throw InputError(source + ": not valid JSON (" + std::string(e.what()) + ")");
-    }
+    nlohmann::json json = parseJsonText(text, source);
     const char* expected = R"(: expected {"boxes": [{"t": [t0, t1], "g": [g0, g1], "rgba": [r, g, b, a], "soft": s}, ...]})";
     if (!json.is_object() || !json.contains("boxes") || !json["boxes"].is_array())
         throw InputError(source + expected);

@@ -49,6 +49,17 @@ void rawWithSidecar(const fs::path& dir, const std::string& name, const std::str
 }
 
 // A label volume of ids 0 to 3 (4 x 4 x 4, uint8), as NIfTI.
+// A 4D NIfTI of two 4x4x4 frames.
+void twoFrames(const fs::path& path)
+{
+    const auto v = test::makeTestVolume(VoxelType::UInt8, {4, 4, 4});
+    test::NiftiHeader h = test::niftiHeaderFor(v);
+    h.dim[0] = 4;
+    h.dim[4] = 2;
+    std::vector<std::byte> two(128, std::byte{7});
+    test::writeNiftiFile(path, h, two, false, false);
+}
+
 void labelVolume(const fs::path& path)
 {
     cornrow::core::Volume v("labels", {4, 4, 4}, {1, 1, 1}, VoxelType::UInt8);
@@ -138,14 +149,7 @@ const std::vector<Row>& rows()
          }},
         {"files", "NIfTI: a frame past a 4D file's last", "cornrow info bold.nii --frame 3",
          "bold.nii: --frame 3: the file holds 2 volumes (frames 0 to 1)",
-         [](const fs::path& d) {
-             const auto v = test::makeTestVolume(VoxelType::UInt8, {4, 4, 4});
-             test::NiftiHeader h = test::niftiHeaderFor(v);
-             h.dim[0] = 4;
-             h.dim[4] = 2;
-             std::vector<std::byte> two(128, std::byte{7});
-             test::writeNiftiFile(d / "bold.nii", h, two, false, false);
-         }},
+         [](const fs::path& d) { twoFrames(d / "bold.nii"); }},
         {"files", "label table: an MRIcron .lut of the wrong size", "cornrow render --labelmap labels.nii --lut short.lut --out a.png",
          "short.lut: an MRIcron colour table is 768 bytes (256 red, then green, then blue), this one is 700",
          [](const fs::path& d) {
@@ -179,14 +183,7 @@ const std::vector<Row>& rows()
          {"a.png"}},
         {"files", "overlay: a 4D file (an overlay is one volume)", "cornrow render --overlay bold.nii --out a.png",
          "--overlay bold.nii: holds 2 volumes (a 4D file); an overlay is one volume",
-         [](const fs::path& d) {
-             const auto v = test::makeTestVolume(VoxelType::UInt8, {4, 4, 4});
-             test::NiftiHeader h = test::niftiHeaderFor(v);
-             h.dim[0] = 4;
-             h.dim[4] = 2;
-             std::vector<std::byte> two(128, std::byte{7});
-             test::writeNiftiFile(d / "bold.nii", h, two, false, false);
-         },
+         [](const fs::path& d) { twoFrames(d / "bold.nii"); },
          {"a.png"}},
         {"files", "overlay: a label volume (ids are never interpolated)",
          "cornrow render --overlay /usr/share/mricron/templates/aal.nii.gz --out a.png",
