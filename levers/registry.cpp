@@ -192,9 +192,10 @@ void addLayers(std::vector<Lever>& r)
 {
     r.emplace_back(Declaration{.name = "--overlay", .help = "a further volume drawn with this one, on its own grid placed by "
                                "its own orientation (a 2 mm map over a 1 mm T1), classified by its own window and transfer "
-                               "function and combined per sample by --overlay-op; repeat for several (up to 8), each "
+                               "function and combined per sample by --overlay-op (--mode slice: painted over the grey by its "
+                               "opacity, a mask keeping the grey where it passes); repeat for several (up to 8), each "
                                "followed by its own --overlay-* flags; any format --volume takes",
-                               .defaultText = "none", .commands = {R, B, V}, .usedBy = compositing, .picture = true,
+                               .defaultText = "none", .commands = {R, B, V}, .usedBy = composited, .picture = true,
                                .copy = Copy::Always, .setting = Setting::Overlays, .example = "synthetic:sphere:n=8",
                                .ownCommas = true},
                    text("FILE"),
@@ -208,7 +209,7 @@ void addLayers(std::vector<Lever>& r)
     const auto after = [](Declaration d) {
         d.after = "--overlay";
         d.commands = {R, B, V};
-        d.usedBy = compositing;
+        d.usedBy = composited;
         d.picture = true;
         d.setting = Setting::Overlays;
         return d;

@@ -117,7 +117,8 @@ FrameFacts Renderer::draw(Mode mode, const core::Scene& scene, const core::Camer
         throw core::InternalError("the reference renders on the CPU: Renderer::render");
     Gpu& g = gpu();
     if (mode == Mode::Slice) {
-        g.sliceView.draw(g.textures, {sliceFrameFor(*scene.volume, s), scene.classifier.window, scene.labels}, target);
+        g.sliceView.draw(g.textures, {sliceFrameFor(*scene.volume, s), scene.classifier.window, scene.labels, &scene.overlays},
+                         target);
         facts.slices = 1;
         return facts;
     }

@@ -37,6 +37,8 @@ activation="synthetic:blobs:dims=91x109x91,spacing=2,2,2,origin=-90,-126,-72,at=
 "$exe" render --volume "$mri" --overlay "$activation" --overlay-window 3,6 --overlay-op mask --overlay-threshold 0.1 \
   --tf mri-brain --mode ray --lighting --view superior --azimuth 20 --elevation 30 --size 320x320 \
   --out docs/images/overlay_masked.png >/dev/null
+"$exe" render --volume "$mri" --overlay "$activation" --overlay-window 3,6 --mode slice --slice-axis axial \
+  --slice-position 0.72 --size 320x320 --out docs/images/overlay_slice.png >/dev/null
 bet=/usr/share/mricron/templates/ch2bet.nii.gz
 "$exe" render --volume "$bet" --tf2d docs/brain-surface-2d.json --mode ray --lighting --view left --azimuth 30 --elevation 20 \
   --size 320x320 --out docs/images/tf2d_surface.png >/dev/null

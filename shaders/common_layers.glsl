@@ -114,6 +114,13 @@ vec4 combineLayer(int op, vec4 below, vec4 layer, bool passes, float weight)
     return straightOf(premultiply(layer) + (1.0 - clamp(layer.a, 0.0, 1.0)) * premultiply(below));
 }
 
+// In a 2D slice the grey below is opaque: an overlay is painted over it by its opacity, and a
+// mask keeps it only where the overlay passes.
+int sliceOperator(int op)
+{
+    return op == 2 ? 2 : 4;
+}
+
 // Overlay i at p: outside its box it adds nothing (and a mask keeps nothing).
 vec4 overlayLayer(int op, sampler3D volume, sampler1D tf, int i, vec3 p, vec4 below)
 {
@@ -129,34 +136,42 @@ vec4 overlayLayer(int op, sampler3D volume, sampler1D tf, int i, vec3 p, vec4 be
     return combineLayer(op, below, layer, value >= uOverlayThreshold[i], uOverlayWeight[i]);
 }
 
-vec4 withOverlays(vec3 p, vec4 c)
+// The operator of the overlay whose digit of OVERLAY_OPS is at `digits` (1, 10, 100, ...):
+// constant, so each combination folds to one operator.
+int overlayOperator(int digits, bool slice)
 {
-    c = overlayLayer((OVERLAY_OPS / 1) % 10, uOverlay[0], uOverlayTf[0], 0, p, c);
+    int op = (OVERLAY_OPS / digits) % 10;
+    return slice ? sliceOperator(op) : op;
+}
+
+vec4 withOverlays(vec3 p, vec4 c, bool slice)
+{
+    c = overlayLayer(overlayOperator(1, slice), uOverlay[0], uOverlayTf[0], 0, p, c);
 #if OVERLAYS > 1
-    c = overlayLayer((OVERLAY_OPS / 10) % 10, uOverlay[1], uOverlayTf[1], 1, p, c);
+    c = overlayLayer(overlayOperator(10, slice), uOverlay[1], uOverlayTf[1], 1, p, c);
 #endif
 #if OVERLAYS > 2
-    c = overlayLayer((OVERLAY_OPS / 100) % 10, uOverlay[2], uOverlayTf[2], 2, p, c);
+    c = overlayLayer(overlayOperator(100, slice), uOverlay[2], uOverlayTf[2], 2, p, c);
 #endif
 #if OVERLAYS > 3
-    c = overlayLayer((OVERLAY_OPS / 1000) % 10, uOverlay[3], uOverlayTf[3], 3, p, c);
+    c = overlayLayer(overlayOperator(1000, slice), uOverlay[3], uOverlayTf[3], 3, p, c);
 #endif
 #if OVERLAYS > 4
-    c = overlayLayer((OVERLAY_OPS / 10000) % 10, uOverlay[4], uOverlayTf[4], 4, p, c);
+    c = overlayLayer(overlayOperator(10000, slice), uOverlay[4], uOverlayTf[4], 4, p, c);
 #endif
 #if OVERLAYS > 5
-    c = overlayLayer((OVERLAY_OPS / 100000) % 10, uOverlay[5], uOverlayTf[5], 5, p, c);
+    c = overlayLayer(overlayOperator(100000, slice), uOverlay[5], uOverlayTf[5], 5, p, c);
 #endif
 #if OVERLAYS > 6
-    c = overlayLayer((OVERLAY_OPS / 1000000) % 10, uOverlay[6], uOverlayTf[6], 6, p, c);
+    c = overlayLayer(overlayOperator(1000000, slice), uOverlay[6], uOverlayTf[6], 6, p, c);
 #endif
 #if OVERLAYS > 7
-    c = overlayLayer((OVERLAY_OPS / 10000000) % 10, uOverlay[7], uOverlayTf[7], 7, p, c);
+    c = overlayLayer(overlayOperator(10000000, slice), uOverlay[7], uOverlayTf[7], 7, p, c);
 #endif
     return c;
 }
 #else
-vec4 withOverlays(vec3 p, vec4 c)
+vec4 withOverlays(vec3 p, vec4 c, bool slice)
 {
     return c;
 }
@@ -173,5 +188,5 @@ vec4 classifySample(vec3 p, float value, float distanceRatio)
 #ifdef LABELS_MASK
     c = labelMask(p, c);
 #endif
-    return correctOpacity(withOverlays(p, c), distanceRatio);
+    return correctOpacity(withOverlays(p, c, false), distanceRatio);
 }

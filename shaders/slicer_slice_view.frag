@@ -2,7 +2,8 @@
 // and the check that the whole path (upload, normalisation, window, float target) is right.
 // The plane comes as an origin and two directions in texture coordinates (core::SliceFrame), so
 // one program draws every plane in either convention. LABELS_TINT: a label layer's shown regions
-// over the grey, outlined. Leaves out: transfer function, lighting, compositing (those are the
+// over the grey, outlined. OVERLAYS, OVERLAY_OPS: each overlay painted over the grey by its
+// opacity (a mask keeps the grey only where the overlay passes). Leaves out: transfer function, lighting, compositing (those are the
 // volume renderers').
 uniform sampler2DArray uLayers;  // the two voxel layers around the plane (one in a volume one layer deep)
 uniform int uAxis;               // the plane's texture axis: the layers lie along it
@@ -39,5 +40,9 @@ void main()
                     labelIdAt(p - uPixelUp) != id;
         fragColor.rgb = mix(fragColor.rgb, edge ? 0.5 * label.rgb : label.rgb, label.a);
     }
+#endif
+#if defined(OVERLAYS) && OVERLAYS > 0
+    // The overlays (common_layers.glsl), each over what is below it by its opacity.
+    fragColor = withOverlays(p, fragColor, true);
 #endif
 }

@@ -26,12 +26,19 @@ void SliceView::draw(core::gl::SceneTextures& textures, const SliceViewSettings&
     shaders::Features features;
     if (settings.labels)
         features.enable(shaders::Feature::LabelsTint);
+    const bool overlays = settings.overlays && !settings.overlays->empty();
+    if (overlays) {
+        core::gl::checkOverlayUnits(*settings.overlays);
+        core::gl::enableOverlays(features, *settings.overlays);
+    }
     const core::gl::Program& program =
         programs_.get({.vertexStage = "common_fullscreen.vert",
                        .fragmentStage = "slicer_slice_view.frag",
-                       .chunks = settings.labels ? std::vector<std::string>{"common_window.glsl", "common_classify.glsl",
-                                                                            "common_labels.glsl"}
-                                                 : std::vector<std::string>{"common_window.glsl"},
+                       .chunks = overlays         ? std::vector<std::string>{"common_window.glsl", "common_classify.glsl",
+                                                                             "common_labels.glsl", "common_layers.glsl"}
+                                 : settings.labels ? std::vector<std::string>{"common_window.glsl", "common_classify.glsl",
+                                                                              "common_labels.glsl"}
+                                                   : std::vector<std::string>{"common_window.glsl"},
                        .features = features});
     // The window in texture units; the texture's own position along the axis is texel-centred,
     // so a normalised box position maps to the same texture coordinate.
@@ -80,6 +87,10 @@ void SliceView::draw(core::gl::SceneTextures& textures, const SliceViewSettings&
         const glm::vec4 fit = fitSliceIntoImage(f.size, target.size());
         program.set("uPixelAcross", glm::vec3(f.u * static_cast<double>(fit.x) / static_cast<double>(target.size().x)));
         program.set("uPixelUp", glm::vec3(f.v * static_cast<double>(fit.y) / static_cast<double>(target.size().y)));
+        glActiveTexture(GL_TEXTURE0);
+    }
+    if (overlays) {
+        core::gl::bindOverlays(program, textures, *settings.overlays);
         glActiveTexture(GL_TEXTURE0);
     }
     glBindVertexArray(emptyVertexArray_.name());

@@ -134,16 +134,55 @@ void LabelBinder::bind(const Program& program) const
     }
 }
 
-LayerBinder::LayerBinder(const Scene& scene, SceneTextures& textures) : scene_(scene), textures_(textures)
+void checkOverlayUnits(const std::vector<OverlayLayer>& overlays)
 {
-    if (scene.overlays.empty())
+    if (overlays.empty())
         return;
     GLint units = 0;
     glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
-    const int needed = kFirstOverlayUnit + 2 * static_cast<int>(scene.overlays.size());
+    const int needed = kFirstOverlayUnit + 2 * static_cast<int>(overlays.size());
     if (needed > units)
-        throw InputError(std::to_string(scene.overlays.size()) + " overlays need " + std::to_string(needed) +
+        throw InputError(std::to_string(overlays.size()) + " overlays need " + std::to_string(needed) +
                          " texture units; this driver has " + std::to_string(units) + " (--overlay)");
+}
+
+void enableOverlays(shaders::Features& features, const std::vector<OverlayLayer>& overlays)
+{
+    if (overlays.empty())
+        return;
+    int ops = 0;
+    for (std::size_t i = overlays.size(); i-- > 0;)
+        ops = ops * 10 + static_cast<int>(overlays[i].op);
+    features.enable(shaders::Feature::Overlays, static_cast<int>(overlays.size()));
+    features.enable(shaders::Feature::OverlayOps, ops);
+}
+
+void bindOverlays(const Program& program, SceneTextures& textures, const std::vector<OverlayLayer>& overlays)
+{
+    for (std::size_t i = 0; i < overlays.size(); ++i) {
+        const OverlayLayer& o = overlays[i];
+        SceneTextures& own = textures.overlay(*o.volume);
+        const int unit = kFirstOverlayUnit + 2 * static_cast<int>(i);
+        const std::string at = "[" + std::to_string(i) + "]";
+        glActiveTexture(GL_TEXTURE0 + unit);
+        glBindTexture(GL_TEXTURE_3D, own.scalar3D().name());
+        glActiveTexture(GL_TEXTURE0 + unit + 1);
+        glBindTexture(GL_TEXTURE_1D, own.transferFunction(o.transferFunction));
+        const TextureMapping& mapping = own.textureMapping();
+        program.set(("uOverlay" + at).c_str(), unit);
+        program.set(("uOverlayTf" + at).c_str(), unit + 1);
+        program.set(("uBoxToOverlay" + at).c_str(), glm::mat4(o.boxToOverlay));
+        program.set(("uOverlayWindow" + at).c_str(), mapping.window(o.window.centre, o.window.width));
+        program.set(("uOverlayThreshold" + at).c_str(), static_cast<float>(mapping.toTexture(o.threshold)));
+        program.set(("uOverlayWeight" + at).c_str(), static_cast<float>(o.weight));
+    }
+    if (!overlays.empty())
+        program.set("uTransferSize", static_cast<float>(SceneTextures::kTransferTableSize));
+}
+
+LayerBinder::LayerBinder(const Scene& scene, SceneTextures& textures) : scene_(scene), textures_(textures)
+{
+    checkOverlayUnits(scene.overlays);
 }
 
 void LayerBinder::enable(shaders::Features& features) const
@@ -152,13 +191,8 @@ void LayerBinder::enable(shaders::Features& features) const
         features.enable(shaders::Feature::TransferFunction2D, static_cast<int>(scene_.classifier.transferFunction2D->boxes().size()));
     if (scene_.classifiesByGradient() && scene_.classifier.gradientOpacity)
         features.enable(shaders::Feature::GradientOpacity);
-    if (scene_.overlays.empty() || scene_.compositing != Compositing::Dvr)
-        return;
-    int ops = 0;
-    for (std::size_t i = scene_.overlays.size(); i-- > 0;)
-        ops = ops * 10 + static_cast<int>(scene_.overlays[i].op);
-    features.enable(shaders::Feature::Overlays, static_cast<int>(scene_.overlays.size()));
-    features.enable(shaders::Feature::OverlayOps, ops);
+    if (scene_.compositing == Compositing::Dvr)
+        enableOverlays(features, scene_.overlays);
 }
 
 void LayerBinder::bind(const Program& program) const
@@ -179,25 +213,8 @@ void LayerBinder::bind(const Program& program) const
             }
         }
     }
-    if (scene_.compositing != Compositing::Dvr)
-        return;
-    for (std::size_t i = 0; i < scene_.overlays.size(); ++i) {
-        const OverlayLayer& o = scene_.overlays[i];
-        SceneTextures& own = textures_.overlay(*o.volume);
-        const int unit = kFirstOverlayUnit + 2 * static_cast<int>(i);
-        const std::string at = "[" + std::to_string(i) + "]";
-        glActiveTexture(GL_TEXTURE0 + unit);
-        glBindTexture(GL_TEXTURE_3D, own.scalar3D().name());
-        glActiveTexture(GL_TEXTURE0 + unit + 1);
-        glBindTexture(GL_TEXTURE_1D, own.transferFunction(o.transferFunction));
-        const TextureMapping& mapping = own.textureMapping();
-        program.set(("uOverlay" + at).c_str(), unit);
-        program.set(("uOverlayTf" + at).c_str(), unit + 1);
-        program.set(("uBoxToOverlay" + at).c_str(), glm::mat4(o.boxToOverlay));
-        program.set(("uOverlayWindow" + at).c_str(), mapping.window(o.window.centre, o.window.width));
-        program.set(("uOverlayThreshold" + at).c_str(), static_cast<float>(mapping.toTexture(o.threshold)));
-        program.set(("uOverlayWeight" + at).c_str(), static_cast<float>(o.weight));
-    }
+    if (scene_.compositing == Compositing::Dvr)
+        bindOverlays(program, textures_, scene_.overlays);
 }
 
 }  // namespace cornrow::core::gl

@@ -106,6 +106,12 @@ private:
 // twins: core::classifyValue (core/scene/classifier.h), core::TransferFunction2D, core::applyOverlay
 // (core/scene/overlay_layer.h). Throws InputError when the driver has too few texture units for
 // the overlays.
+// The overlays' part, for a stage that draws them without a scene (the 2D slice view): the
+// driver's units checked (InputError), the defines, the textures and uniforms.
+void checkOverlayUnits(const std::vector<OverlayLayer>& overlays);
+void enableOverlays(shaders::Features& features, const std::vector<OverlayLayer>& overlays);
+void bindOverlays(const Program& program, SceneTextures& textures, const std::vector<OverlayLayer>& overlays);
+
 class LayerBinder {
 public:
     LayerBinder(const Scene& scene, SceneTextures& textures);

@@ -10,6 +10,7 @@
 #include "datasets/volume_spec.h"
 #include "renderer/renderer.h"
 #include "renderer/scene_builder.h"
+#include "slicer/slice_view.h"
 #include "support/mricron_data.h"
 #include "support/render_modes.h"
 
@@ -124,6 +125,57 @@ TEST_CASE("an overlay on another grid lands where its world coordinates say, in 
         const glm::dvec2 at = centroid(image);
         INFO(test::name(mode) << ": drawn at " << at.x << ", " << at.y << "; expected " << expected.x << ", " << expected.y);
         CHECK(glm::length(at - expected) < 0.5);
+    }
+}
+
+TEST_CASE("an overlay over a 2D slice lands where its world coordinates say, and a mask keeps the grey within it", "[gl][layers]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    // A ramp along x under the blob of the test above, sliced axially through the blob's centre.
+    const core::Volume cube = datasets::loadVolume("synthetic:ramp:n=32,spacing=2,2,2,origin=-31,-31,-31");
+    const core::Volume blob =
+        datasets::loadVolume("synthetic:blobs:dims=20x24x18,spacing=3,2.5,3.5,origin=-25,-28,-27,at=10,-6,4,radius=5");
+    renderer::SceneCache data(cube, nullptr, {&blob});
+    renderer::Sampling sampling;
+    sampling.slice.plane = core::SlicePlane::Axial;
+    sampling.slice.position = (4.0 + 32.0) / 64.0;
+    const glm::ivec2 size{128, 128};
+    const core::Camera camera = core::makeCamera({}, cube.extent(), size, cube.boxAxes().axes);
+    renderer::Renderer r(cube);
+    const core::SliceFrame f = renderer::sliceFrameFor(cube, sampling);
+    const glm::dvec4 fit(slicer::fitSliceIntoImage(f.size, size));
+    const auto worldOf = [&](int x, int row) {
+        const glm::dvec2 uv = glm::dvec2((x + 0.5) / size.x, 1.0 - (row + 0.5) / size.y) * glm::dvec2(fit.x, fit.y) +
+                              glm::dvec2(fit.z, fit.w);
+        const glm::dvec3 p = f.origin + uv.x * f.u + uv.y * f.v;  // the cube's normalised box
+        return glm::dvec3(cube.indexToWorld() * glm::dvec4(p * glm::dvec3(cube.dims()) - 0.5, 1.0));
+    };
+    for (const core::OverlayOperator op : {core::OverlayOperator::Mix, core::OverlayOperator::Mask}) {
+        renderer::SceneSettings settings;
+        settings.overlays.resize(1);
+        settings.overlays[0].window = core::IntensityWindow{0.75, 0.5};  // the map's values 0.5..1: red, opacity 0..1
+        settings.overlays[0].transferFunction = core::TransferFunction({{0.0, {1, 0, 0, 0}}, {1.0, {1, 0, 0, 1}}}, "red");
+        settings.overlays[0].op = op;
+        settings.overlays[0].threshold = 0.5;
+        const core::Image image = r.render(Mode::Slice, renderer::buildScene(data, Mode::Slice, settings, sampling), camera, sampling, size);
+        // Mix: the red over the grey ramp, where the map is; mask: the grey only where the map reaches 0.5.
+        glm::dvec3 sum(0.0);
+        double weight = 0.0, outside = 0.0;
+        for (int row = 0; row < size.y; ++row)
+            for (int x = 0; x < size.x; ++x) {
+                const glm::vec4 c = image.at(x, row);
+                const double w = op == core::OverlayOperator::Mix ? std::max(c.r - c.g, 0.0f) : c.a;
+                sum += w * worldOf(x, row);
+                weight += w;
+                if (glm::length(glm::dvec2(worldOf(x, row)) - glm::dvec2(10.0, -6.0)) > 8.0)
+                    outside += w;
+            }
+        REQUIRE(weight > 0.0);
+        const glm::dvec3 at = sum / weight;
+        INFO((op == core::OverlayOperator::Mix ? "mixed" : "masked") << ": at " << at.x << ", " << at.y << " mm; "
+                                                                   << outside / weight << " of it beyond 8 mm");
+        CHECK(glm::length(glm::dvec2(at) - glm::dvec2(10.0, -6.0)) < 0.5);
+        CHECK(outside < 1e-3 * weight);
     }
 }
 
