@@ -84,7 +84,7 @@ int Renderer::brickSizeFor(Mode mode, const core::Scene& scene, const Sampling& 
         throw core::SceneError({core::Setting::Labels}, why + ": this frame would be bricked, and a label layer is drawn over "
                                                              "the volume in one texture only");
     if (scene.layered())
-        throw core::SceneError({scene.overlays.empty() ? core::Setting::TransferFunction2D : core::Setting::Overlays},
+        throw core::SceneError({scene.layerSetting()},
                                why + ": this frame would be bricked, and overlays and gradient classification are drawn "
                                      "over the volume in one texture only");
     return size;

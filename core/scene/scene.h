@@ -96,12 +96,9 @@ struct Scene {
     void checkLayers() const
     {
         checkLabels();
-        const bool gradient = classifier.readsGradient();
-        const Setting what = !overlays.empty() ? Setting::Overlays
-                             : classifier.transferFunction2D ? Setting::TransferFunction2D
-                                                             : Setting::GradientOpacity;
-        if (overlays.empty() && !gradient)
+        if (overlays.empty() && !classifier.readsGradient())
             return;
+        const Setting what = layerSetting();
         if (compositing != Compositing::Dvr)
             throw SceneError({what, Setting::Compositing},
                              "overlays and gradient-magnitude classification are drawn in DVR; MIP and isosurfaces show the "
@@ -112,6 +109,13 @@ struct Scene {
                              "pre-integration table holds the 1D transfer function of one volume alone");
         if (!overlays.empty() && showsGradients())
             throw SceneError({Setting::Overlays, Setting::ShowGradients}, "overlays colour by layer, not by the gradient's direction");
+    }
+    // The setting a refusal of the overlays or the gradient classification names.
+    Setting layerSetting() const
+    {
+        return !overlays.empty() ? Setting::Overlays
+               : classifier.transferFunction2D ? Setting::TransferFunction2D
+                                               : Setting::GradientOpacity;
     }
     Box worldBox() const { return Box::centred(volume->extent()); }
     Box worldClipBox() const
