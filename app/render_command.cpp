@@ -78,6 +78,16 @@ nlohmann::json statsJson(const FrameOptions& o, const core::Volume& volume, cons
     } else {
         j["reference_error"] = nullptr;
     }
+    if (r.facts.filter) {
+        const core::FilterChoice& f = *r.facts.filter;
+        j["filter"] = {{"requested", levers::nameOf(f.requested)},
+                       {"used", f.exact ? "exact" : "hardware"},
+                       {"sensitivity", std::isfinite(f.sensitivity) ? nlohmann::json(f.sensitivity) : nlohmann::json("inf")},
+                       {"budget", core::kFilterErrorBudget},
+                       {"reason", f.reason}};
+    } else {
+        j["filter"] = nullptr;
+    }
     j["slices"] = r.facts.slices ? nlohmann::json(*r.facts.slices) : nlohmann::json(nullptr);
     j["step"] = optional(r.facts.step);
     j["sample_distance"] = optional(r.facts.sampleDistance);
@@ -292,6 +302,9 @@ int runRender(const std::vector<std::string>& args)
               << (o.frames == 1 ? "" : "s") << " on " << context->info().renderer;
     if (options.render.out)
         std::cout << " -> " << *options.render.out;
+    if (summary.facts.filter && summary.facts.filter->exact)
+        std::cout << "; exact filter (" << (summary.facts.filter->requested == core::Filter::Auto ? "auto: " : "")
+                  << summary.facts.filter->reason << ")";
     if (summary.referenceError)
         std::cout << "; own error (against step " << summary.referenceError->comparedStep << "): RMSE "
                   << summary.referenceError->rmse << ", PSNR " << summary.referenceError->psnr() << " dB";

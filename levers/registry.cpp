@@ -123,6 +123,16 @@ void addScene(std::vector<Lever>& r)
                    choice<core::Classification>({{"post", core::Classification::Post},
                                                  {"preintegrated", core::Classification::Preintegrated}}),
                    ref([](Options& o) -> auto& { return o.frame.scene.classification; }));
+    r.emplace_back(Declaration{.name = "--filter", .benchName = "--filters", .help = "how the GPU modes interpolate the "
+                               "scalar between voxels: the texture unit (8-bit weights), exactly (float weights; "
+                               "pre-integrated segments cut at the planes of voxel centres and following the field's "
+                               "bow), or auto: exact where one 1/256 of the texture's range changes the classification "
+                               "by more than 0.05 (the frame's stats say which and why)",
+                               .defaultText = "auto", .commands = {R, B, V}, .usedBy = classifying, .picture = true,
+                               .example = "exact"},
+                   choice<core::Filter>({{"auto", core::Filter::Auto}, {"hardware", core::Filter::Hardware},
+                                         {"exact", core::Filter::Exact}}),
+                   ref([](Options& o) -> auto& { return o.frame.scene.filter; }));
     r.emplace_back(Declaration{.name = "--opacity-correction", .help = "correct each sample's opacity for its real distance "
                                "along the ray: a' = 1 - (1 - a)^(ds/ds0)",
                                .defaultText = "on", .commands = {R, B, V}, .usedBy = compositing, .picture = true,
@@ -560,6 +570,13 @@ std::string nameOf(core::Compositing compositing)
     Options o;
     o.frame.scene.compositing = compositing;
     return *lever(Command::Render, "--compositing").text(o);
+}
+
+std::string nameOf(core::Filter filter)
+{
+    Options o;
+    o.frame.scene.filter = filter;
+    return *lever(Command::Render, "--filter").text(o);
 }
 
 std::string nameOf(core::Classification classification)

@@ -22,5 +22,6 @@ std::vector<Mode> modesOf(Command command);
 // A value's name, as its lever writes it ("dvr", "preintegrated").
 std::string nameOf(core::Compositing compositing);
 std::string nameOf(core::Classification classification);
+std::string nameOf(core::Filter filter);
 
 }  // namespace cornrow::levers

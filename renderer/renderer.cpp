@@ -125,6 +125,7 @@ FrameFacts Renderer::draw(Mode mode, const core::Scene& scene, const core::Camer
     const double scale = s.renderScale.resolve(camera, scene.worldClipBox(), scene.classifier.referenceDistance, target.size());
     facts.renderScale = scale;
     facts.renderSize = core::gl::reducedSize(target.size(), scale);
+    facts.filter = core::chooseFilter(scene, g.textures.textureMapping());  // as the renderers' ClassificationBinder
     const int brickSize = brickSizeFor(mode, scene, s);
     if (brickSize > 0)
         facts.brickSize = brickSize;

@@ -31,6 +31,7 @@ struct FrameFacts {
     std::optional<glm::ivec2> renderSize;
     std::optional<int> brickSize;           // bricked frames: voxels a brick owns an edge
     core::BrickCount bricks;                // bricked frames: the bricks drawn, of all
+    std::optional<core::FilterChoice> filter;  // the GPU volume modes: the scalar's interpolation
 };
 
 // The slicing method of a slicer mode.

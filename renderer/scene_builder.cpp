@@ -174,6 +174,7 @@ core::Scene buildScene(SceneCache& data, Mode mode, const SceneSettings& s, cons
     scene.classifier.transferFunction = s.transferFunction;
     scene.classifier.opacityCorrection = s.opacityCorrection;
     scene.classifier.classification = s.classification;
+    scene.filter = s.filter;
     scene.classifier.transferFunction2D = s.transferFunction2D;
     scene.classifier.gradientOpacity = s.gradientOpacity;
     const glm::dvec3 spacing = volume.spacing();

@@ -64,6 +64,7 @@ struct SceneSettings {
     std::optional<core::IntensityWindow> window;
     core::TransferFunction transferFunction = core::TransferFunction::preset("ramp");
     core::Classification classification = core::Classification::Post;
+    core::Filter filter = core::Filter::Auto;  // the GPU modes' interpolation of the scalar
     bool opacityCorrection = true;
     core::Lighting lighting;  // off unless enabled
     GradientSource gradientSource = GradientSource::Rgb16F;

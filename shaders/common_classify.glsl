@@ -1,6 +1,6 @@
 // Classification shared by every GPU renderer (docs/cli.md): value -> window (common_window.glsl) ->
 // t -> transfer function -> opacity correction. The C++ twin is core/scene/classifier.h.
-// Features: OPACITY_CORRECTION, PRECLASSIFIED.
+// Features: OPACITY_CORRECTION, PRECLASSIFIED, FILTER_EXACT (the range the exact filter reads).
 uniform sampler1D uTransferFunction;
 uniform float uTransferSize;  // entries of the lookup table, sampled at t = i / (size - 1)
 
@@ -42,5 +42,16 @@ uniform vec2 uClassifiedMap;
 vec4 classifyPremultiplied(float value)
 {
     return texture(uClassified, value * uClassifiedMap.x + uClassifiedMap.y);
+}
+#endif
+
+#ifdef FILTER_EXACT
+// The texture values between which the classification changes, widened by the texture unit's
+// error (core::steepRange): a value the unit filtered outside it classifies as the exact one.
+uniform vec2 uSteepRange;
+
+bool nearSteep(float lo, float hi)
+{
+    return hi >= uSteepRange.x && lo <= uSteepRange.y;
 }
 #endif

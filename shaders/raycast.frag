@@ -21,6 +21,8 @@
 //   LABELS_TINT, LABELS_SURFACE (DVR, unbricked): a label layer (common_labels.glsl) colours the
 //                    samples, or its regions' boundaries are found between two steps and drawn
 //                    before the later step's sample
+//   FILTER_EXACT: the scalar's trilinear interpolation with float weights (common_box.glsl);
+//                 pre-integrated, each segment follows the field (common_preintegrate.glsl)
 //   LIGHTING, GRADIENT_RGB8 | GRADIENT_RGB16F | GRADIENT_ONTHEFLY, OPACITY_CORRECTION, JITTER, ORTHO
 // Each step is an interval of the ray sampled at its middle (jittered within it with JITTER), so
 // a step ds evaluates the same midpoint sum as view-aligned slices ds apart. The steps are laid
@@ -79,9 +81,46 @@ vec3 texel(vec3 p)
 #endif
 }
 
+// The volume's voxels, and the first one the texture sampled holds.
+vec3 volumeGrid()
+{
+#ifdef BRICKED
+    return uVolumeDims;
+#else
+    return vec3(textureSize(uScalar, 0));
+#endif
+}
+
+#ifdef FILTER_EXACT
+float exactScalar(vec3 p)
+{
+#ifdef BRICKED
+    return exactTrilinear(uScalar, p, uVolumeDims, uBrickOrigin);  // common_box.glsl
+#else
+    return exactTrilinear(uScalar, p, volumeGrid(), vec3(0.0));
+#endif
+}
+#endif
+
+// The texture unit's value; with FILTER_EXACT the exact one where that may classify otherwise.
 float sampleScalar(vec3 p)
 {
-    return texture(uScalar, texel(p)).r;
+    float v = texture(uScalar, texel(p)).r;
+#ifdef FILTER_EXACT
+    if (nearSteep(v, v))  // common_classify.glsl
+        v = exactScalar(p);
+#endif
+    return v;
+}
+
+// A pre-integrated segment's ends: exact with FILTER_EXACT, as the field it follows between them.
+float segmentScalar(vec3 p)
+{
+#ifdef FILTER_EXACT
+    return exactScalar(p);
+#else
+    return sampleScalar(p);
+#endif
 }
 
 vec3 sampleGradient(vec3 p)
@@ -195,14 +234,19 @@ vec4 regionBoundary(inout vec3 last, inout float inside, vec3 p, vec3 direction)
 #endif
 
 #ifdef PREINTEGRATED
-// Pre-integrated DVR: the segment from a sample of `front` to one of `back`, `ratio` its length
-// over ds0, lit with the gradient at `middle`.
-vec4 segment(float front, float back, float ratio, vec3 middle, vec3 direction)
+// Pre-integrated DVR: the segment from a sample at a (value `front`) to one at b (`back`),
+// `ratio` its length over ds0, lit with the gradient at its middle. The exact filter follows the
+// field between them (common_preintegrate.glsl).
+vec4 segment(vec3 a, float front, vec3 b, float back, float ratio, vec3 direction)
 {
+#ifdef FILTER_EXACT
+    vec4 c = preintegrateField(a, front, b, back, ratio, volumeGrid());
+#else
     vec4 c = preintegrate(front, back, ratio);
+#endif
 #ifdef LIGHTING
     if (c.a > 0.0)
-        c = shadePremultiplied(c, sampleGradient(middle), -direction);
+        c = shadePremultiplied(c, sampleGradient(0.5 * (a + b)), -direction);
 #endif
     return c;
 }
@@ -323,14 +367,14 @@ vec4 castPreintegrated(Ray r)
     vec3 entry = toTexture(r.origin + r.direction * r.clip.x);
     vec3 along = r.direction / uBoxSize;  // texture coordinates per world unit along the ray
     float b0 = clamp((float(k) + o - 1.0) * uStep, 0.0, boxLength);
-    float front = sampleScalar(entry + along * b0);
+    float front = segmentScalar(entry + along * b0);
     vec4 accumulated = vec4(0.0);
     int taken = 1;
     for (; k <= last && accumulated.a < uEarlyExit; ++k) {
         float b1 = k + 1 == segments ? boxLength : clamp((float(k) + o) * uStep, 0.0, boxLength);
-        float back = sampleScalar(entry + along * b1);
+        float back = segmentScalar(entry + along * b1);
         accumulated += (1.0 - accumulated.a) *
-                       segment(front, back, (b1 - b0) / uReferenceDistance, entry + along * (0.5 * (b0 + b1)), r.direction);
+                       segment(entry + along * b0, front, entry + along * b1, back, (b1 - b0) / uReferenceDistance, r.direction);
         front = back;
         b0 = b1;
         ++taken;
@@ -361,12 +405,12 @@ vec4 castPreintegratedBricked(Ray r)
         if (middle < lo || middle >= hi)
             continue;
         if (fetched != k - 1) {
-            front = sampleScalar(entry + along * start);
+            front = segmentScalar(entry + along * start);
             ++taken;
         }
-        float back = sampleScalar(entry + along * b1);
-        accumulated += (1.0 - accumulated.a) * segment(front, back, (b1 - start) / uReferenceDistance, entry + along * middle,
-                                                       r.direction);
+        float back = segmentScalar(entry + along * b1);
+        accumulated += (1.0 - accumulated.a) * segment(entry + along * start, front, entry + along * b1, back,
+                                                       (b1 - start) / uReferenceDistance, r.direction);
         front = back;
         b0 = b1;
         fetched = k;

@@ -25,6 +25,7 @@ namespace cornrow::shaders {
     X(CountSamples, "COUNT_SAMPLES")        /* the ray caster counts its samples */                 \
     X(EntryFromProxy, "ENTRY_FROM_PROXY")   /* rays start and end at the visible bricks' faces */   \
     X(Farthest, "FARTHEST")                 /* saturation also where the planes passed the bricks */\
+    X(FilterExact, "FILTER_EXACT")          /* the scalar interpolated with float weights */        \
     X(GradientOnTheFly, "GRADIENT_ONTHEFLY")/* central differences of the scalar texture */         \
     X(GradientRgb8, "GRADIENT_RGB8")        /* gradients from an 8-bit texture */                   \
     X(GradientRgb16F, "GRADIENT_RGB16F")    /* gradients from a half-float texture */               \

@@ -19,6 +19,9 @@
 //                                     boundaries on the stretch of the ray each plane owns before
 //                                     it (back to the plane in front, or the clip box's face; the
 //                                     last plane also the stretch behind it) are drawn over the sample
+//   FILTER_EXACT                      the scalar's interpolation with float weights (common_box.glsl);
+//                                     pre-integrated, the segment follows the field
+//                                     (common_preintegrate.glsl)
 //   LIGHTING, SHOW_GRADIENTS, GRADIENT_RGB8 | GRADIENT_RGB16F, OPACITY_CORRECTION, ORTHO
 in vec3 vWorld;
 in vec3 vTexture;
@@ -157,14 +160,76 @@ vec4 sampleStack(sampler2DArray stack, vec3 p)
     return texture(stack, vec3(uv, clamp(floor(layer + 0.5), 0.0, uLayers - 1.0) - first));
 #endif
 }
-float sampleScalar(vec3 p) { return sampleStack(uScalar, p).r; }
+// The volume's voxels: a layer's (the whole volume's when bricked) and the layers.
+vec3 volumeGrid()
+{
+#ifdef BRICKED
+    return uVolumeDims;
+#else
+    vec2 layer = vec2(textureSize(uScalar, 0).xy);
+#if STACK_AXIS == 0
+    return vec3(uLayers, layer);
+#elif STACK_AXIS == 1
+    return vec3(layer.x, uLayers, layer.y);
+#else
+    return vec3(layer, uLayers);
+#endif
+#endif
+}
+#ifdef FILTER_EXACT
+// As sampleStack, each layer's bilinear weights in float (common_box.glsl).
+float exactScalar(vec3 p)
+{
+    float layer = LAYER_COORD(p) * uLayers - 0.5;
+    vec3 grid = volumeGrid();
+#ifdef BRICKED
+    vec3 origin = uBrickOrigin;
+#else
+    vec3 origin = vec3(0.0);
+#endif
+    float first = LAYER_COORD(origin);
+#ifdef INTERMEDIATE
+    float below = floor(layer);
+    float a = exactBilinear(uScalar, LAYER_UV(p), LAYER_UV(grid), LAYER_UV(origin), clamp(below, 0.0, uLayers - 1.0) - first);
+    float b = exactBilinear(uScalar, LAYER_UV(p), LAYER_UV(grid), LAYER_UV(origin), clamp(below + 1.0, 0.0, uLayers - 1.0) - first);
+    return mix(a, b, layer - below);
+#else
+    return exactBilinear(uScalar, LAYER_UV(p), LAYER_UV(grid), LAYER_UV(origin), clamp(floor(layer + 0.5), 0.0, uLayers - 1.0) - first);
+#endif
+}
+#endif
+float filteredScalar(vec3 p) { return sampleStack(uScalar, p).r; }
 vec3 sampleGradient(vec3 p) { return decodeGradient(sampleStack(uGradient, p).rgb); }
 #elif defined(SOURCE_3D)
 uniform sampler3D uScalar;
 uniform sampler3D uGradient;
-float sampleScalar(vec3 p) { return texture(uScalar, TEXEL(p)).r; }
+vec3 volumeGrid()
+{
+#ifdef BRICKED
+    return uVolumeDims;
+#else
+    return vec3(textureSize(uScalar, 0));
+#endif
+}
+#if defined(FILTER_EXACT) && defined(BRICKED)
+float exactScalar(vec3 p) { return exactTrilinear(uScalar, p, uVolumeDims, uBrickOrigin); }  // common_box.glsl
+#elif defined(FILTER_EXACT)
+float exactScalar(vec3 p) { return exactTrilinear(uScalar, p, volumeGrid(), vec3(0.0)); }
+#endif
+float filteredScalar(vec3 p) { return texture(uScalar, TEXEL(p)).r; }
 vec3 sampleGradient(vec3 p) { return decodeGradient(texture(uGradient, TEXEL(p)).rgb); }
 #endif
+
+// The texture unit's value; with FILTER_EXACT the exact one where that may classify otherwise.
+float sampleScalar(vec3 p)
+{
+    float v = filteredScalar(p);
+#ifdef FILTER_EXACT
+    if (nearSteep(v, v))  // common_classify.glsl
+        v = exactScalar(p);
+#endif
+    return v;
+}
 
 void main()
 {
@@ -183,7 +248,12 @@ void main()
 #elif defined(PREINTEGRATED)
     float segment = segmentOf(ray);
     vec3 along = ray / uBoxSize;  // texture coordinates per world unit along the ray
+#ifdef FILTER_EXACT
+    vec3 back = vTexture + along * segment;
+    vec4 c = preintegrateField(vTexture, exactScalar(vTexture), back, exactScalar(back), segment / uReferenceDistance, volumeGrid());
+#else
     vec4 c = preintegrate(sampleScalar(vTexture), sampleScalar(vTexture + along * segment), segment / uReferenceDistance);
+#endif
 #if defined(LIGHTING) || defined(SHOW_GRADIENTS)
     if (c.a > 0.0) {
         vec3 gradient = sampleGradient(vTexture + along * (0.5 * segment));

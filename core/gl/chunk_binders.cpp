@@ -3,6 +3,8 @@
 #include "core/error.h"
 #include "core/scene/preintegration.h"
 
+#include <algorithm>
+
 namespace cornrow::core::gl {
 
 void bindWindow(const Program& program, SceneTextures& textures, const Classifier& classifier)
@@ -23,6 +25,7 @@ ClassificationBinder::ClassificationBinder(const Scene& scene, SceneTextures& te
                         scene.classifiesByGradient();
     preclassified_ = dvr && !preintegrated_ && !tinted && options.preclassifiedRatio && textures.textureMapping().window(scene.classifier.window.centre, scene.classifier.window.width).y > 0.0f;
     transferFunction_ = scene.compositing != Compositing::Mip && !preintegrated_;
+    filter_ = chooseFilter(scene, textures.textureMapping());
 }
 
 void ClassificationBinder::enable(shaders::Features& features) const
@@ -33,6 +36,8 @@ void ClassificationBinder::enable(shaders::Features& features) const
         features.enable(shaders::Feature::Preintegrated);
     if (preclassified_)
         features.enable(shaders::Feature::Preclassified);
+    if (filter_.exact)
+        features.enable(shaders::Feature::FilterExact);
 }
 
 void ClassificationBinder::bind(const Program& program) const
@@ -51,13 +56,17 @@ void ClassificationBinder::bind(const Program& program) const
         program.set("uClassified", kClassifiedUnit);
         program.set("uClassifiedMap", SceneTextures::classifiedTableMap(textures_.textureMapping().window(scene_.classifier.window.centre, scene_.classifier.window.width)));
     }
+    if (filter_.exact)
+        program.set("uSteepRange", glm::vec2(steepRange(scene_, textures_.textureMapping())));
     if (preintegrated_) {
         glActiveTexture(GL_TEXTURE0 + kPreintegrationUnit);
-        glBindTexture(GL_TEXTURE_2D, textures_.preintegrationTable(tf, options_.segmentLength));
+        glBindTexture(GL_TEXTURE_2D, textures_.preintegrationTable(tf, options_.segmentLength, filter_.exact));
         program.set("uPreintegration", kPreintegrationUnit);
-        program.set("uPreintegrationSize", static_cast<float>(textures_.preintegrationSize()));
+        program.set("uPreintegrationSize", static_cast<float>(textures_.preintegrationSize(filter_.exact)));
         program.set("uBelowWindow", constantSegment(tf, 0.0));
         program.set("uAboveWindow", constantSegment(tf, 1.0));
+        if (filter_.exact)  // an infinite slope (a step) cuts every curved piece as finely as allowed
+            program.set("uClassificationSlope", static_cast<float>(std::min(filter_.slope, 1e30)));
     }
 }
 

@@ -46,8 +46,10 @@ void bindWindow(const Program& program, SceneTextures& textures, const Classifie
 // common_classify.glsl and common_preintegrate.glsl: post-classification (OPACITY_CORRECTION for
 // DVR with correction on; PRECLASSIFIED, a table for one fixed sample distance, where the renderer
 // allows it and the window has width) or pre-integration (PREINTEGRATED, the table for segments of
-// `segmentLength` ds0). CPU twins: core::Classifier and classifiedLookupTable (core/scene/classifier.h),
-// core::SegmentIntegrator and preintegrationTable (core/scene/preintegration.h).
+// `segmentLength` ds0); FILTER_EXACT where core::chooseFilter takes the exact filter, with
+// uClassificationSlope. CPU twins: core::Classifier and classifiedLookupTable
+// (core/scene/classifier.h), core::SegmentIntegrator and preintegrationTable
+// (core/scene/preintegration.h), core::chooseFilter (core/scene/sample_filter.h).
 class ClassificationBinder {
 public:
     struct Options {
@@ -58,11 +60,13 @@ public:
     void enable(shaders::Features& features) const;
     void bind(const Program& program) const;
     bool preintegrated() const { return preintegrated_; }
+    const FilterChoice& filter() const { return filter_; }
 
 private:
     const Scene& scene_;
     SceneTextures& textures_;
     Options options_;
+    FilterChoice filter_;
     bool preintegrated_ = false, preclassified_ = false, correction_ = false, transferFunction_ = false;
 };
 

@@ -64,7 +64,7 @@ const EmptySpace& SceneTextures::emptySpace(const Classifier& classifier, const 
         const bool preintegrated = classifier.classification == Classification::Preintegrated;
         emptySpace_.visible = mip ? brightBricks(ranges, classifier.window)
                                   : core::visibleBricks(ranges, classifier,
-                                                  preintegrated ? preintegrationMargin(preintegrationSize_) : kPostClassificationMargin);
+                                                  preintegrated ? preintegrationMargin(preintegrationSize(false)) : kPostClassificationMargin);
         emptySpace_.bounds = visibleBounds(ranges, emptySpace_.visible, box, volume_.spacing(), clip);
         emptySpace_.brickSize = ranges.brickSize;
         for (int axis = 0; axis < 3; ++axis)
@@ -181,17 +181,18 @@ GLuint SceneTextures::classifiedTransferFunction(const TransferFunction& tf, dou
     return classified_.back().texture.name();
 }
 
-GLuint SceneTextures::preintegrationTable(const TransferFunction& tf, double length)
+GLuint SceneTextures::preintegrationTable(const TransferFunction& tf, double length, bool fine)
 {
+    const int size = preintegrationSize(fine);
     for (const PreintegrationTable& p : preintegration_)
-        if (p.length == length && samePoints(p.points, tf.points()))
+        if (p.length == length && p.size == size && samePoints(p.points, tf.points()))
             return p.texture.name();
     constexpr std::size_t kKept = 8;
     if (preintegration_.size() == kKept)
         preintegration_.erase(preintegration_.begin());
     const auto start = std::chrono::steady_clock::now();
-    preintegration_.push_back({tf.points(), length,
-                               uploadTable2D(core::preintegrationTable(tf, preintegrationSize_, length), preintegrationSize_,
+    preintegration_.push_back({tf.points(), length, size,
+                               uploadTable2D(core::preintegrationTable(tf, size, length), size,
                                              preintegrationHalf_ ? GL_RGBA16F : GL_RGBA32F)});
     preintegrationBuildMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return preintegration_.back().texture.name();
@@ -199,11 +200,11 @@ GLuint SceneTextures::preintegrationTable(const TransferFunction& tf, double len
 
 void SceneTextures::setPreintegrationFormat(int size, bool halfFloat)
 {
-    if (size != preintegrationSize_ || halfFloat != preintegrationHalf_) {
+    if (size != explicitPreintegrationSize_ || halfFloat != preintegrationHalf_) {
         preintegration_.clear();
         emptySpaceKey_.reset();
     }
-    preintegrationSize_ = size;
+    explicitPreintegrationSize_ = size;
     preintegrationHalf_ = halfFloat;
 }
 

@@ -45,11 +45,15 @@ public:
     GLuint classifiedTransferFunction(const TransferFunction& tf, double distanceRatio, bool correct);
     static constexpr int kTransferTableSize = 1024;
     // The pre-integration table for segments of `length` ds0 (core::preintegrationTable); the
-    // last few are kept. Its size and format are kPreintegrationTableSize and RGBA16F unless set
-    // (for measuring them).
-    GLuint preintegrationTable(const TransferFunction& tf, double length);
+    // last few are kept. RGBA16F and kPreintegrationTableSize entries a side, or `fine`: the exact
+    // filter's kFinePreintegrationTableSize, where the field is followed so closely that the
+    // table's resolution is what is left of the error; unless set (for measuring them).
+    GLuint preintegrationTable(const TransferFunction& tf, double length, bool fine);
     void setPreintegrationFormat(int size, bool halfFloat);
-    int preintegrationSize() const { return preintegrationSize_; }
+    int preintegrationSize(bool fine) const
+    {
+        return explicitPreintegrationSize_.value_or(fine ? kFinePreintegrationTableSize : kPreintegrationTableSize);
+    }
     // How long the last table took to build and upload (ms), for the viewer's edits.
     std::optional<double> lastPreintegrationBuildMs() const { return preintegrationBuildMs_; }
     // For a window (centre, width > 0) in texture units: (x, y) such that a texture value v reads
@@ -140,10 +144,11 @@ private:
     struct PreintegrationTable {
         std::vector<TransferPoint> points;
         double length;
+        int size;
         TextureName texture;
     };
     std::vector<PreintegrationTable> preintegration_;  // most recent last
-    int preintegrationSize_ = kPreintegrationTableSize;
+    std::optional<int> explicitPreintegrationSize_;
     std::optional<double> preintegrationBuildMs_;
     bool preintegrationHalf_ = true;  // RGBA16F: the error and frame time of RGBA32F at half the memory (stiff_test)
     std::size_t bytesUploaded_ = 0;

@@ -91,6 +91,10 @@ glm::vec4 constantSegment(const TransferFunction& tf, double t);
 // beyond a feature through its interpolation and texel-wide diagonal: what empty-space skipping
 // must widen a brick's range by.
 inline constexpr int kPreintegrationTableSize = 256;
+// With the exact filter (core/scene/sample_filter.h): 8 MiB in RGBA16F. Measured on the MRI with
+// the narrow band along z, ray caster at steps 1, 1/2 and 1/4: 63.9, 62.9 and 62.6 dB at 256
+// entries, 79.5, 79.8 and 80.1 at 1024.
+inline constexpr int kFinePreintegrationTableSize = 1024;
 inline double preintegrationMargin(int size = kPreintegrationTableSize) { return 2.0 / (size - 1); }
 
 }  // namespace cornrow::core

@@ -7,6 +7,7 @@
 #include "core/scene/classifier.h"
 #include "core/scene/label_layer.h"
 #include "core/scene/overlay_layer.h"
+#include "core/scene/sample_filter.h"
 #include "core/error.h"
 #include "core/volume/gradient_volume.h"
 #include "core/scene/lighting.h"
@@ -30,6 +31,8 @@ struct Scene {
     GradientPacking gradientPacking = GradientPacking::Rgb16F;
     bool gradientsOnTheFly = false;
     Classifier classifier;
+    // How the GPU renderers read the scalar between voxels (core/scene/sample_filter.h).
+    Filter filter = Filter::Auto;
     // A label volume with its table and selection, where the frame shows one.
     const LabelLayer* labels = nullptr;
     // Further volumes combined with the intensity per sample, in order (core/scene/overlay_layer.h).
