@@ -128,7 +128,7 @@ void addScene(std::vector<Lever>& r)
                                "pre-integrated segments cut at the planes of voxel centres and following the field's "
                                "bow), or auto: exact where one 1/256 of the texture's range changes the classification "
                                "by more than 0.05 (the frame's stats say which and why)",
-                               .defaultText = "auto", .commands = {R, B, V}, .usedBy = classifying, .picture = true,
+                               .defaultText = "auto", .commands = {R, B, V}, .usedBy = classifying,
                                .example = "exact"},
                    choice<core::Filter>({{"auto", core::Filter::Auto}, {"hardware", core::Filter::Hardware},
                                          {"exact", core::Filter::Exact}}),

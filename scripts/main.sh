@@ -5,7 +5,8 @@
 # mid-band, elevation 20,
 # steps 2 to 1/4 voxel, azimuths 0, 22.5 and 45, against the reference (out/bench); then the stiff
 # bench: the brain-extracted MRI with the narrow-band transfer function, seen along z (from
-# above, --view superior) and at 30 degrees, one pixel per voxel column along z (out/bench-stiff). Prints the Pareto tables; each folder
+# above, --view superior) and at 30 degrees, one pixel per voxel column along z, each filter (out/bench-stiff), and in
+# perspective at 30 degrees (out/bench-stiff-perspective). Prints the Pareto tables; each folder
 # gets REPORT.md, results.csv, results.json and error_vs_time.png.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,5 +27,9 @@ stiff=/usr/share/mricron/templates/ch2bet.nii.gz
 size=181x217
 [ "$stiff" = "${stiff#synthetic:}" ] || size=64x64
 "$build/app/cornrow" bench --volume "$stiff" --modes axis2d,axis3d,view,ray --steps 2,1,0.5,0.25 \
-  --classifications post,preintegrated --tf narrow-band --lighting off --projection ortho --view superior --elevation 0 \
-  --azimuths 0,30 --frames 3 --size "$size" --out out/bench-stiff
+  --classifications post,preintegrated --filters hardware,auto --tf narrow-band --lighting off --projection ortho \
+  --view superior --elevation 0 --azimuths 0,30 --frames 3 --size "$size" --out out/bench-stiff
+# And the same scene in perspective at 30 degrees, where every ray has its own direction.
+"$build/app/cornrow" bench --volume "$stiff" --modes axis2d,axis3d,view,ray --steps 2,1,0.5,0.25 \
+  --classifications post,preintegrated --filters hardware,auto --tf narrow-band --lighting off --projection perspective \
+  --view superior --elevation 0 --azimuths 30 --frames 3 --size "$size" --out out/bench-stiff-perspective

@@ -384,6 +384,7 @@ void VolumeBench::fillRow(bench::Row& r, const Picture& picture, const FrameOpti
     r.error = core::compareImages(image, picture.reference.image);
     r.brickSize = frameFacts.brickSize;
     r.bricks = frameFacts.bricks;
+    r.filter = frameFacts.filter ? (frameFacts.filter->exact ? "exact" : "hardware") : "";
     if (unbricked)
         r.unbrickedRmse = core::compareImages(image, *unbricked).rmse;
     r.earlyExit = o.sampling.earlyExit;

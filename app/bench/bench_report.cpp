@@ -310,7 +310,7 @@ nlohmann::json writeRows(const fs::path& dir, const std::vector<Row>& rows)
     csv << "volume,mode,compositing,slices,step,azimuth,frame_ms_median,frame_ms_p90,frame_ms_min,gpu_ms_median,"
            "rmse,psnr,ssim,cornrow,samples_per_pixel,samples_per_second,roofline_fraction,texture_bytes,render_scale,"
            "classification,reference_rmse,psnr_backed,psnr_claimed,scene,settings,image,fixed_ms,brick_size,bricks_drawn,"
-           "bricks_total,unbricked_rmse";
+           "bricks_total,unbricked_rmse,filter";
     for (int st = 0; st < core::gl::kStageCount; ++st)
         csv << "," << core::gl::toString(static_cast<core::gl::Stage>(st)) << "_ms";
     csv << "\n";
@@ -325,7 +325,8 @@ nlohmann::json writeRows(const fs::path& dir, const std::vector<Row>& rows)
             << r.referenceRmse << "," << (r.backed() ? "true" : "false") << ","
             << (std::isinf(r.claimedPsnr()) ? "inf" : std::to_string(r.claimedPsnr())) << "," << csvField(r.scene) << ","
             << csvField(r.settings) << "," << r.image << "," << r.fixedMs << "," << (r.brickSize ? std::to_string(*r.brickSize) : "")
-            << "," << r.bricks.drawn << "," << r.bricks.total << "," << (r.unbrickedRmse ? scientific(*r.unbrickedRmse, 6) : "");
+            << "," << r.bricks.drawn << "," << r.bricks.total << "," << (r.unbrickedRmse ? scientific(*r.unbrickedRmse, 6) : "")
+            << "," << r.filter;
         nlohmann::json stages;
         for (int st = 0; st < core::gl::kStageCount; ++st) {
             csv << "," << r.stageMs[st];
@@ -364,6 +365,7 @@ nlohmann::json writeRows(const fs::path& dir, const std::vector<Row>& rows)
                             {"bricks_total", r.bricks.total},
                             {"brick_baseline", r.brickBaseline},
                             {"unbricked_rmse", r.unbrickedRmse ? nlohmann::json(*r.unbrickedRmse) : nlohmann::json(nullptr)},
+                            {"filter", r.filter},
                             {"image", r.image.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.image)}});
     }
     writeText(dir / "results.csv", csv.str());

@@ -64,6 +64,7 @@ struct Row {
     bool brickBaseline = false;
     std::optional<double> unbrickedRmse;
     double earlyExit = 1.0;  // below 1 the two sides stop a pixel at different samples
+    std::string filter;      // the scalar's interpolation the frame used: exact or hardware (--filter auto chooses)
     std::string image;  // with --images: the file of its image, relative to the bench folder
 };
 

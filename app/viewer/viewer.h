@@ -234,6 +234,7 @@ private:
     SidebarSize sidebar_;
     std::string error_, note_, title_;
     std::optional<double> splitPsnr_, frameMs_, preintegrationMs_;
+    std::optional<core::FilterChoice> filter_;  // the first pane's last frame's (--filter auto chooses)
     std::optional<std::string> refusal_;  // why the current frame cannot be drawn
     std::optional<core::BrickCount> streaming_;  // the first pane's frame, while it is drawn in turns
     double streamBudgetMs_ = kStreamBudgetMs, streamedMs_ = 0.0;

@@ -94,6 +94,7 @@ double Viewer::drawFirstPane(const FrameOptions& first, const core::Scene& scene
                              core::gl::WarmUp::None)
             .medianMs;
     streaming_ = facts.bricks.done() ? std::nullopt : std::optional(facts.bricks);
+    filter_ = facts.filter;
     return ms;
 }
 

@@ -302,8 +302,10 @@ bool Viewer::panelShading()
     if (preintegrated && !preintegrationApplies(f))
         ImGui::TextWrapped("(for DVR with opacity correction: post-classification now)");
     else if (preintegrated && preintegrationMs_)
-        ImGui::TextWrapped("table %dx%d, built in %.1f ms", core::kPreintegrationTableSize, core::kPreintegrationTableSize,
-                           *preintegrationMs_);
+        ImGui::TextWrapped("table built in %.1f ms", *preintegrationMs_);
+    change |= leverCombo("filter", "--filter");
+    if (filter_)
+        ImGui::TextWrapped("%s filter: %s", filter_->exact ? "exact" : "hardware", filter_->reason.c_str());
     change |= checkbox("jitter (J)", &f.sampling.jitter);
     return change;
 }

@@ -2,8 +2,9 @@
 // from opacity 0 to 1 within one data unit of the window, and a high-opacity surface band, on the
 // Colin27 MRI (brain extracted, Debian's mricron-data) and on Marschner-Lobb. Post-classification
 // and pre-integrated classification at steps 2, 1 and 1/2 in every GPU mode, with the observed
-// convergence order; the reference's own error is checked to be far below what is measured. The
-// numbers are printed (WARN).
+// convergence order; the reference's own error is checked to be far below what is measured. And
+// that refining the step never costs accuracy (the exact filter, which --filter auto takes for
+// these functions). The numbers are printed (WARN).
 #include "core/gl/frame_timer.h"
 #include "core/gl/headless_context.h"
 #include "core/image/image_metrics.h"
@@ -74,9 +75,22 @@ core::Image checkedReference(const core::Scene& scene, const test::ViewSettings&
 
 constexpr auto kModes = renderer::kGpuVolumeModes;
 
+// Where the comparison of two steps stops meaning anything: the pre-integration table's own
+// resolution (1024 entries a side, RGBA16F) leaves an error near 70 to 80 dB that wobbles by up
+// to a decibel as more, shorter segments read it (the surface band along z: 73.8, 73.0, 72.3 dB
+// at steps 1, 1/2, 1/4), far below what an 8-bit picture shows (half a level is 54 dB).
+constexpr double kTableFloorDb = 60.0;
+
+// What the reference can back: a PSNR whose error is at least three times the reference's own
+// (as the bench claims them); above that, the bound; and no more than kTableFloorDb.
+double backed(double psnr, double ownPsnr)
+{
+    return std::min({psnr, ownPsnr - 20.0 * std::log10(3.0), kTableFloorDb});
+}
+
 }  // namespace
 
-TEST_CASE("stiff transfer functions: pre-integration beats post-classification at every step and converges",
+TEST_CASE("stiff transfer functions: pre-integration beats post-classification at every step and never worsens",
           "[quality][slow]")
 {
     const auto context = core::gl::HeadlessContext::create();
@@ -115,16 +129,54 @@ TEST_CASE("stiff transfer functions: pre-integration beats post-classification a
                        << post[2] << " (order " << orderPost << "), pre-integrated " << pre[0] << " " << pre[1] << " "
                        << pre[2] << " (order " << orderPre << ")";
                 INFO(name << ", " << stiff.label << ", " << test::name(m));
-                for (int k = 0; k < 3; ++k) {
+                for (int k = 0; k < 3; ++k)
                     CHECK(pre[k] > post[k] + stiff.gain);
-                    CHECK(pre[k] < own - 10.0);  // the reference backs the number
-                }
-                CHECK(pre[1] > pre[0] + 1.0);
-                CHECK(pre[2] > pre[1] + 1.0);
-                // Measured 0.4 to 1.3: a steep function of a trilinear field converges at first
-                // order or so (where a segment crosses a voxel plane, the scalar is not linear along it).
-                CHECK(orderPre > 0.3);
+                // With the exact filter pre-integration reaches the reference's own error at step
+                // 1 or 1/2 (up to 70 dB); what the reference backs never falls as the step refines.
+                CHECK(backed(pre[1], own) >= backed(pre[0], own) - 0.5);
+                CHECK(backed(pre[2], own) >= backed(pre[1], own) - 0.5);
             }
+            WARN(report.str());
+        }
+    }
+}
+
+TEST_CASE("stiff transfer functions: a finer step never costs more than 0.5 dB, in every mode, along z and at 30 degrees",
+          "[quality][slow]")
+{
+    const auto context = core::gl::HeadlessContext::create();
+    const auto mri = datasets::loadVolume(test::mricronFile("ch2bet.nii.gz"));
+    const auto stats = core::computeStatistics(mri, 1);
+    const core::IntensityWindow window = core::IntensityWindow::fromRange(stats.min, stats.max);
+    const core::GradientVolume gradients = gradients::computeGradients(mri);
+    for (const double azimuth : {0.0, 30.0}) {
+        test::ViewSettings v;  // ortho, from above: along z at azimuth 0
+        v.azimuth = azimuth;
+        v.size = {mri.dims().x / 2, mri.dims().y / 2};
+        for (const Stiff& stiff : stiffFunctions(mri, window)) {
+            core::Scene scene = test::sceneOf(mri, stiff.tf, window);  // --filter auto
+            if (stiff.lit) {
+                scene.lighting.enabled = true;
+                scene.gradients = &gradients;
+            }
+            double own = 0.0;
+            const core::Image reference = checkedReference(scene, v, own);
+            std::ostringstream report;
+            report << "ch2bet, " << stiff.label << (stiff.lit ? ", lit" : "") << ", azimuth " << azimuth
+                   << ": reference's own PSNR " << own << " dB; PSNR at steps 1, 1/2, 1/4";
+            for (Mode m : kModes)
+                for (const auto c : {core::Classification::Post, core::Classification::Preintegrated}) {
+                    double psnr[3];
+                    const double steps[] = {1.0, 0.5, 0.25};
+                    for (int k = 0; k < 3; ++k)
+                        psnr[k] = backed(psnrOf(m, scene, c, v, steps[k], reference), own);
+                    report << "\n  " << test::name(m) << (c == core::Classification::Post ? " post: " : " pre-integrated: ")
+                           << psnr[0] << " " << psnr[1] << " " << psnr[2];
+                    INFO("ch2bet, " << stiff.label << ", azimuth " << azimuth << ", " << test::name(m)
+                                    << (c == core::Classification::Post ? ", post" : ", pre-integrated"));
+                    CHECK(psnr[1] >= psnr[0] - 0.5);
+                    CHECK(psnr[2] >= psnr[1] - 0.5);
+                }
             WARN(report.str());
         }
     }
@@ -153,6 +205,23 @@ TEST_CASE("the stiff scene: the MRI with a narrow band, one pixel per voxel colu
     CHECK(viewPre >= 40.0);
     CHECK(rayPre > rayPost + 10.0);
     CHECK(viewPre > viewPost + 10.0);
+    // At 30 degrees, where segments cross the planes of voxel centres: the exact filter (auto)
+    // follows the field across them.
+    v.azimuth = 30;
+    double ownOblique = 0.0;
+    const core::Image oblique = checkedReference(scene, v, ownOblique);
+    double pre[2][2];
+    for (int k = 0; k < 2; ++k) {
+        pre[0][k] = psnrOf(Mode::Ray, scene, core::Classification::Preintegrated, v, k == 0 ? 1.0 : 0.5, oblique);
+        pre[1][k] = psnrOf(Mode::ViewAligned, scene, core::Classification::Preintegrated, v, k == 0 ? 1.0 : 0.5, oblique);
+    }
+    WARN("at azimuth 30: reference's own PSNR " << ownOblique << " dB; pre-integrated at steps 1 and 1/2: ray " << pre[0][0]
+         << " " << pre[0][1] << " dB, view " << pre[1][0] << " " << pre[1][1] << " dB");
+    CHECK(ownOblique >= 55.0);
+    for (int m = 0; m < 2; ++m) {
+        CHECK(pre[m][0] >= 40.0);
+        CHECK(pre[m][1] >= 45.0);
+    }
 }
 
 TEST_CASE("the pre-integration table: size and format against error and build time", "[quality][slow]")
@@ -194,11 +263,12 @@ TEST_CASE("the pre-integration table: size and format against error and build ti
                 report << ", " << times.medianMs << " ms a frame at step 1";
             }
         WARN(report.str());
-        // At step 1 the linear reconstruction between samples sets the error, not the table. At
-        // 1/4 the table shows; 256 entries are converged to 0.5 dB of 1024; half floats cost
-        // under 0.1 dB.
-        CHECK(psnr[{256, false, 0.25}] > psnr[{1024, false, 0.25}] - 0.5);
-        CHECK(std::abs(psnr[{256, true, 0.25}] - psnr[{256, false, 0.25}]) < 0.1);
-        CHECK(std::abs(psnr[{256, false, 1.0}] - psnr[{1024, false, 1.0}]) < 1.0);
+        // The exact filter (--filter auto takes it for the narrow band) follows the field so
+        // closely that the table is what is left: at step 1/4, 1024 entries (the exact filter's
+        // kFinePreintegrationTableSize) gain 7 dB or more over 256 (the hardware filter's, whose
+        // own error stops near 38 dB) and under 2 over 512; half floats cost under 0.5 dB.
+        CHECK(psnr[{1024, false, 0.25}] > psnr[{256, false, 0.25}] + 5.0);
+        CHECK(psnr[{1024, false, 0.25}] < psnr[{512, false, 0.25}] + 2.0);
+        CHECK(std::abs(psnr[{1024, true, 0.25}] - psnr[{1024, false, 0.25}]) < 0.5);
     }
 }

@@ -171,6 +171,32 @@ TEST_CASE("every feature a program is compiled with is read by one of its stages
         }
         checkPrograms(renderer);
     }
+    // The exact filter (a narrow band takes it), post-classified and pre-integrated, bricked and
+    // whole, in every GPU mode.
+    {
+        renderer::SceneCache data(ml);
+        renderer::Renderer renderer(ml);
+        for (const renderer::Mode mode : renderer::kAllModes) {
+            if (!renderer::onGpu(mode) || !renderer::composites(mode))
+                continue;
+            for (const auto classification : {post, pre})
+                for (const bool bricked : {false, true}) {
+                    renderer::SceneSettings s;
+                    s.classification = classification;
+                    s.transferFunction = core::TransferFunction::preset("narrow-band");
+                    renderer::Sampling sampling;
+                    sampling.step = 0.5;
+                    if (bricked)
+                        sampling.bricking.size = 12;
+                    const core::Scene scene = renderer::buildScene(data, mode, s, sampling);
+                    REQUIRE(core::chooseFilter(scene, renderer.textures().textureMapping()).exact);
+                    const core::Camera camera = core::makeCamera({persp, 30.0, 20.0, 1.0, core::View::Superior}, ml.extent(), {24, 24});
+                    renderer.render(mode, scene, camera, sampling, {24, 24});
+                    ++frames;
+                }
+        }
+        checkPrograms(renderer);
+    }
     REQUIRE(frames > 80);
     // And the frames above set every feature there is, so the check covers them all.
     for (const shaders::Feature f : shaders::kAllFeatures) {
