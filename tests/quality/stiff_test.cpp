@@ -58,6 +58,18 @@ std::vector<Stiff> stiffFunctions(const core::Volume& volume, const core::Intens
             {"surface band", core::TransferFunction::preset("surface-band")}};
 }
 
+// The function over the window; the step is lit, from these gradients.
+core::Scene stiffScene(const core::Volume& volume, const Stiff& stiff, const core::IntensityWindow& window,
+                       const core::GradientVolume& gradients)
+{
+    core::Scene scene = test::sceneOf(volume, stiff.tf, window);
+    if (stiff.lit) {
+        scene.lighting.enabled = true;
+        scene.gradients = &gradients;
+    }
+    return scene;
+}
+
 double psnrOf(Mode mode, core::Scene scene, core::Classification c, const test::ViewSettings& v, double step,
               const core::Image& reference)
 {
@@ -107,11 +119,7 @@ TEST_CASE("stiff transfer functions: pre-integration beats post-classification a
         v.size = {72, 72};
         const core::GradientVolume gradients = gradients::computeGradients(volume);
         for (const Stiff& stiff : stiffFunctions(volume, window)) {
-            core::Scene scene = test::sceneOf(volume, stiff.tf, window);
-            if (stiff.lit) {
-                scene.lighting.enabled = true;
-                scene.gradients = &gradients;
-            }
+            const core::Scene scene = stiffScene(volume, stiff, window, gradients);
             double own = 0.0;
             const core::Image reference = checkedReference(scene, v, own);
             std::ostringstream report;
@@ -154,11 +162,7 @@ TEST_CASE("stiff transfer functions: a finer step never costs more than 0.5 dB, 
         v.azimuth = azimuth;
         v.size = {mri.dims().x / 2, mri.dims().y / 2};
         for (const Stiff& stiff : stiffFunctions(mri, window)) {
-            core::Scene scene = test::sceneOf(mri, stiff.tf, window);  // --filter auto
-            if (stiff.lit) {
-                scene.lighting.enabled = true;
-                scene.gradients = &gradients;
-            }
+            const core::Scene scene = stiffScene(mri, stiff, window, gradients);  // --filter auto
             double own = 0.0;
             const core::Image reference = checkedReference(scene, v, own);
             std::ostringstream report;
