@@ -17,6 +17,15 @@ done
 for plane in axial coronal sagittal; do
   "$exe" render --volume "$mri" --mode slice --slice-axis "$plane" --size 240x240 --out "docs/images/slice_$plane.png" >/dev/null
 done
+# The stiff scene at 30 degrees (issue 31): the reference, and pre-integrated ray casting at step 1
+# with the texture unit's filter and with the exact one (--filter auto takes it for the narrow band).
+bet=/usr/share/mricron/templates/ch2bet.nii.gz
+stiff=(--volume "$bet" --tf narrow-band --projection ortho --view superior --elevation 0 --azimuth 30 --size 181x217)
+"$exe" render "${stiff[@]}" --mode reference --out docs/images/stiff_oblique_reference.png >/dev/null
+"$exe" render "${stiff[@]}" --mode ray --classification preintegrated --filter hardware \
+  --out docs/images/stiff_oblique_hardware.png >/dev/null
+"$exe" render "${stiff[@]}" --mode ray --classification preintegrated --filter exact \
+  --out docs/images/stiff_oblique_exact.png >/dev/null
 # Label volumes: AAL over Colin27, the cerebellum as surfaces within the brain, the tissue tinted
 # by region (the top cut away), and the axial slice with every region outlined.
 aal=/usr/share/mricron/templates/aal.nii.gz
