@@ -57,7 +57,7 @@ void ClassificationBinder::bind(const Program& program) const
         program.set("uClassifiedMap", SceneTextures::classifiedTableMap(textures_.textureMapping().window(scene_.classifier.window.centre, scene_.classifier.window.width)));
     }
     if (filter_.exact)
-        program.set("uSteepRange", glm::vec2(steepRange(scene_, textures_.textureMapping())));
+        program.set("uSteepRange", glm::vec2(filter_.steepRange));
     if (preintegrated_) {
         glActiveTexture(GL_TEXTURE0 + kPreintegrationUnit);
         glBindTexture(GL_TEXTURE_2D, textures_.preintegrationTable(tf, options_.segmentLength, filter_.exact));

@@ -97,6 +97,8 @@ FilterChoice chooseFilter(const Scene& scene, const TextureMapping& mapping)
     if (scene.compositing == Compositing::Iso) {
         c.exact = scene.filter == Filter::Exact;
         c.reason = c.exact ? "asked for" : "an isosurface: the filter's error moves the surface by a fraction of a voxel";
+        if (c.exact)
+            c.steepRange = steepRange(scene, mapping);
         return c;
     }
     if (scene.compositing == Compositing::Mip) {
@@ -121,6 +123,8 @@ FilterChoice chooseFilter(const Scene& scene, const TextureMapping& mapping)
                    (c.exact ? "over" : "within") + " the budget " + formatted(kFilterErrorBudget);
         break;
     }
+    if (c.exact)
+        c.steepRange = steepRange(scene, mapping);
     return c;
 }
 

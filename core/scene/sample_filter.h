@@ -25,8 +25,9 @@ enum class Filter { Auto, Hardware, Exact };
 inline constexpr double kFilterQuantum = 1.0 / 256.0;
 // The largest change of a sample's classification (opacity, premultiplied colour) one filter
 // quantum may cause before `auto` takes the exact filter. Between the smooth and the stiff presets
-// over a default window: mid-band changes by 0.024 to 0.03 (measured at 56 dB at step 1/4 with the
-// hardware filter), narrow-band and surface-band by 0.12 or more, step by 1 (31 dB at step 1/2).
+// over a default window: mid-band changes by 0.024 to 0.03 (56 dB at step 1/4 on the MRI with the
+// hardware filter), narrow-band and surface-band by 0.12 or more (narrow-band along z, hardware
+// filter: 31 dB at step 1/2), step by 1.
 inline constexpr double kFilterErrorBudget = 0.05;
 
 // The largest change of the classification per texture unit of the scalar: the steepest part of
@@ -48,6 +49,7 @@ struct FilterChoice {
     bool exact = false;
     double slope = 0.0;        // classificationSlope, per texture unit (MIP: the window's)
     double sensitivity = 0.0;  // slope times kFilterQuantum: what one quantum may change
+    glm::dvec2 steepRange{1.0, 0.0};  // with exact: core::steepRange, the values it reads exactly
     std::string reason;        // one line: why this filter
 };
 

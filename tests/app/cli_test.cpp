@@ -116,6 +116,30 @@ TEST_CASE("render writes PNG, float TIFF and stats JSON", "[app]")
         CHECK(json["gpu_ms"]["median"].is_null());
 }
 
+TEST_CASE("render's stats say which filter a frame used and why; auto takes the exact one for a narrow band", "[app]")
+{
+    test::TempDir dir;
+    const auto stats = (dir / "a.json").string();
+    struct Case {
+        const char* flags;
+        const char* used;
+    };
+    for (const Case& c : {Case{"--tf narrow-band", "exact"}, Case{"--tf mid-band", "hardware"},
+                          Case{"--tf narrow-band --filter hardware", "hardware"}, Case{"--tf ramp --filter exact", "exact"}}) {
+        const Result r = runCornrow(std::string("render --mode ray --volume synthetic:sphere:n=16 --size 16x16 --frames 1 ") +
+                                    c.flags + " --stats " + stats);
+        INFO(c.flags << "\n" << r.err);
+        REQUIRE(r.exitCode == 0);
+        const auto json = nlohmann::json::parse(slurp(stats));
+        CHECK(json["filter"]["used"] == c.used);
+        CHECK(!json["filter"]["reason"].get<std::string>().empty());
+        CHECK((r.out.find("exact filter") != std::string::npos) == (std::string(c.used) == "exact"));
+    }
+    // The reference reads the field itself: no filter.
+    REQUIRE(runCornrow("render --mode reference --volume synthetic:sphere:n=16 --size 16x16 --stats " + stats).exitCode == 0);
+    CHECK(nlohmann::json::parse(slurp(stats))["filter"].is_null());
+}
+
 TEST_CASE("the slicer modes render the MRI lit and unlit and report their planes", "[app][data]")
 {
     const std::string path = test::mricronFile("ch2.nii.gz");
